@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(debond VERSION 0.1.0 LANGUAGES CXX)
+
+option(DEBOND_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(DEBOND_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(DEBOND_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(DEBOND_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Common compile settings for every target of the project.
+add_library(debond_options INTERFACE)
+target_compile_options(debond_options INTERFACE -Wall -Wextra -pedantic
+  # Results must not depend on whether the compiler fuses a*b+c: bitwise
+  # reproducibility across thread counts and builds is a promise we test.
+  -ffp-contract=off)
+target_include_directories(debond_options INTERFACE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+if(DEBOND_WARNINGS_AS_ERRORS)
+  target_compile_options(debond_options INTERFACE -Werror)
+endif()
+if(DEBOND_SANITIZE)
+  target_compile_options(debond_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(debond_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(debond_options INTERFACE DEBOND_VERSION="${PROJECT_VERSION}")
+
+# Each layer lists its own sources in a sources.cmake beside them.
+include(src/engine.cmake)
+include(src/specimen/sources.cmake)
+include(src/io/sources.cmake)
+include(src/scenario/sources.cmake)
+include(app/sources.cmake)
+
+if(DEBOND_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(DEBOND_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,31 @@
+# debond: the two set-up commands of the README.
+#   make run    install missing Debian packages, build (Release), run the main job
+#   make test   the same set-up, then the whole test suite (ctest)
+BUILD ?= build
+JOBS ?= $(shell nproc)
+RUN_DIR ?= runs
+
+.PHONY: all deps configure build run test bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+configure: deps
+	@mkdir -p $(BUILD) && cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release > $(BUILD)/configure.log 2>&1 || (cat $(BUILD)/configure.log; exit 1)
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	@$(BUILD)/debond run scenarios/main.toml -o $(RUN_DIR)/main
+
+test: build
+	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@bash bench/run_all.sh $(BUILD)
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,1 @@
+# placeholder: sources of this layer are added here

@@ -1,0 +1,3 @@
+# SPDX-License-Identifier: MIT
+include(engine.cmake OPTIONAL)
+include(specimen.cmake OPTIONAL)

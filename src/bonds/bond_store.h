@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// One structure-of-arrays store per bond model, so that each bond loop is
+// homogeneous (one inline law, no dispatch per bond). Bonds are persistent:
+// they stay until broken however far apart their discs move, and broken bonds
+// stay in the store (state Broken) so that pictures and counts can show them.
+// Endpoints are kept as stable tags and as current indices; the indices are
+// refreshed whenever the particles are re-sorted.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "laws/bond_common.h"
+
+namespace debond {
+
+/// Which part of a specimen a bond belongs to, for counts and pictures.
+/// Chosen at installation from the group pair (e.g. fibre-matrix = interface).
+using BondKindId = std::uint8_t;
+
+template <class M>
+struct BondStore {
+  using Model = M;
+  std::vector<std::uint32_t> tagI, tagJ;  ///< stable endpoints
+  std::vector<std::uint32_t> i, j;        ///< current particle indices
+  std::vector<typename M::Coeffs> coeffs; ///< per-bond constants from installation
+  std::vector<BondState> state;
+  std::vector<BondKindId> kind;
+
+  std::size_t size() const { return i.size(); }
+
+  void add(std::uint32_t ti, std::uint32_t tj, std::uint32_t ii, std::uint32_t jj,
+           const typename M::Coeffs& c, BondKindId k) {
+    tagI.push_back(ti);
+    tagJ.push_back(tj);
+    i.push_back(ii);
+    j.push_back(jj);
+    coeffs.push_back(c);
+    state.push_back({});
+    kind.push_back(k);
+  }
+};
+
+}  // namespace debond

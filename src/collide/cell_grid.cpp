@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// Cell grid construction (counting sort of particles by cell) and the
+// neighbour sweep. Cost: O(N) per rebuild plus the candidate pairs.
+#include "collide/cell_grid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace debond {
+
+void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
+                         const ExclusionList& exclude, std::vector<IndexPair>& out) {
+  out.clear();
+  const std::size_t n = pos.size();
+  if (n < 2) return;
+  Vec2 lo = pos[0], hi = pos[0];
+  Real rMax = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    lo.x = std::min(lo.x, pos[p].x);
+    lo.y = std::min(lo.y, pos[p].y);
+    hi.x = std::max(hi.x, pos[p].x);
+    hi.y = std::max(hi.y, pos[p].y);
+    rMax = std::max(rMax, radius[p]);
+  }
+  Real h = 2 * rMax + skin;
+  // Keep the grid at most a few cells per particle when discs fly apart.
+  auto cellsFor = [&](Real size) {
+    return std::array<std::int64_t, 2>{static_cast<std::int64_t>((hi.x - lo.x) / size) + 1,
+                                       static_cast<std::int64_t>((hi.y - lo.y) / size) + 1};
+  };
+  auto dims = cellsFor(h);
+  while (dims[0] * dims[1] > static_cast<std::int64_t>(4 * n + 16)) {
+    h *= 1.5;
+    dims = cellsFor(h);
+  }
+  const auto nx = static_cast<std::uint32_t>(dims[0]);
+  const auto ny = static_cast<std::uint32_t>(dims[1]);
+  const Real invH = 1 / h;
+
+  m_cellOf.resize(n);
+  m_cellStart.assign(std::size_t(nx) * ny + 1, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    const auto cx = std::min(nx - 1, static_cast<std::uint32_t>((pos[p].x - lo.x) * invH));
+    const auto cy = std::min(ny - 1, static_cast<std::uint32_t>((pos[p].y - lo.y) * invH));
+    m_cellOf[p] = cy * nx + cx;
+    ++m_cellStart[m_cellOf[p] + 1];
+  }
+  for (std::size_t c = 0; c + 1 < m_cellStart.size(); ++c) m_cellStart[c + 1] += m_cellStart[c];
+  m_cellItems.resize(n);
+  m_scratch.assign(m_cellStart.begin(), m_cellStart.end() - 1);
+  for (std::size_t p = 0; p < n; ++p) m_cellItems[m_scratch[m_cellOf[p]]++] = std::uint32_t(p);
+
+  std::vector<std::uint32_t>& partners = m_scratch;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    partners.clear();
+    const std::uint32_t cx = m_cellOf[i] % nx, cy = m_cellOf[i] / nx;
+    const Vec2 xi = pos[i];
+    const Real ri = radius[i] + skin;
+    for (std::uint32_t y = cy > 0 ? cy - 1 : 0; y <= std::min(cy + 1, ny - 1); ++y) {
+      for (std::uint32_t x = cx > 0 ? cx - 1 : 0; x <= std::min(cx + 1, nx - 1); ++x) {
+        const std::uint32_t c = y * nx + x;
+        for (std::uint32_t k = m_cellStart[c]; k < m_cellStart[c + 1]; ++k) {
+          const std::uint32_t j = m_cellItems[k];
+          if (j <= i) continue;
+          const Real reach = ri + radius[j];
+          if (lengthSq(pos[j] - xi) < reach * reach && !exclude.excludes(i, j))
+            partners.push_back(j);
+        }
+      }
+    }
+    std::sort(partners.begin(), partners.end());
+    for (std::uint32_t j : partners) out.push_back({i, j});
+  }
+}
+
+void bruteForcePairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
+                     std::vector<IndexPair>& out) {
+  out.clear();
+  for (std::uint32_t i = 0; i < pos.size(); ++i)
+    for (std::uint32_t j = i + 1; j < pos.size(); ++j) {
+      const Real reach = radius[i] + radius[j] + skin;
+      if (lengthSq(pos[j] - pos[i]) < reach * reach) out.push_back({i, j});
+    }
+}
+
+}  // namespace debond

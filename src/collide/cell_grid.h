@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// Candidate pairs by a uniform cell grid. Cells are at least as wide as the
+// largest interaction range (2 R_max + skin), so each disc meets only the 3x3
+// cells around its own. Pairs come out sorted by (i, j), i < j, which lets
+// the contact store carry shear history over by a merge of two sorted lists.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vec2.h"
+
+namespace debond {
+
+/// A candidate interaction between particle indices i < j.
+struct IndexPair {
+  std::uint32_t i;
+  std::uint32_t j;
+  friend constexpr bool operator==(IndexPair, IndexPair) = default;
+};
+
+/// Per-particle list of partners to leave out (pairs whose intact bond
+/// replaces the contact), CSR layout: partners of p are
+/// partner[start[p] .. start[p+1]).
+struct ExclusionList {
+  std::vector<std::uint32_t> start;
+  std::vector<std::uint32_t> partner;
+  bool excludes(std::uint32_t p, std::uint32_t q) const {
+    if (start.empty()) return false;
+    for (std::uint32_t k = start[p]; k < start[p + 1]; ++k)
+      if (partner[k] == q) return true;
+    return false;
+  }
+};
+
+class CellGrid {
+ public:
+  /// All pairs with a gap below `skin`: |x_j - x_i| < R_i + R_j + skin.
+  /// `out` is cleared and filled sorted by (i, j).
+  void findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
+                 const ExclusionList& exclude, std::vector<IndexPair>& out);
+
+ private:
+  std::vector<std::uint32_t> m_cellStart;  // CSR of particles by cell
+  std::vector<std::uint32_t> m_cellItems;
+  std::vector<std::uint32_t> m_cellOf;
+  std::vector<std::uint32_t> m_scratch;
+};
+
+/// Reference O(N^2) search with the same contract (tests only).
+void bruteForcePairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
+                     std::vector<IndexPair>& out);
+
+}  // namespace debond

@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: MIT
+# The engine: core math, particles, contact detection, laws, bonds, walls,
+# energy and the world step.
+add_library(debond_core STATIC
+  src/particles/particle_store.cpp
+  src/collide/cell_grid.cpp
+  src/world/world.cpp
+  src/bonds/install.cpp
+)
+target_link_libraries(debond_core PUBLIC debond_options OpenMP::OpenMP_CXX fmt::fmt)
+
+# Scene builders shared by tests and benchmarks.
+add_library(debond_scenes STATIC scenes/scenes.cpp)
+target_link_libraries(debond_scenes PUBLIC debond_core)

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The contact frame of MODELS.md section 1, written once. Every law (linear
+// contact, every bond model, disc-wall contacts) receives a ContactFrame and
+// returns forces in it (normal, shear, moment); `applyInteraction` turns them
+// into forces and moments on the two bodies. Nothing else in the code computes
+// a normal, a tangent or a relative displacement.
+//
+// Conventions (MODELS.md section 1):
+//   d = x_j - x_i, L = |d|, n = d / L (from i to j), s = (-n_y, n_x)
+//   overlap Un = R_i + R_j - L  (> 0 when the discs overlap)
+//   contact point x_c = x_i + (R_i - Un/2) n
+//   v_rel = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i))
+//   dUs = (v_rel . s) dt,  dUn = -(v_rel . n) dt,  dtheta = (w_j - w_i) dt
+//   normal force Fn > 0 is compressive; j receives F_j = Fn n + Fs s, i gets -F_j;
+//   M_j += (x_c - x_j) x F_j + M_b,  M_i += (x_c - x_i) x (-F_j) - M_b.
+#pragma once
+
+#include "core/vec2.h"
+
+namespace debond {
+
+struct ContactFrame {
+  Vec2 n;            ///< unit normal from i to j
+  Vec2 s;            ///< unit tangent, perp(n)
+  Vec2 xc;           ///< contact point (unit: m)
+  Real distance;     ///< centre distance L (unit: m)
+  Real overlap;      ///< Un = R_i + R_j - L (unit: m), > 0 when overlapping
+  Real dUn;          ///< normal displacement increment of this step (unit: m), > 0 closing
+  Real dUs;          ///< shear displacement increment of this step (unit: m)
+  Real dTheta;       ///< relative rotation increment w_j - w_i times dt (unit: rad)
+};
+
+/// Forces of one interaction in its contact frame.
+struct FrameForce {
+  Real normal = 0;  ///< Fn (unit: N), > 0 compressive
+  Real shear = 0;   ///< Fs (unit: N), along s, acting on j
+  Real moment = 0;  ///< bond moment M_b on j (unit: N m); -M_b on i
+};
+
+/// Disc-disc frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt the step.
+inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, Real ri, Real rj, Vec2 vi, Vec2 vj, Spin wi,
+                              Spin wj, Real dt) {
+  ContactFrame f;
+  const Vec2 d = xj - xi;
+  f.distance = length(d);
+  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec2{1, 0};
+  f.s = perp(f.n);
+  f.overlap = ri + rj - f.distance;
+  f.xc = xi + (ri - 0.5 * f.overlap) * f.n;
+  const Vec2 vrel = (vj + cross(wj, f.xc - xj)) - (vi + cross(wi, f.xc - xi));
+  f.dUs = dot(vrel, f.s) * dt;
+  f.dUn = -dot(vrel, f.n) * dt;
+  f.dTheta = (wj - wi) * dt;
+  return f;
+}
+
+/// Disc-wall frame: the wall plays i (a point `xw` on the wall moving with
+/// velocity `vw`, no radius, no spin) and the disc plays j. The contact point
+/// is the wall point: the disc's overlap is R - |x_j - xw|.
+inline ContactFrame makeWallFrame(Vec2 xw, Vec2 vw, Vec2 xj, Real rj, Vec2 vj, Spin wj,
+                                  Real dt) {
+  ContactFrame f;
+  const Vec2 d = xj - xw;
+  f.distance = length(d);
+  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec2{0, 1};
+  f.s = perp(f.n);
+  f.overlap = rj - f.distance;
+  f.xc = xw;
+  const Vec2 vrel = (vj + cross(wj, f.xc - xj)) - vw;
+  f.dUs = dot(vrel, f.s) * dt;
+  f.dUn = -dot(vrel, f.n) * dt;
+  f.dTheta = wj * dt;
+  return f;
+}
+
+/// Force that j receives, in world axes.
+inline Vec2 forceOnJ(const ContactFrame& f, const FrameForce& q) {
+  return q.normal * f.n + q.shear * f.s;
+}
+
+/// Moments of one interaction on i and j (MODELS.md section 1).
+inline Spin momentOnJ(const ContactFrame& f, const FrameForce& q, Vec2 xj) {
+  return cross(f.xc - xj, forceOnJ(f, q)) + q.moment;
+}
+inline Spin momentOnI(const ContactFrame& f, const FrameForce& q, Vec2 xi) {
+  return cross(f.xc - xi, -forceOnJ(f, q)) - q.moment;
+}
+
+}  // namespace debond

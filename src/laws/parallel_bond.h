@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The parallel bond of MODELS.md section 4.2 (Potyondy and Cundall 2004; the
+// fibre): a finite elastic beam of cement between two discs that acts beside
+// the linear contact (which the engine keeps evaluating) and carries force and
+// moment. Geometry in 2D for thickness t:
+//   Rb = lambda min(Ri, Rj),  A = 2 Rb t,  J = (2/3) Rb^3 t
+// Incremental springs (kn_b, ks_b are stiffnesses per unit area, Pa/m):
+//   dFn = kn_b A dUn,  dFs = -ks_b A dUs,  dM = -kn_b J dtheta
+// Maximum stresses at the bond periphery (tension positive):
+//   sigma = tension / A + beta |M| Rb / J,   tension = -Fn
+//   tau   = |Fs| / A
+// Brittle: the bond breaks, force and moment vanish, when sigma >= sigma_c or
+// tau >= tau_c. Optional PFC 5 shear strength tau_c = c - sigma_n tan(phi)
+// with sigma_n = tension / A, floored at tau_c = 0.
+// Decision (stiffness from a modulus): kn_b = Eb / (Ri + Rj), so that
+// kn_b A = Eb A / L with L = Ri + Rj, the deformability convention of section
+// 3; ks_b = kn_b / kratio. The moment uses beta = 1 by default (PFC 3/4).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "laws/bond_common.h"
+
+namespace debond {
+
+struct ParallelBond {
+  static constexpr std::string_view kName = "parallel_bond";
+  /// Acts in parallel with the linear contact, which stays active.
+  static constexpr bool kReplacesContact = false;
+
+  struct Params {
+    Real normalStiffness = 0;   ///< kn_b (unit: Pa/m), > 0; used when modulus == 0
+    Real shearStiffness = 0;    ///< ks_b (unit: Pa/m), >= 0; when 0, ks_b = kn_b / stiffnessRatio
+    Real modulus = 0;           ///< Eb (unit: Pa), >= 0; when > 0, kn_b = Eb / (Ri + Rj)
+    Real stiffnessRatio = 1;    ///< kratio = kn_b / ks_b, > 0
+    Real tensileStrength = 0;   ///< sigma_c (unit: Pa), > 0
+    Real shearStrength = 0;     ///< tau_c (unit: Pa), > 0; used when cohesion == 0
+    Real cohesion = 0;          ///< c (unit: Pa), >= 0; when > 0, tau_c = c - sigma_n tan(phi)
+    Real frictionAngle = 0;     ///< phi (unit: rad), in [0, pi/2); with cohesion only
+    Real radiusMultiplier = 1;  ///< lambda (no unit), > 0: Rb = lambda min(Ri, Rj)
+    Real momentFactor = 1;      ///< beta (no unit), in [0, 1]: moment's share of sigma
+
+    std::vector<std::string> validate() const {
+      std::vector<std::string> e;
+      if (!(normalStiffness >= 0)) e.push_back("parallel_bond: normal stiffness must be >= 0");
+      if (!(shearStiffness >= 0)) e.push_back("parallel_bond: shear stiffness must be >= 0");
+      if (!(modulus >= 0)) e.push_back("parallel_bond: modulus must be >= 0");
+      if (normalStiffness == 0 && modulus == 0)
+        e.push_back("parallel_bond: give a normal stiffness (Pa/m) or a modulus (Pa)");
+      if (normalStiffness > 0 && modulus > 0)
+        e.push_back("parallel_bond: give a normal stiffness or a modulus, not both");
+      if (!(stiffnessRatio > 0)) e.push_back("parallel_bond: stiffness ratio must be > 0");
+      if (!(tensileStrength > 0)) e.push_back("parallel_bond: tensile strength (Pa) must be > 0");
+      if (!(cohesion >= 0)) e.push_back("parallel_bond: cohesion must be >= 0");
+      if (cohesion == 0 && !(shearStrength > 0))
+        e.push_back("parallel_bond: give a shear strength (Pa) or a cohesion (Pa)");
+      if (cohesion > 0 && shearStrength > 0)
+        e.push_back("parallel_bond: give a shear strength or a cohesion, not both");
+      if (!(frictionAngle >= 0 && frictionAngle < kPi / 2))
+        e.push_back("parallel_bond: friction angle must be in [0, pi/2) rad");
+      if (!(radiusMultiplier > 0)) e.push_back("parallel_bond: radius multiplier must be > 0");
+      if (!(momentFactor >= 0 && momentFactor <= 1))
+        e.push_back("parallel_bond: moment factor must be in [0, 1]");
+      return e;
+    }
+  };
+
+  /// Per-bond constants, derived once at installation.
+  struct Coeffs {
+    Real kn = 0;        ///< kn_b A (unit: N/m)
+    Real ks = 0;        ///< ks_b A (unit: N/m)
+    Real kRot = 0;      ///< kn_b J (unit: N m/rad)
+    Real radius = 0;    ///< Rb (unit: m)
+    Real area = 0;      ///< A = 2 Rb t (unit: m^2)
+    Real inertia = 0;   ///< J = (2/3) Rb^3 t (unit: m^4)
+    Real sigmaC = 0;    ///< tensile strength (unit: Pa)
+    Real tauC = 0;      ///< shear strength when cohesion == 0 (unit: Pa)
+    Real cohesion = 0;  ///< c (unit: Pa)
+    Real tanPhi = 0;    ///< tan(phi)
+    Real beta = 1;      ///< moment contribution factor
+  };
+
+  static Coeffs derive(const Params& p, Real ri, Real rj, Real thickness) {
+    Coeffs c;
+    const Real knb = p.modulus > 0 ? p.modulus / (ri + rj) : p.normalStiffness;
+    const Real ksb = p.shearStiffness > 0 ? p.shearStiffness : knb / p.stiffnessRatio;
+    c.radius = p.radiusMultiplier * std::min(ri, rj);
+    c.area = 2 * c.radius * thickness;
+    c.inertia = (2.0 / 3.0) * c.radius * c.radius * c.radius * thickness;
+    c.kn = knb * c.area;
+    c.ks = ksb * c.area;
+    c.kRot = knb * c.inertia;
+    c.sigmaC = p.tensileStrength;
+    c.tauC = p.shearStrength;
+    c.cohesion = p.cohesion;
+    c.tanPhi = std::tan(p.frictionAngle);
+    c.beta = p.momentFactor;
+    return c;
+  }
+
+  /// Maximum tensile stress at the periphery (unit: Pa), tension positive.
+  static Real tensileStress(const Coeffs& c, Real normal, Real moment) {
+    return -normal / c.area + c.beta * std::abs(moment) * c.radius / c.inertia;
+  }
+  /// Shear strength (unit: Pa): tau_c, or c - sigma_n tan(phi) (PFC 5), >= 0.
+  static Real shearStrength(const Coeffs& c, Real normal) {
+    if (c.cohesion <= 0) return c.tauC;
+    const Real sigmaN = -normal / c.area;  // tension positive
+    return std::max(c.cohesion - sigmaN * c.tanPhi, Real(0));
+  }
+
+  static Real strainEnergy(const Coeffs& c, const BondState& s) {
+    return 0.5 *
+           (s.normal * s.normal / c.kn + s.shear * s.shear / c.ks + s.moment * s.moment / c.kRot);
+  }
+
+  /// Energy booked as dissipated at breaking: strain energy at the start of
+  /// the step plus the trapezoidal work of the step with zero end force, so
+  /// that work = d(strain energy) + dissipated holds for every step.
+  static Real breakRelease(const Coeffs& c, const BondState& s, const ContactFrame& f) {
+    const Real work = 0.5 * (s.normal * f.dUn - s.shear * f.dUs - s.moment * f.dTheta);
+    return std::max(strainEnergy(c, s) + work, Real(0));
+  }
+
+  static BondStepResult step(const Coeffs& c, const ContactFrame& f, BondState& s) {
+    BondStepResult r;
+    if (s.status == BondStatus::Broken) return r;
+    const Real normal = s.normal + c.kn * f.dUn;
+    const Real shear = s.shear - c.ks * f.dUs;
+    const Real moment = s.moment - c.kRot * f.dTheta;
+    const Real sigma = tensileStress(c, normal, moment);
+    const Real tau = std::abs(shear) / c.area;
+    if (sigma >= c.sigmaC || tau >= shearStrength(c, normal)) {
+      r.dissipated = breakRelease(c, s, f);
+      r.broke = true;
+      s.dissipated += r.dissipated;
+      s.normal = s.shear = s.moment = 0;
+      s.status = BondStatus::Broken;
+      return r;
+    }
+    s.normal = normal;
+    s.shear = shear;
+    s.moment = moment;
+    r.force = {normal, shear, moment};
+    return r;
+  }
+
+  /// Translational stiffness the bond adds to each particle: (kn_b + ks_b) A.
+  static Real stiffness(const Coeffs& c) { return c.kn + c.ks; }
+  /// Rotational stiffness (unit: N m/rad): kn_b J.
+  static Real rotStiffness(const Coeffs& c) { return c.kRot; }
+};
+
+}  // namespace debond

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// Reordering of the particle arrays (used for cache-friendly sorting).
+#include "particles/particle_store.h"
+
+namespace debond {
+
+namespace {
+template <class T>
+void applyPermutation(std::vector<T>& a, std::span<const std::uint32_t> perm) {
+  std::vector<T> out(a.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) out[k] = a[perm[k]];
+  a.swap(out);
+}
+}  // namespace
+
+void ParticleStore::permute(std::span<const std::uint32_t> perm) {
+  applyPermutation(pos, perm);
+  applyPermutation(vel, perm);
+  applyPermutation(spin, perm);
+  applyPermutation(angle, perm);
+  applyPermutation(force, perm);
+  applyPermutation(moment, perm);
+  applyPermutation(radius, perm);
+  applyPermutation(mass, perm);
+  applyPermutation(inertia, perm);
+  applyPermutation(invMass, perm);
+  applyPermutation(invInertia, perm);
+  applyPermutation(fixity, perm);
+  applyPermutation(fixedVel, perm);
+  applyPermutation(fixedSpin, perm);
+  applyPermutation(group, perm);
+  applyPermutation(tag, perm);
+  for (std::size_t k = 0; k < tag.size(); ++k) tagToIndex[tag[k]] = static_cast<std::uint32_t>(k);
+}
+
+}  // namespace debond

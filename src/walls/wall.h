@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// Rigid walls: polylines of line segments that translate with a prescribed
+// velocity (MODELS.md section 3). A wall is infinitely stiff geometry; the
+// contact springs come from its LinearContactParams. The engine records the
+// total force and moment each wall receives every step (the vise's cutting
+// force is the x component of its wall force).
+#pragma once
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/vec2.h"
+#include "laws/linear_slip.h"
+
+namespace debond {
+
+struct Wall {
+  std::string name;
+  std::vector<Vec2> points;      ///< polyline vertices at the start (unit: m), >= 2
+  Vec2 displacement;             ///< translation since the start (unit: m)
+  Vec2 velocity;                 ///< prescribed velocity (unit: m/s)
+  LinearContactParams contact;   ///< springs and friction of disc-wall contacts
+  Vec2 reference;                ///< point about which the moment is recorded (unit: m)
+
+  // Recorded each step (what the particles push on the wall):
+  Vec2 force;                    ///< (unit: N)
+  Real moment = 0;               ///< about reference + displacement (unit: N m)
+
+  std::size_t segmentCount() const { return points.size() < 2 ? 0 : points.size() - 1; }
+  Vec2 vertex(std::size_t k) const { return points[k] + displacement; }
+};
+
+/// Closest point of segment [a, b] to p, and the parameter t in [0, 1].
+inline Vec2 closestOnSegment(Vec2 a, Vec2 b, Vec2 p, Real& t) {
+  const Vec2 ab = b - a;
+  const Real len2 = lengthSq(ab);
+  t = len2 > 0 ? std::clamp(dot(p - a, ab) / len2, Real(0), Real(1)) : 0;
+  return a + t * ab;
+}
+
+}  // namespace debond

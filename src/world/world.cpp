@@ -1,0 +1,684 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The time step (STYLE.md section 3): rebuild the neighbour lists when
+// needed, evaluate every interaction into its own force record (contacts,
+// each bond model, wall contacts), gather the records per particle in a
+// fixed order and integrate, then move the walls, book the energy and apply
+// the structural changes that the parallel stages flagged.
+//
+// Determinism: every parallel stage works on fixed-size blocks and writes
+// only its own records or its own block's partial sums; sums are reduced in
+// block order. The result is bitwise the same for any thread count.
+#include "world/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/parallel.h"
+
+namespace debond {
+
+namespace {
+
+constexpr std::size_t kBlock = 2048;
+
+/// Sum of per-block partials in block order.
+Real sumBlocks(const std::vector<Real>& partial, std::size_t blocks) {
+  Real s = 0;
+  for (std::size_t b = 0; b < blocks; ++b) s += partial[b];
+  return s;
+}
+
+Real minRadius(const ParticleStore& p) {
+  Real r = std::numeric_limits<Real>::infinity();
+  for (Real x : p.radius) r = std::min(r, x);
+  return r;
+}
+
+Real skinOf(const World& w) {
+  if (w.settings.skin > 0) return w.settings.skin;
+  return w.particles.size() ? 0.4 * minRadius(w.particles) : 0;
+}
+
+const LinearContactParams& lawFor(const World& w, std::int32_t a, std::int32_t b) {
+  return w.contactLaw[std::size_t(a) * std::size_t(w.groupCount()) + std::size_t(b)];
+}
+
+/// Exclusion list of pairs whose intact bond replaces the linear contact.
+ExclusionList replacingBondPairs(const World& w) {
+  ExclusionList ex;
+  const std::size_t n = w.particles.size();
+  std::vector<IndexPair> pairs;
+  forEachStore(w.bonds, [&](const auto& store) {
+    using M = typename std::decay_t<decltype(store)>::Model;
+    if constexpr (M::kReplacesContact) {
+      for (std::size_t b = 0; b < store.size(); ++b) {
+        if (store.state[b].status == BondStatus::Broken) continue;
+        pairs.push_back({std::min(store.i[b], store.j[b]), std::max(store.i[b], store.j[b])});
+      }
+    }
+  });
+  if (pairs.empty()) return ex;
+  ex.start.assign(n + 1, 0);
+  for (auto p : pairs) ++ex.start[p.i + 1];
+  for (std::size_t k = 0; k < n; ++k) ex.start[k + 1] += ex.start[k];
+  ex.partner.resize(pairs.size());
+  std::vector<std::uint32_t> cursor(ex.start.begin(), ex.start.end() - 1);
+  for (auto p : pairs) ex.partner[cursor[p.i]++] = p.j;
+  return ex;
+}
+
+/// Rebuild disc-disc candidates, carrying the shear history over by merging
+/// the old and new (i, j)-sorted lists.
+void rebuildContacts(World& w, Real skin) {
+  const ParticleStore& P = w.particles;
+  std::vector<IndexPair> fresh;
+  fresh.reserve(w.contacts.size() + 16);
+  w.grid.findPairs(P.pos, P.radius, skin, replacingBondPairs(w), fresh);
+
+  ContactStore next;
+  next.pair = std::move(fresh);
+  const std::size_t nc = next.pair.size();
+  next.shear.assign(nc, 0);
+  next.kn.resize(nc);
+  next.ks.resize(nc);
+  next.mu.resize(nc);
+  const ContactStore& old = w.contacts;
+  std::size_t o = 0;
+  auto key = [](IndexPair p) { return (std::uint64_t(p.i) << 32) | p.j; };
+  for (std::size_t c = 0; c < nc; ++c) {
+    const auto k = key(next.pair[c]);
+    while (o < old.size() && key(old.pair[o]) < k) ++o;
+    if (o < old.size() && key(old.pair[o]) == k) next.shear[c] = old.shear[o];
+    const auto [i, j] = next.pair[c];
+    const LinearContactParams& law = lawFor(w, P.group[i], P.group[j]);
+    next.kn[c] = contactNormalStiffness(law, P.radius[i], P.radius[j], w.settings.thickness);
+    next.ks[c] = next.kn[c] / law.stiffnessRatio;
+    next.mu[c] = law.friction;
+  }
+  w.contacts = std::move(next);
+}
+
+void rebuildWallContacts(World& w, Real skin) {
+  const ParticleStore& P = w.particles;
+  WallContactStore next;
+  const WallContactStore& old = w.wallContacts;
+  std::size_t o = 0;
+  auto key = [](std::uint32_t s, std::uint32_t p) { return (std::uint64_t(s) << 32) | p; };
+  for (std::uint32_t s = 0; s < w.segments.size(); ++s) {
+    const SegmentRef& seg = w.segments[s];
+    const Wall& wall = w.walls[seg.wall];
+    const Vec2 a = wall.vertex(seg.first), b = wall.vertex(seg.first + 1);
+    for (std::uint32_t p = 0; p < P.size(); ++p) {
+      Real t;
+      const Vec2 c = closestOnSegment(a, b, P.pos[p], t);
+      const Real reach = P.radius[p] + skin;
+      if (lengthSq(P.pos[p] - c) >= reach * reach) continue;
+      const auto k = key(s, p);
+      while (o < old.size() && key(old.segment[o], old.particle[o]) < k) ++o;
+      const bool carried = o < old.size() && key(old.segment[o], old.particle[o]) == k;
+      next.segment.push_back(s);
+      next.particle.push_back(p);
+      next.shear.push_back(carried ? old.shear[o] : 0);
+      const Real kn = contactNormalStiffness(wall.contact, P.radius[p], P.radius[p],
+                                             w.settings.thickness);
+      next.kn.push_back(kn);
+      next.ks.push_back(kn / wall.contact.stiffnessRatio);
+      next.mu.push_back(wall.contact.friction);
+    }
+  }
+  w.wallContacts = std::move(next);
+}
+
+/// Total interaction count and the record offset of each group of interactions.
+struct RecordLayout {
+  std::size_t contacts = 0;
+  std::array<std::size_t, std::tuple_size_v<BondStores>> bondOffset{};
+  std::size_t walls = 0;
+  std::size_t total = 0;
+};
+
+RecordLayout layoutOf(const World& w) {
+  RecordLayout L;
+  std::size_t off = w.contacts.size();
+  std::size_t m = 0;
+  forEachStore(w.bonds, [&](const auto& store) {
+    L.bondOffset[m++] = off;
+    off += store.size();
+  });
+  L.walls = off;
+  L.total = off + w.wallContacts.size();
+  return L;
+}
+
+/// CSR of the records touching each particle, in record order (which fixes the
+/// order of the force sums).
+void rebuildIncidence(World& w) {
+  const RecordLayout L = layoutOf(w);
+  const std::size_t n = w.particles.size();
+  std::vector<std::uint32_t>& start = w.incidenceStart;
+  start.assign(n + 1, 0);
+  auto forEachEnd = [&](auto&& visit) {
+    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+      visit(w.contacts.pair[c].i, c, false);
+      visit(w.contacts.pair[c].j, c, true);
+    }
+    std::size_t m = 0;
+    forEachStore(w.bonds, [&](const auto& store) {
+      const std::size_t off = L.bondOffset[m++];
+      for (std::size_t b = 0; b < store.size(); ++b) {
+        visit(store.i[b], off + b, false);
+        visit(store.j[b], off + b, true);
+      }
+    });
+    for (std::size_t c = 0; c < w.wallContacts.size(); ++c)
+      visit(w.wallContacts.particle[c], L.walls + c, true);
+  };
+  forEachEnd([&](std::uint32_t p, std::size_t, bool) { ++start[p + 1]; });
+  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+  w.incidence.resize(start[n]);
+  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+  forEachEnd([&](std::uint32_t p, std::size_t r, bool isJ) {
+    w.incidence[cursor[p]++] = static_cast<std::uint32_t>((r << 1) | (isJ ? 1u : 0u));
+  });
+  w.records.assign(L.total, ForceRecord{});
+}
+
+void rebuild(World& w) {
+  const Real skin = skinOf(w);
+  rebuildContacts(w, skin);
+  rebuildWallContacts(w, skin);
+  rebuildIncidence(w);
+  w.posAtRebuild = w.particles.pos;
+  w.wallDispAtRebuild.resize(w.walls.size());
+  for (std::size_t k = 0; k < w.walls.size(); ++k) w.wallDispAtRebuild[k] = w.walls[k].displacement;
+  w.maxDispSq = 0;
+  w.needsRebuild = false;
+  ++w.rebuildCount;
+  w.dtEstimate = estimateTimeStep(w);
+  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
+                                      : w.settings.timeStepSafety * w.dtEstimate;
+}
+
+bool wallsMovedPastSkin(const World& w, Real skin) {
+  Real wallMax = 0;
+  for (std::size_t k = 0; k < w.walls.size(); ++k)
+    wallMax = std::max(wallMax, length(w.walls[k].displacement - w.wallDispAtRebuild[k]));
+  const Real particleMax = std::sqrt(w.maxDispSq);
+  return 2 * particleMax > skin || particleMax + wallMax > skin;
+}
+
+/// Stage: linear contacts into records; returns the friction work of the step.
+Real evaluateContacts(World& w) {
+  const ParticleStore& P = w.particles;
+  ContactStore& C = w.contacts;
+  const std::size_t blocks = blockCount(C.size(), kBlock);
+  w.blockScratch.assign(std::max<std::size_t>(blocks, 1), 0);
+  const Real dt = w.dt;
+  parallelForBlocks(C.size(), kBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    Real friction = 0;
+    for (std::size_t c = begin; c < end; ++c) {
+      const auto [i, j] = C.pair[c];
+      const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
+                                       P.vel[j], P.spin[i], P.spin[j], dt);
+      const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
+      friction += r.frictionWork;
+      w.records[c] = {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]),
+                      momentOnJ(f, r.force, P.pos[j])};
+    }
+    w.blockScratch[blk] = friction;
+  });
+  return sumBlocks(w.blockScratch, blocks);
+}
+
+struct BondStageTotals {
+  Real dissipated = 0;
+  bool events = false;
+};
+
+/// Stage: one bond model's loop into records.
+template <class Store>
+BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset) {
+  using M = typename Store::Model;
+  const ParticleStore& P = w.particles;
+  const std::size_t blocks = blockCount(B.size(), kBlock);
+  std::vector<Real>& partial = w.blockScratch;
+  partial.assign(2 * std::max<std::size_t>(blocks, 1), 0);
+  const Real dt = w.dt;
+  parallelForBlocks(B.size(), kBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    Real dissipated = 0, events = 0;
+    for (std::size_t b = begin; b < end; ++b) {
+      BondState& s = B.state[b];
+      if (s.status == BondStatus::Broken) {
+        w.records[offset + b] = {};
+        continue;
+      }
+      const std::uint32_t i = B.i[b], j = B.j[b];
+      const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
+                                       P.vel[j], P.spin[i], P.spin[j], dt);
+      const BondStepResult r = M::step(B.coeffs[b], f, s);
+      dissipated += r.dissipated;
+      if (r.broke || r.yielded) events += 1;
+      w.records[offset + b] = {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]),
+                               momentOnJ(f, r.force, P.pos[j])};
+    }
+    partial[2 * blk] = dissipated;
+    partial[2 * blk + 1] = events;
+  });
+  BondStageTotals t;
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    t.dissipated += partial[2 * blk];
+    t.events = t.events || partial[2 * blk + 1] > 0;
+  }
+  return t;
+}
+
+/// Wall point that disc-wall contact c acts at, or false when the contact is
+/// left to the neighbouring segment: a contact at a shared polyline vertex is
+/// evaluated once, and not at all when the disc already touches the face of
+/// the neighbouring segment.
+bool wallContactPoint(const World& w, std::size_t c, Vec2& xw) {
+  const SegmentRef& seg = w.segments[w.wallContacts.segment[c]];
+  const Wall& wall = w.walls[seg.wall];
+  const Vec2 x = w.particles.pos[w.wallContacts.particle[c]];
+  Real t;
+  xw = closestOnSegment(wall.vertex(seg.first), wall.vertex(seg.first + 1), x, t);
+  if (t >= 1 && seg.hasNext) return false;
+  if (t <= 0 && seg.hasPrev) {
+    Real tPrev;
+    closestOnSegment(wall.vertex(seg.first - 1), wall.vertex(seg.first), x, tPrev);
+    return tPrev >= 1;
+  }
+  return true;
+}
+
+/// Stage: disc-wall contacts into records (serial: walls touch few discs).
+Real evaluateWallContacts(World& w, std::size_t offset) {
+  const ParticleStore& P = w.particles;
+  WallContactStore& C = w.wallContacts;
+  Real friction = 0;
+  for (auto& wall : w.walls) {
+    wall.force = {};
+    wall.moment = 0;
+  }
+  for (std::size_t c = 0; c < C.size(); ++c) {
+    Wall& wall = w.walls[w.segments[C.segment[c]].wall];
+    const std::uint32_t p = C.particle[c];
+    Vec2 xw;
+    if (!wallContactPoint(w, c, xw)) {
+      C.shear[c] = 0;
+      w.records[offset + c] = {};
+      continue;
+    }
+    const ContactFrame f = makeWallFrame(xw, wall.velocity, P.pos[p], P.radius[p], P.vel[p],
+                                         P.spin[p], w.dt);
+    const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
+    friction += r.frictionWork;
+    const Vec2 fj = forceOnJ(f, r.force);
+    w.records[offset + c] = {fj, 0, momentOnJ(f, r.force, P.pos[p])};
+    wall.force -= fj;
+    wall.moment += cross(xw - (wall.reference + wall.displacement), -fj);
+  }
+  return friction;
+}
+
+struct ParticleStageTotals {
+  Real kinetic = 0, damping = 0, fixity = 0, body = 0, maxDispSq = 0;
+  bool finite = true;
+};
+
+/// Damping force of one component (MODELS.md section 2).
+inline Real dampingForce(Real force, Real v, Real mass, Real alpha, Real c) {
+  const Real local = v > 0 ? -alpha * std::abs(force) : (v < 0 ? alpha * std::abs(force) : 0);
+  return local - c * mass * v;
+}
+
+/// One velocity component's leapfrog update; returns the new velocity and
+/// books the work of damping or of the prescribed value.
+inline Real advance(Real vOld, Real force, Real mass, Real invMass, bool fixed, Real prescribed,
+                    Real alpha, Real c, Real dt, Real& damping, Real& fixity) {
+  if (fixed) {
+    const Real reaction = mass * (prescribed - vOld) / dt - force;
+    fixity += reaction * 0.5 * (vOld + prescribed) * dt;
+    return prescribed;
+  }
+  const Real fd = dampingForce(force, vOld, mass, alpha, c);
+  const Real vNew = vOld + dt * (force + fd) * invMass;
+  damping -= fd * 0.5 * (vOld + vNew) * dt;
+  return vNew;
+}
+
+/// Stage: gather the records per particle, damp, integrate (leapfrog).
+ParticleStageTotals integrateParticles(World& w) {
+  ParticleStore& P = w.particles;
+  const std::size_t n = P.size();
+  const std::size_t blocks = blockCount(n, kBlock);
+  constexpr int kFields = 6;
+  w.blockScratch.assign(kFields * std::max<std::size_t>(blocks, 1), 0);
+  const Real dt = w.dt, alpha = w.settings.localDamping, c = w.settings.viscousDamping;
+  const Vec2 g = w.settings.gravity;
+  const ForceRecord* rec = w.records.data();
+  parallelForBlocks(n, kBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    Real kin = 0, damp = 0, fix = 0, body = 0, disp = 0, bad = 0;
+    for (std::size_t p = begin; p < end; ++p) {
+      Vec2 f{};
+      Real m = 0;
+      for (std::uint32_t k = w.incidenceStart[p]; k < w.incidenceStart[p + 1]; ++k) {
+        const std::uint32_t e = w.incidence[k];
+        const ForceRecord& r = rec[e >> 1];
+        if (e & 1u) {
+          f += r.fj;
+          m += r.mj;
+        } else {
+          f -= r.fj;
+          m += r.mi;
+        }
+      }
+      const Real mass = P.mass[p];
+      const Vec2 fg = mass * g;
+      f += fg;
+      P.force[p] = f;
+      P.moment[p] = m;
+      const std::uint8_t fx = P.fixity[p];
+      const Vec2 vOld = P.vel[p];
+      const Spin wOld = P.spin[p];
+      Vec2 vNew;
+      vNew.x = advance(vOld.x, f.x, mass, P.invMass[p], fx & kFixVx, P.fixedVel[p].x, alpha, c, dt,
+                       damp, fix);
+      vNew.y = advance(vOld.y, f.y, mass, P.invMass[p], fx & kFixVy, P.fixedVel[p].y, alpha, c, dt,
+                       damp, fix);
+      const Spin wNew = advance(wOld, m, P.inertia[p], P.invInertia[p], fx & kFixSpin,
+                                P.fixedSpin[p], alpha, c, dt, damp, fix);
+      P.vel[p] = vNew;
+      P.spin[p] = wNew;
+      P.pos[p] += dt * vNew;
+      P.angle[p] += dt * wNew;
+      const Vec2 vMid = 0.5 * (vOld + vNew);
+      const Spin wMid = 0.5 * (wOld + wNew);
+      kin += 0.5 * mass * lengthSq(vMid) + 0.5 * P.inertia[p] * wMid * wMid;
+      body += dot(fg, vMid) * dt;
+      disp = std::max(disp, lengthSq(P.pos[p] - w.posAtRebuild[p]));
+      if (!std::isfinite(P.pos[p].x) || !std::isfinite(P.pos[p].y) || !std::isfinite(wNew))
+        bad = 1;
+    }
+    Real* out = &w.blockScratch[kFields * blk];
+    out[0] = kin;
+    out[1] = damp;
+    out[2] = fix;
+    out[3] = body;
+    out[4] = disp;
+    out[5] = bad;
+  });
+  ParticleStageTotals t;
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    const Real* in = &w.blockScratch[kFields * blk];
+    t.kinetic += in[0];
+    t.damping += in[1];
+    t.fixity += in[2];
+    t.body += in[3];
+    t.maxDispSq = std::max(t.maxDispSq, in[4]);
+    t.finite = t.finite && in[5] == 0;
+  }
+  return t;
+}
+
+}  // namespace
+
+std::int32_t World::group(const std::string& name) {
+  for (std::size_t g = 0; g < groupNames.size(); ++g)
+    if (groupNames[g] == name) return static_cast<std::int32_t>(g);
+  const auto old = groupCount();
+  groupNames.push_back(name);
+  // Grow the contact-law table, keeping the existing entries.
+  std::vector<LinearContactParams> next(groupNames.size() * groupNames.size(),
+                                        contactLaw.empty() ? LinearContactParams{} : contactLaw[0]);
+  for (std::int32_t a = 0; a < old; ++a)
+    for (std::int32_t b = 0; b < old; ++b)
+      next[std::size_t(a) * groupNames.size() + std::size_t(b)] =
+          contactLaw[std::size_t(a) * std::size_t(old) + std::size_t(b)];
+  contactLaw = std::move(next);
+  return old;
+}
+
+void World::setContactLaw(std::int32_t a, std::int32_t b, const LinearContactParams& p) {
+  const auto n = std::size_t(groupCount());
+  contactLaw[std::size_t(a) * n + std::size_t(b)] = p;
+  contactLaw[std::size_t(b) * n + std::size_t(a)] = p;
+}
+
+void World::setContactLawAll(const LinearContactParams& p) {
+  for (auto& law : contactLaw) law = p;
+}
+
+BondKindId World::bondKind(const std::string& name) {
+  for (std::size_t k = 0; k < bondKindNames.size(); ++k)
+    if (bondKindNames[k] == name) return static_cast<BondKindId>(k);
+  bondKindNames.push_back(name);
+  return static_cast<BondKindId>(bondKindNames.size() - 1);
+}
+
+Real estimateTimeStep(const World& w) {
+  const ParticleStore& P = w.particles;
+  const std::size_t n = P.size();
+  std::vector<Real> k(n, 0), kRot(n, 0);
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real kc = w.contacts.kn[c] + w.contacts.ks[c];
+    k[i] += kc;
+    k[j] += kc;
+    kRot[i] += w.contacts.ks[c] * P.radius[i] * P.radius[i];
+    kRot[j] += w.contacts.ks[c] * P.radius[j] * P.radius[j];
+  }
+  forEachStore(w.bonds, [&](const auto& store) {
+    using M = typename std::decay_t<decltype(store)>::Model;
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      if (store.state[b].status == BondStatus::Broken) continue;
+      const Real kb = M::stiffness(store.coeffs[b]);
+      const Real kr = M::rotStiffness(store.coeffs[b]);
+      const std::uint32_t i = store.i[b], j = store.j[b];
+      k[i] += kb;
+      k[j] += kb;
+      // The shear spring acts at the contact point, about R from each centre.
+      kRot[i] += kr + kb * P.radius[i] * P.radius[i];
+      kRot[j] += kr + kb * P.radius[j] * P.radius[j];
+    }
+  });
+  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
+    const std::uint32_t p = w.wallContacts.particle[c];
+    k[p] += w.wallContacts.kn[c] + w.wallContacts.ks[c];
+    kRot[p] += w.wallContacts.ks[c] * P.radius[p] * P.radius[p];
+  }
+  Real dt = std::numeric_limits<Real>::infinity();
+  for (std::size_t p = 0; p < n; ++p) {
+    if (k[p] > 0) dt = std::min(dt, std::sqrt(P.mass[p] / k[p]));
+    if (kRot[p] > 0) dt = std::min(dt, std::sqrt(P.inertia[p] / kRot[p]));
+  }
+  if (!std::isfinite(dt)) {
+    // No interaction yet: a free flight. Bound the step by the time to cross
+    // a tenth of the smallest radius under gravity from rest for 1 s.
+    dt = w.dt > 0 ? w.dt : 1e-6;
+  }
+  return dt;
+}
+
+std::vector<std::string> initialize(World& w) {
+  std::vector<std::string> problems;
+  const WorldSettings& s = w.settings;
+  if (!(s.thickness > 0)) problems.push_back("thickness must be > 0");
+  if (s.localDamping < 0 || s.localDamping >= 1) problems.push_back("local damping must be in [0, 1)");
+  if (s.viscousDamping < 0) problems.push_back("viscous damping must be >= 0");
+  if (!(s.timeStepSafety > 0 && s.timeStepSafety <= 1))
+    problems.push_back("time step safety must be in (0, 1]");
+  if (w.groupNames.empty()) w.group("default");
+  for (std::size_t p = 0; p < w.particles.size(); ++p) {
+    if (!(w.particles.radius[p] > 0)) problems.push_back(fmt::format("particle {} has radius <= 0", p));
+    if (w.particles.group[p] < 0 || w.particles.group[p] >= w.groupCount())
+      problems.push_back(fmt::format("particle {} has an unknown group", p));
+    if (!problems.empty()) break;
+  }
+  for (const auto& law : w.contactLaw)
+    for (auto& e : law.validate()) problems.push_back("contact law: " + e);
+  w.segments.clear();
+  for (std::uint32_t k = 0; k < w.walls.size(); ++k) {
+    const Wall& wall = w.walls[k];
+    if (wall.points.size() < 2) problems.push_back(fmt::format("wall '{}' needs at least 2 points", wall.name));
+    for (auto& e : wall.contact.validate()) problems.push_back(fmt::format("wall '{}': {}", wall.name, e));
+    for (std::uint32_t v = 0; v < wall.segmentCount(); ++v)
+      w.segments.push_back({k, v, v > 0, v + 1 < wall.segmentCount()});
+  }
+  if (!problems.empty()) return problems;
+  w.needsRebuild = true;
+  rebuild(w);
+  countBonds(w);
+  resetEnergy(w);
+  return problems;
+}
+
+std::uint32_t step(World& w) {
+  std::uint32_t status = kStepOk;
+  if (w.needsRebuild || wallsMovedPastSkin(w, skinOf(w))) rebuild(w);
+  if (w.settings.fixedTimeStep > 0 && w.settings.fixedTimeStep > w.dtEstimate)
+    status |= kStepDtAboveEstimate;
+
+  const RecordLayout L = layoutOf(w);
+  Real friction = evaluateContacts(w);
+  BondStageTotals bondTotals;
+  std::size_t m = 0;
+  forEachStore(w.bonds, [&](auto& store) {
+    const BondStageTotals t = evaluateBonds(w, store, L.bondOffset[m++]);
+    bondTotals.dissipated += t.dissipated;
+    bondTotals.events = bondTotals.events || t.events;
+  });
+  friction += evaluateWallContacts(w, L.walls);
+
+  const ParticleStageTotals pt = integrateParticles(w);
+
+  // Walls: work done on the particles over this step, then move.
+  Real wallWork = 0;
+  for (Wall& wall : w.walls) {
+    wallWork -= dot(wall.force, wall.velocity) * w.dt;
+    wall.displacement += w.dt * wall.velocity;
+  }
+
+  EnergyLedger& E = w.energy;
+  E.kinetic = pt.kinetic;
+  E.damping += pt.damping;
+  E.fixityWork += pt.fixity;
+  E.bodyWork += pt.body;
+  E.wallWork += wallWork;
+  E.friction += friction;
+  E.softening += bondTotals.dissipated;
+  w.maxDispSq = pt.maxDispSq;
+
+  // Serial pass: structural changes flagged by the parallel stages.
+  if (bondTotals.events) {
+    countBonds(w);
+    w.needsRebuild = true;  // a broken bond's pair becomes an ordinary contact
+  }
+
+  w.time += w.dt;
+  ++w.stepCount;
+  if (!pt.finite) status |= kStepNaN;
+  const Real budget = std::abs(E.input()) + std::abs(E.initial);
+  if (E.kinetic > w.settings.blowUpRatio * budget && E.kinetic > 0 && budget >= 0 &&
+      w.stepCount > 1 && E.kinetic > 1e-300)
+    status |= kStepEnergyBlowUp;
+  return status;
+}
+
+std::uint32_t run(World& w, std::int64_t n) {
+  std::uint32_t all = 0;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t s = step(w);
+    all |= s;
+    if (s & (kStepNaN | kStepEnergyBlowUp)) break;
+  }
+  return all;
+}
+
+void updateStrainEnergy(World& w) {
+  const ParticleStore& P = w.particles;
+  Real e = 0;
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+    e += linearStrainEnergy(w.contacts.kn[c], w.contacts.ks[c], overlap, w.contacts.shear[c]);
+  }
+  forEachStore(w.bonds, [&](const auto& store) {
+    using M = typename std::decay_t<decltype(store)>::Model;
+    for (std::size_t b = 0; b < store.size(); ++b)
+      if (store.state[b].status != BondStatus::Broken) e += M::strainEnergy(store.coeffs[b], store.state[b]);
+  });
+  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
+    const std::uint32_t p = w.wallContacts.particle[c];
+    Vec2 xw;
+    if (!wallContactPoint(w, c, xw)) continue;
+    e += linearStrainEnergy(w.wallContacts.kn[c], w.wallContacts.ks[c],
+                            P.radius[p] - length(P.pos[p] - xw), w.wallContacts.shear[c]);
+  }
+  w.energy.strain = e;
+}
+
+void resetEnergy(World& w) {
+  EnergyLedger& E = w.energy;
+  updateStrainEnergy(w);
+  const ParticleStore& P = w.particles;
+  Real kin = 0;
+  for (std::size_t p = 0; p < P.size(); ++p)
+    kin += 0.5 * P.mass[p] * lengthSq(P.vel[p]) + 0.5 * P.inertia[p] * P.spin[p] * P.spin[p];
+  const Real strain = E.strain;
+  E = {};
+  E.kinetic = kin;
+  E.strain = strain;
+  E.initial = kin + strain;
+}
+
+void countBonds(World& w) {
+  auto& byKind = w.bondCounts.byKind;
+  byKind.assign(std::max<std::size_t>(w.bondKindNames.size(), 1), {0, 0, 0});
+  forEachStore(w.bonds, [&](const auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      const std::size_t k = store.kind[b];
+      if (k >= byKind.size()) byKind.resize(k + 1, {0, 0, 0});
+      ++byKind[k][static_cast<int>(store.state[b].status)];
+    }
+  });
+}
+
+std::string describeStatus(const World& w, std::uint32_t status) {
+  const ParticleStore& P = w.particles;
+  std::size_t worst = 0;
+  Real worstSpeed = -1;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const Real v = lengthSq(P.vel[p]);
+    if (!std::isfinite(v) || !std::isfinite(P.pos[p].x) || !std::isfinite(P.pos[p].y)) {
+      worst = p;
+      break;
+    }
+    if (v > worstSpeed) {
+      worstSpeed = v;
+      worst = p;
+    }
+  }
+  std::string msg;
+  if (status & kStepNaN) msg += "a position or velocity became NaN or infinite; ";
+  if (status & kStepEnergyBlowUp)
+    msg += fmt::format("kinetic energy {:.3e} J exceeds {} x the work put in ({:.3e} J); ",
+                       w.energy.kinetic, w.settings.blowUpRatio,
+                       std::abs(w.energy.input()) + std::abs(w.energy.initial));
+  if (status & kStepDtAboveEstimate)
+    msg += fmt::format("the fixed time step {:.3e} s exceeds the stability estimate {:.3e} s; ",
+                       w.settings.fixedTimeStep, w.dtEstimate);
+  if (status & (kStepNaN | kStepEnergyBlowUp))
+    msg += fmt::format("the system blew up at step {} (t = {:.6e} s), worst particle tag {} at "
+                       "({:.4e}, {:.4e}) m. Reduce the time step (time_step.safety or "
+                       "time_step.fixed) or check stiffnesses and masses.",
+                       w.stepCount, w.time, P.tag[worst], P.pos[worst].x, P.pos[worst].y);
+  return msg;
+}
+
+}  // namespace debond

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The World: an aggregate of stores (particles, contacts, bonds, walls,
+// energy ledger) and the one function that advances it, `step`. Stage
+// functions in world.cpp take the arrays they need. No file I/O, no
+// formatting in the step: runtime trouble comes back as status bits.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "bonds/bond_store.h"
+#include "collide/cell_grid.h"
+#include "energy/energy_ledger.h"
+#include "bonds/bond_stores.h"
+#include "laws/linear_slip.h"
+#include "particles/particle_store.h"
+#include "walls/wall.h"
+
+namespace debond {
+
+struct WorldSettings {
+  Real thickness = 1;         ///< out-of-plane thickness t (unit: m), > 0
+  Vec2 gravity;               ///< body acceleration (unit: m/s^2)
+  Real localDamping = 0;      ///< PFC local damping alpha, in [0, 1)
+  Real viscousDamping = 0;    ///< mass-proportional rate c: F = -c m v (unit: 1/s), >= 0
+  Real timeStepSafety = 0.5;  ///< dt = safety * min sqrt(m/k), in (0, 1]
+  Real fixedTimeStep = 0;     ///< > 0: use this dt (unit: s); warns when above the estimate
+  Real skin = 0;              ///< Verlet skin (unit: m); 0 = 0.4 R_min
+  Real blowUpRatio = 10;      ///< kinetic energy above ratio * (energy put in) is a blow-up
+};
+
+/// Status bits returned by World::step.
+enum StepStatus : std::uint32_t {
+  kStepOk = 0,
+  kStepNaN = 1u << 0,           ///< a position or velocity is not finite
+  kStepEnergyBlowUp = 1u << 1,  ///< kinetic energy grows far beyond the work put in
+  kStepDtAboveEstimate = 1u << 2,  ///< fixed dt exceeds the stability estimate (warning)
+};
+
+/// Force that one interaction applies: fj on j, -fj on i; moments on each.
+struct ForceRecord {
+  Vec2 fj;
+  Real mi;
+  Real mj;
+};
+static_assert(sizeof(ForceRecord) == 32);
+
+/// Transient contacts from the grid, sorted by (i, j), with their shear history
+/// and the linear-law coefficients fixed at the rebuild.
+struct ContactStore {
+  std::vector<IndexPair> pair;
+  std::vector<Real> shear;  ///< persistent shear force (unit: N)
+  std::vector<Real> kn, ks, mu;
+  std::size_t size() const { return pair.size(); }
+};
+
+/// Flattened wall segments: segment k joins vertex `first` and `first + 1` of `wall`.
+struct SegmentRef {
+  std::uint32_t wall;
+  std::uint32_t first;
+  bool hasPrev;
+  bool hasNext;
+};
+
+/// Candidate disc-wall contacts, sorted by (segment, particle).
+struct WallContactStore {
+  std::vector<std::uint32_t> segment;
+  std::vector<std::uint32_t> particle;
+  std::vector<Real> shear;
+  std::vector<Real> kn, ks, mu;
+  std::size_t size() const { return particle.size(); }
+};
+
+/// Counts of bonds by state, per bond kind label.
+struct BondCounts {
+  std::vector<std::array<std::uint64_t, 3>> byKind;  ///< [kind][status]
+  std::uint64_t total(BondStatus s) const {
+    std::uint64_t n = 0;
+    for (const auto& k : byKind) n += k[static_cast<int>(s)];
+    return n;
+  }
+};
+
+struct World {
+  WorldSettings settings;
+  ParticleStore particles;
+  std::vector<std::string> groupNames;      ///< group id -> name
+  std::vector<LinearContactParams> contactLaw;  ///< [groupA * groupCount + groupB]
+  std::vector<Wall> walls;
+  BondStores bonds;
+  std::vector<std::string> bondKindNames;   ///< kind label -> name (e.g. "interface")
+  ContactStore contacts;
+  WallContactStore wallContacts;
+  EnergyLedger energy;
+  BondCounts bondCounts;
+
+  Real time = 0;
+  std::int64_t stepCount = 0;
+  Real dt = 0;
+  Real dtEstimate = 0;
+
+  // Bookkeeping of the neighbour lists (not physics state).
+  bool needsRebuild = true;
+  std::int64_t rebuildCount = 0;
+  std::vector<Vec2> posAtRebuild;
+  std::vector<Vec2> wallDispAtRebuild;
+  std::vector<SegmentRef> segments;
+  CellGrid grid;
+  std::vector<ForceRecord> records;          ///< all interactions of the step
+  std::vector<std::uint32_t> incidenceStart; ///< CSR: records touching particle p
+  std::vector<std::uint32_t> incidence;      ///< (record << 1) | isJ
+  std::vector<Real> blockScratch;
+  Real maxDispSq = 0;
+
+  std::int32_t groupCount() const { return static_cast<std::int32_t>(groupNames.size()); }
+  /// Find or add a group by name; returns its id.
+  std::int32_t group(const std::string& name);
+  /// Set the linear contact law between two groups (symmetric).
+  void setContactLaw(std::int32_t a, std::int32_t b, const LinearContactParams& p);
+  /// Set the same contact law for every group pair.
+  void setContactLawAll(const LinearContactParams& p);
+  /// Find or add a bond kind label by name.
+  BondKindId bondKind(const std::string& name);
+};
+
+/// Prepare a world built by hand: checks, first neighbour list, dt. Returns
+/// a list of problems (empty when fine).
+std::vector<std::string> initialize(World& w);
+
+/// Advance one time step. Returns StepStatus bits.
+std::uint32_t step(World& w);
+
+/// Run n steps; stops early on an error bit and returns the bits.
+std::uint32_t run(World& w, std::int64_t n);
+
+/// Refresh w.energy.strain from the current springs and bonds.
+void updateStrainEnergy(World& w);
+
+/// Start the ledger: zero the cumulative terms and store the current energy.
+void resetEnergy(World& w);
+
+/// Recount bonds by kind and status into w.bondCounts.
+void countBonds(World& w);
+
+/// Human-readable explanation of error bits (names the step and particle).
+std::string describeStatus(const World& w, std::uint32_t status);
+
+/// Stability estimate of the time step for the current interactions (unit: s).
+Real estimateTimeStep(const World& w);
+
+}  // namespace debond

@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: MIT
+# One test executable per layer, so that a layer's tests build on their own.
+# Each folder lists its sources in tests.cmake.
+function(debond_add_test_exe name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ${DEBOND_TEST_LIBS} GTest::gtest_main debond_options)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+include(unit/tests.cmake)
+include(physics/tests.cmake)
+include(specimen/tests.cmake)
+include(io/tests.cmake)
+include(scenario/tests.cmake OPTIONAL)

@@ -1,0 +1,3 @@
+# Bond-law tests (single bonds driven through prescribed displacements).
+set(DEBOND_TEST_LIBS debond_core)
+debond_add_test_exe(debond_tests_laws physics/test_bond_laws.cpp)
