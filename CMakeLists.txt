@@ -44,6 +44,7 @@ include(src/engine.cmake)
 include(src/specimen/sources.cmake)
 include(src/io/sources.cmake)
 include(src/scenario/sources.cmake)
+include(src/setup/sources.cmake)
 include(app/sources.cmake)
 
 if(DEBOND_BUILD_TESTS)

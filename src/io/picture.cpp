@@ -37,7 +37,9 @@ void checkStatus(cairo_status_t status, const char* what) {
   }
 }
 
-void setColor(cairo_t* cr, Rgb c, double alpha = 1) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+void setColor(cairo_t* cr, Rgb c, double alpha = 1) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+}
 
 bool sameColor(Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
 
@@ -65,7 +67,8 @@ std::optional<PictureBox> contentBox(const PictureScene& scene) {
 }
 
 // Text at a baseline position, in the frame's font size.
-void drawText(cairo_t* cr, const PictureFrame& f, double x, double baseline, const std::string& text) {
+void drawText(cairo_t* cr, const PictureFrame& f, double x, double baseline,
+              const std::string& text) {
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, f.fontPx);
   setColor(cr, kColorBlack);
@@ -85,8 +88,10 @@ double niceLengthUm(double maxUm) {
 
 std::string scaleLabel(double um) {
   char buf[48];
-  if (um >= 1000) std::snprintf(buf, sizeof buf, "%g mm", um / 1000);
-  else std::snprintf(buf, sizeof buf, "%g \u00b5m", um);
+  if (um >= 1000)
+    std::snprintf(buf, sizeof buf, "%g mm", um / 1000);
+  else
+    std::snprintf(buf, sizeof buf, "%g \u00b5m", um);
   return buf;
 }
 
@@ -95,7 +100,8 @@ void drawScaleBar(cairo_t* cr, const PictureFrame& f) {
   const double um = niceLengthUm(0.25 * viewUm);
   const double lengthPx = um * 1e-6 * f.pxPerMetre;
   const double x0 = std::round(f.fontPx);
-  const double yMid = f.plotTopPx + f.plotHeightPx + 0.5 * (f.heightPx - f.plotTopPx - f.plotHeightPx);
+  const double yMid =
+      f.plotTopPx + f.plotHeightPx + 0.5 * (f.heightPx - f.plotTopPx - f.plotHeightPx);
   const double bar = std::max(2.0, std::round(0.35 * f.fontPx));
   setColor(cr, kColorBlack);
   cairo_rectangle(cr, x0, yMid - 0.5 * bar, lengthPx, bar);
@@ -103,13 +109,15 @@ void drawScaleBar(cairo_t* cr, const PictureFrame& f) {
   drawText(cr, f, x0 + lengthPx + 0.6 * f.fontPx, yMid + 0.35 * f.fontPx, scaleLabel(um));
 }
 
-void drawDiscs(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt, const PictureFrame& f) {
+void drawDiscs(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt,
+               const PictureFrame& f) {
   const std::size_t n = scene.pos.size();
   if (n == 0) return;
   auto groupOf = [&](std::size_t k) { return scene.group.empty() ? 0 : scene.group[k]; };
   auto colorOf = [&](std::int32_t g) {
-    return (g >= 0 && static_cast<std::size_t>(g) < scene.groupColors.size()) ? scene.groupColors[g]
-                                                                             : defaultGroupColor(g);
+    return (g >= 0 && static_cast<std::size_t>(g) < scene.groupColors.size())
+               ? scene.groupColors[g]
+               : defaultGroupColor(g);
   };
   // One path per group, so Cairo rasterises thousands of discs in one fill.
   std::vector<std::size_t> order(n);
@@ -165,7 +173,8 @@ void drawLines(cairo_t* cr, const std::vector<PictureLine>& lines, const Picture
   }
 }
 
-void drawPolylines(cairo_t* cr, const std::vector<PicturePolyline>& polylines, const PictureFrame& f) {
+void drawPolylines(cairo_t* cr, const std::vector<PicturePolyline>& polylines,
+                   const PictureFrame& f) {
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const PicturePolyline& pl : polylines) {
     if (pl.points.empty()) continue;
@@ -197,10 +206,12 @@ void drawMarkers(cairo_t* cr, const std::vector<PictureMarker>& markers, double 
   }
 }
 
-void drawScene(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt, const PictureFrame& f) {
+void drawScene(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt,
+               const PictureFrame& f) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
-  if (!scene.title.empty()) drawText(cr, f, std::round(f.fontPx), std::round(1.3 * f.fontPx), scene.title);
+  if (!scene.title.empty())
+    drawText(cr, f, std::round(f.fontPx), std::round(1.3 * f.fontPx), scene.title);
 
   cairo_save(cr);
   cairo_rectangle(cr, 0, f.plotTopPx, f.widthPx, f.plotHeightPx);
@@ -218,7 +229,7 @@ void drawScene(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt
 
 Rgb defaultGroupColor(std::int32_t group) {
   static constexpr Rgb kPalette[] = {
-      kColorFibre, kColorMatrix,      {0.95, 0.60, 0.15}, {0.60, 0.40, 0.75},
+      kColorFibre,        kColorMatrix,       {0.95, 0.60, 0.15}, {0.60, 0.40, 0.75},
       {0.65, 0.45, 0.30}, {0.55, 0.55, 0.55}, {0.90, 0.50, 0.70}, {0.20, 0.70, 0.75},
   };
   constexpr auto kCount = static_cast<std::int32_t>(std::size(kPalette));
@@ -252,8 +263,14 @@ PictureFrame pictureFrame(const PictureScene& scene, const PictureOptions& opt) 
     for (Real* lo : {&b.lo.x, &b.lo.y}) *lo -= margin;
     for (Real* hi : {&b.hi.x, &b.hi.y}) *hi += margin;
     // Keep at least a sliver on each axis (a line of discs, a single wall).
-    if (b.hi.y - b.lo.y < 2 * minHalf) { b.lo.y -= minHalf; b.hi.y += minHalf; }
-    if (b.hi.x - b.lo.x < 2 * minHalf) { b.lo.x -= minHalf; b.hi.x += minHalf; }
+    if (b.hi.y - b.lo.y < 2 * minHalf) {
+      b.lo.y -= minHalf;
+      b.hi.y += minHalf;
+    }
+    if (b.hi.x - b.lo.x < 2 * minHalf) {
+      b.lo.x -= minHalf;
+      b.hi.x += minHalf;
+    }
     f.view = b;
   }
   f.pxPerMetre = opt.widthPx / (f.view.hi.x - f.view.lo.x);
@@ -272,8 +289,8 @@ std::pair<int, int> pictureSize(const PictureScene& scene, const PictureOptions&
   return {f.widthPx, f.heightPx};
 }
 
-void writePicture(const PictureScene& scene, const PictureOptions& options, const std::string& pngPath,
-                  const std::string& svgPath) {
+void writePicture(const PictureScene& scene, const PictureOptions& options,
+                  const std::string& pngPath, const std::string& svgPath) {
   const PictureFrame f = pictureFrame(scene, options);
 
   cairo_surface_t* image = cairo_image_surface_create(CAIRO_FORMAT_RGB24, f.widthPx, f.heightPx);
@@ -283,27 +300,32 @@ void writePicture(const PictureScene& scene, const PictureOptions& options, cons
   cairo_destroy(cr);
   std::string png;
   const cairo_status_t pngStatus =
-      drawStatus != CAIRO_STATUS_SUCCESS ? drawStatus : cairo_surface_write_to_png_stream(image, appendToString, &png);
+      drawStatus != CAIRO_STATUS_SUCCESS
+          ? drawStatus
+          : cairo_surface_write_to_png_stream(image, appendToString, &png);
   cairo_surface_destroy(image);
   checkStatus(pngStatus, pngPath.c_str());
   writeFileAtomic(pngPath, png);
 
   if (svgPath.empty()) return;
   std::string svg;
-  cairo_surface_t* vector = cairo_svg_surface_create_for_stream(appendToString, &svg, f.widthPx, f.heightPx);
+  cairo_surface_t* vector =
+      cairo_svg_surface_create_for_stream(appendToString, &svg, f.widthPx, f.heightPx);
   cairo_svg_surface_set_document_unit(vector, CAIRO_SVG_UNIT_PX);
   cr = cairo_create(vector);
   drawScene(cr, scene, options, f);
   const cairo_status_t svgDraw = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_finish(vector);  // the SVG is streamed out here
-  const cairo_status_t svgStatus = svgDraw != CAIRO_STATUS_SUCCESS ? svgDraw : cairo_surface_status(vector);
+  const cairo_status_t svgStatus =
+      svgDraw != CAIRO_STATUS_SUCCESS ? svgDraw : cairo_surface_status(vector);
   cairo_surface_destroy(vector);
   checkStatus(svgStatus, svgPath.c_str());
   writeFileAtomic(svgPath, svg);
 }
 
-std::vector<PictureLine> contactNetworkLines(std::span<const Vec2> pos, std::span<const std::int32_t> i,
+std::vector<PictureLine> contactNetworkLines(std::span<const Vec2> pos,
+                                             std::span<const std::int32_t> i,
                                              std::span<const std::int32_t> j,
                                              std::span<const Real> normalForce,
                                              const ContactNetworkStyle& style) {
@@ -324,7 +346,8 @@ std::vector<PictureLine> contactNetworkLines(std::span<const Vec2> pos, std::spa
     }
     const double width = style.maxWidthPx * std::abs(normalForce[k]) / fMax;
     if (width < style.minWidthPx) continue;
-    lines.push_back({pos[i[k]], pos[j[k]], normalForce[k] > 0 ? style.compression : style.tension, width});
+    lines.push_back(
+        {pos[i[k]], pos[j[k]], normalForce[k] > 0 ? style.compression : style.tension, width});
   }
   // Thin first, so that the few thick chains are drawn on top.
   std::stable_sort(lines.begin(), lines.end(), [&](const PictureLine& a, const PictureLine& b) {

@@ -89,20 +89,20 @@ struct PictureOptions {
   bool outlines = false;        ///< stroke every disc (slower; useful for close-ups)
   Rgb outlineColor{0.1, 0.1, 0.1};
   double outlineWidthPx = 0.5;
-  double discAlpha = 1;         ///< opacity of the disc fill, (0, 1]; lower it under a contact network
-  double marginFraction = 0.04; ///< margin of the automatic view, as a fraction of its larger side
-  double fontPx = 0;            ///< text height in pixels; 0 = max(12, widthPx / 70)
+  double discAlpha = 1;  ///< opacity of the disc fill, (0, 1]; lower it under a contact network
+  double marginFraction = 0.04;  ///< margin of the automatic view, as a fraction of its larger side
+  double fontPx = 0;             ///< text height in pixels; 0 = max(12, widthPx / 70)
 };
 
 /// Where the plot lies in the picture and how metres map to pixels.
 struct PictureFrame {
-  int widthPx = 0;           ///< whole picture
-  int heightPx = 0;          ///< whole picture: title band + plot + footer band
-  PictureBox view{};           ///< window shown (unit: m)
-  double pxPerMetre = 0;     ///< same on both axes
-  double plotTopPx = 0;      ///< top edge of the plot (height of the title band)
-  double plotHeightPx = 0;   ///< plot height
-  double fontPx = 0;         ///< text height
+  int widthPx = 0;          ///< whole picture
+  int heightPx = 0;         ///< whole picture: title band + plot + footer band
+  PictureBox view{};        ///< window shown (unit: m)
+  double pxPerMetre = 0;    ///< same on both axes
+  double plotTopPx = 0;     ///< top edge of the plot (height of the title band)
+  double plotHeightPx = 0;  ///< plot height
+  double fontPx = 0;        ///< text height
 
   /// Pixel position (x right, y down, origin at the picture's top-left
   /// corner, pixel centres at +0.5) of a point in metres.
@@ -130,9 +130,9 @@ void writePicture(const PictureScene& scene, const PictureOptions& options,
 
 /// How contactNetworkLines turns forces into lines.
 struct ContactNetworkStyle {
-  double maxWidthPx = 4;        ///< width of the line carrying `forceForMaxWidth`
-  double minWidthPx = 0.25;     ///< thinner lines (small forces) are left out
-  double forceForMaxWidth = 0;  ///< (unit: N); 0 = the largest |force| given
+  double maxWidthPx = 4;           ///< width of the line carrying `forceForMaxWidth`
+  double minWidthPx = 0.25;        ///< thinner lines (small forces) are left out
+  double forceForMaxWidth = 0;     ///< (unit: N); 0 = the largest |force| given
   Rgb compression{0.1, 0.1, 0.1};  ///< colour for force > 0 (MODELS.md: Fn > 0 is compressive)
   Rgb tension{0.85, 0.1, 0.75};    ///< colour for force < 0
 };

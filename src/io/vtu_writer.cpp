@@ -24,11 +24,20 @@ std::string xmlEscape(std::string_view s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -37,14 +46,22 @@ std::string xmlEscape(std::string_view s) {
 std::string xmlUnescape(std::string_view s) {
   std::string out;
   for (std::size_t k = 0; k < s.size(); ++k) {
-    if (s[k] != '&') { out += s[k]; continue; }
+    if (s[k] != '&') {
+      out += s[k];
+      continue;
+    }
     const std::size_t end = s.find(';', k);
     const std::string_view ent = s.substr(k, end - k + 1);
-    if (ent == "&amp;") out += '&';
-    else if (ent == "&lt;") out += '<';
-    else if (ent == "&gt;") out += '>';
-    else if (ent == "&quot;") out += '"';
-    else out += ent;
+    if (ent == "&amp;")
+      out += '&';
+    else if (ent == "&lt;")
+      out += '<';
+    else if (ent == "&gt;")
+      out += '>';
+    else if (ent == "&quot;")
+      out += '"';
+    else
+      out += ent;
     k = end;
   }
   return out;
@@ -113,14 +130,18 @@ void appendVec2Array(std::string& out, std::string_view name, std::span<const Ve
   endArray(out);
 }
 
-void appendHeader(std::string& out, std::optional<double> time, std::size_t points, std::size_t cells) {
+void appendHeader(std::string& out, std::optional<double> time, std::size_t points,
+                  std::size_t cells) {
   out += "<?xml version=\"1.0\"?>\n";
-  out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\">\n";
+  out +=
+      "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+      "header_type=\"UInt64\">\n";
   out += "  <UnstructuredGrid>\n";
   if (time) {
     out += "    <FieldData>\n";
-    out += "        <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">\n";
+    out +=
+        "        <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+        "format=\"ascii\">\n";
     appendNumber(out, *time);
     endArray(out);
     out += "    </FieldData>\n";
@@ -177,8 +198,9 @@ void writeParticlesVtu(const std::filesystem::path& path, const ParticlesVtuView
   if (!view.velocity.empty()) appendVec2Array(out, "velocity", view.velocity);
   if (!view.group.empty()) appendInt32Array(out, "group", view.group);
   if (!view.stress.empty()) {
-    out += "        <DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"3\" "
-           "ComponentName0=\"xx\" ComponentName1=\"yy\" ComponentName2=\"xy\" format=\"ascii\">\n";
+    out +=
+        "        <DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"3\" "
+        "ComponentName0=\"xx\" ComponentName1=\"yy\" ComponentName2=\"xy\" format=\"ascii\">\n";
     appendValues(out, view.stress, 1, [](std::string& o, const Stress2D& s) {
       appendNumber(o, s.xx);
       o += ' ';
@@ -241,9 +263,10 @@ void PvdIndex::eraseAfter(double time) {
 }
 
 void PvdIndex::write(const std::filesystem::path& path) const {
-  std::string out = "<?xml version=\"1.0\"?>\n"
-                    "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-                    "  <Collection>\n";
+  std::string out =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <Collection>\n";
   for (const Entry& e : m_entries) {
     out += "    <DataSet timestep=\"";
     appendNumber(out, e.time);

@@ -58,9 +58,9 @@ struct BondsVtuView {
   std::span<const std::int32_t> j{};      ///< second endpoint, index into points
   std::span<const std::int32_t> kind{};   ///< cell data "kind" (model / group pair label)
   std::span<const std::int32_t> state{};  ///< cell data "state" (intact, yielded, broken...)
-  std::span<const Real> force{};          ///< cell data "force" (unit: N), caller's choice of measure
-  std::vector<VtuScalarField> extra{};    ///< more Float64 cell fields
-  std::optional<double> time{};           ///< (unit: s), field data "TimeValue"
+  std::span<const Real> force{};        ///< cell data "force" (unit: N), caller's choice of measure
+  std::vector<VtuScalarField> extra{};  ///< more Float64 cell fields
+  std::optional<double> time{};         ///< (unit: s), field data "TimeValue"
 };
 
 /// Write a particle frame. Throws std::invalid_argument on mismatched span

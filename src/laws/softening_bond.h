@@ -59,7 +59,7 @@ struct SofteningBond {
     Real tensileStress = 0;    ///< sigma_c (unit: Pa), >= 0; Fnc = sigma_c A, A = 2 Rm t (Eq. 10)
     Real shearStress = 0;      ///< tau_c (unit: Pa), >= 0; Fsc = tau_c A
     Real maxPlasticDisp = 0;   ///< Up_max (unit: m), >= 0; or fractureEnergy
-    Real fractureEnergy = 0;   ///< G (unit: J/m^2), >= 0; Up_max = 2 G / sigma_c (Eq. 9)
+    Real fractureEnergy = 0;   ///< G (unit: J/m^2), >= 0; Up_max = 2 G A / Fnc (Eq. 9)
 
     std::vector<std::string> validate() const {
       std::vector<std::string> e;

@@ -19,8 +19,9 @@ class ScratchDir {
  public:
   ScratchDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_path = std::filesystem::temp_directory_path() /
-             ("debond_io_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    m_path =
+        std::filesystem::temp_directory_path() / ("debond_io_" + std::to_string(::getpid()) + "_" +
+                                                  info->test_suite_name() + "_" + info->name());
     std::filesystem::remove_all(m_path);
     std::filesystem::create_directories(m_path);
   }

@@ -36,7 +36,8 @@ TEST(IoCsvWriter, HeaderAndRowsParseBackExactly) {
   {
     CsvWriter w = CsvWriter::create(path, kColumns);
     writeRows(w, 0, 20);
-    w.writeRow({std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(), 0.1});
+    w.writeRow(
+        {std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max(), 0.1});
     EXPECT_EQ(w.rowCount(), 21);
   }
   std::istringstream in(readFile(path));

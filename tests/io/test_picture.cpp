@@ -5,9 +5,8 @@
 // group where they are and the background stays white away from them,
 // markers land on the right pixels in their colours, the scale bar and the
 // SVG are there, and 10k discs draw in well under a second.
-#include <gtest/gtest.h>
-
 #include <cairo.h>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstring>
@@ -38,11 +37,13 @@ class PngImage {
   int height() const { return cairo_image_surface_get_height(m_surface); }
   Pixel at(int x, int y) const {
     cairo_surface_flush(m_surface);
-    const unsigned char* row = cairo_image_surface_get_data(m_surface) +
-                               static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(m_surface);
+    const unsigned char* row =
+        cairo_image_surface_get_data(m_surface) +
+        static_cast<std::ptrdiff_t>(y) * cairo_image_surface_get_stride(m_surface);
     std::uint32_t v = 0;  // RGB24 / ARGB32: native-endian 0xAARRGGBB (opaque here)
     std::memcpy(&v, row + 4 * x, 4);
-    return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff), static_cast<int>(v & 0xff)};
+    return {static_cast<int>((v >> 16) & 0xff), static_cast<int>((v >> 8) & 0xff),
+            static_cast<int>(v & 0xff)};
   }
   Pixel at(Vec2 p) const { return at(static_cast<int>(p.x), static_cast<int>(p.y)); }
 
@@ -134,7 +135,7 @@ TEST(IoPicture, MarkersShowAsBlackAndRedDots) {
   const Lattice lat;
   PictureScene scene = lat.scene();
   scene.view = PictureBox{{-20e-6, -20e-6}, {110e-6, 80e-6}};
-  const Vec2 yielded{15e-6, 0};  // on the bond between discs 0 and 1
+  const Vec2 yielded{15e-6, 0};     // on the bond between discs 0 and 1
   const Vec2 broken{45e-6, 45e-6};  // in the gap between four discs
   scene.markers = {{yielded, kColorBlack}, {broken, kColorRed}};
   PictureOptions opt;
@@ -177,8 +178,8 @@ TEST(IoPicture, ScaleBarAndTitleAreDrawn) {
     return n;
   };
   const int plotBottom = static_cast<int>(f.plotTopPx + f.plotHeightPx);
-  EXPECT_GT(darkInRows(plotBottom, f.heightPx), 50);             // scale bar and label
-  EXPECT_GT(darkInRows(0, static_cast<int>(f.plotTopPx)), 10);   // title text
+  EXPECT_GT(darkInRows(plotBottom, f.heightPx), 50);            // scale bar and label
+  EXPECT_GT(darkInRows(0, static_cast<int>(f.plotTopPx)), 10);  // title text
 }
 
 TEST(IoPicture, TenThousandDiscsDrawFast) {
@@ -197,7 +198,8 @@ TEST(IoPicture, TenThousandDiscsDrawFast) {
   for (int k = 0; k < 2000; ++k) scene.markers.push_back({pos[k], k % 2 ? kColorRed : kColorBlack});
   const auto t0 = std::chrono::steady_clock::now();
   writePicture(scene, {}, (dir / "many.png").string(), "");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RecordProperty("seconds", std::to_string(seconds));
   EXPECT_LT(seconds, 1.0);
 }
@@ -210,7 +212,7 @@ TEST(IoPicture, ContactNetworkWidthIsProportionalToForce) {
   ContactNetworkStyle style;
   style.maxWidthPx = 8;
   const auto lines = contactNetworkLines(pos, i, j, fn, style);
-  ASSERT_EQ(lines.size(), 3u);  // 0.01 N -> 0.02 px, below minWidthPx
+  ASSERT_EQ(lines.size(), 3u);            // 0.01 N -> 0.02 px, below minWidthPx
   EXPECT_DOUBLE_EQ(lines[0].widthPx, 2);  // thinnest first
   EXPECT_DOUBLE_EQ(lines[1].widthPx, 4);
   EXPECT_DOUBLE_EQ(lines[2].widthPx, 8);

@@ -43,8 +43,13 @@ struct Frame {
     }
   }
   ParticlesVtuView particles(double t) const {
-    return {.pos = pos, .radius = radius, .velocity = vel, .group = group, .stress = stress,
-            .extra = {{"spin", spin}}, .time = t};
+    return {.pos = pos,
+            .radius = radius,
+            .velocity = vel,
+            .group = group,
+            .stress = stress,
+            .extra = {{"spin", spin}},
+            .time = t};
   }
   BondsVtuView bonds(double t) const {
     return {.points = pos, .i = i, .j = j, .kind = kind, .state = state, .force = force, .time = t};
@@ -94,10 +99,13 @@ TEST(IoVtuWriter, MismatchedSizesThrow) {
   const Frame fr;
   EXPECT_THROW(writeParticlesVtu(dir / "p.vtu", {.pos = fr.pos, .radius = {fr.radius.data(), 2}}),
                std::invalid_argument);
-  EXPECT_THROW(writeParticlesVtu(dir / "p.vtu", {.pos = fr.pos, .radius = fr.radius, .group = {fr.group.data(), 1}}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      writeParticlesVtu(dir / "p.vtu",
+                        {.pos = fr.pos, .radius = fr.radius, .group = {fr.group.data(), 1}}),
+      std::invalid_argument);
   const std::vector<std::int32_t> far = {0, 0, 0, 99};
-  EXPECT_THROW(writeBondsVtu(dir / "b.vtu", {.points = fr.pos, .i = fr.i, .j = far}), std::invalid_argument);
+  EXPECT_THROW(writeBondsVtu(dir / "b.vtu", {.points = fr.pos, .i = fr.i, .j = far}),
+               std::invalid_argument);
   EXPECT_FALSE(std::filesystem::exists(dir / "p.vtu"));
 }
 

@@ -12,3 +12,9 @@ debond_add_test_exe(debond_tests_io
 )
 target_compile_definitions(debond_tests_io PRIVATE
   DEBOND_IO_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io")
+
+# The history plotting script, run as the user runs it.
+add_test(NAME IoPlotHistory.DrawsOverlaidCurves
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/io/test_plot_history.py
+          ${PROJECT_SOURCE_DIR}/scripts/plot_history.py)
+set_tests_properties(IoPlotHistory.DrawsOverlaidCurves PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

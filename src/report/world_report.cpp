@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// World -> history rows, pictures and ParaView frames.
+#include "report/world_report.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace debond {
+
+namespace {
+
+constexpr const char* kStatusName[3] = {"intact", "yielded", "broken"};
+
+/// Calls fn(i, j, state, kind) for every bond of every model.
+template <class Fn>
+void forEachBond(const World& w, Fn&& fn) {
+  forEachStore(w.bonds, [&](const auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b)
+      fn(store.i[b], store.j[b], store.state[b], store.kind[b]);
+  });
+}
+
+/// Contact point of a bond (MODELS.md section 1) from the current positions.
+Vec2 bondPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
+  const Vec2 d = P.pos[j] - P.pos[i];
+  const Real L = length(d);
+  const Real overlap = P.radius[i] + P.radius[j] - L;
+  return P.pos[i] + (P.radius[i] - 0.5 * overlap) * (L > 0 ? (1 / L) * d : Vec2{});
+}
+
+}  // namespace
+
+std::vector<std::string> historyColumns(const World& w) {
+  std::vector<std::string> c = {"time_s",        "step",          "disp_m",        "force_x_N",
+                                "force_y_N",     "kinetic_J",     "strain_J",      "wall_work_J",
+                                "fixity_work_J", "body_work_J",   "damping_J",     "friction_J",
+                                "softening_J",   "imbalance_J",   "kinetic_over_strain"};
+  for (const auto& kind : w.bondKindNames)
+    for (const char* s : kStatusName) c.push_back(fmt::format("{}_{}", kind, s));
+  c.push_back("debonded_length_m");
+  return c;
+}
+
+Real loadingDisplacement(const World& w, const Loading& load, const std::vector<Vec2>& start) {
+  if (load.bladeWall >= 0) return w.walls[std::size_t(load.bladeWall)].displacement.x;
+  if (load.driven.empty()) return 0;
+  Real sum = 0;
+  const ParticleStore& P = w.particles;
+  for (std::uint32_t tag : load.driven) {
+    const std::uint32_t p = P.indexOf(tag);
+    const Vec2 v = P.fixedVel[p];
+    const Real speed = length(v);
+    if (speed > 0) sum += dot(P.pos[p] - start[tag], (1 / speed) * v);
+  }
+  return sum / Real(load.driven.size());
+}
+
+Vec2 loadingForce(const World& w, const Loading& load) {
+  if (load.bladeWall >= 0) return w.walls[std::size_t(load.bladeWall)].force;
+  // Reaction needed to keep the driven particles at their velocity: minus the
+  // force the rest of the specimen puts on them.
+  Vec2 f;
+  const ParticleStore& P = w.particles;
+  for (std::uint32_t tag : load.driven) {
+    const std::uint32_t p = P.indexOf(tag);
+    f -= P.force[p];
+  }
+  return f;
+}
+
+Real debondedLength(const World& w) {
+  BondKindId interface = 255;
+  for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
+    if (w.bondKindNames[k] == "interface") interface = static_cast<BondKindId>(k);
+  if (interface == 255) return 0;
+  std::vector<std::pair<Real, bool>> xs;  // x of the bond point, broken?
+  forEachBond(w, [&](std::uint32_t i, std::uint32_t j, const BondState& s, BondKindId kind) {
+    if (kind == interface)
+      xs.push_back({bondPoint(w.particles, i, j).x, s.status == BondStatus::Broken});
+  });
+  if (xs.size() < 2) return 0;
+  std::sort(xs.begin(), xs.end());
+  // Each bond stands for the interface halfway to its neighbours.
+  Real length = 0;
+  for (std::size_t k = 0; k < xs.size(); ++k) {
+    if (!xs[k].second) continue;
+    const Real lo = k > 0 ? 0.5 * (xs[k].first + xs[k - 1].first) : xs[k].first;
+    const Real hi = k + 1 < xs.size() ? 0.5 * (xs[k].first + xs[k + 1].first) : xs[k].first;
+    length += hi - lo;
+  }
+  return length;
+}
+
+std::vector<double> historyRow(World& w, const Loading& load, const std::vector<Vec2>& start) {
+  updateStrainEnergy(w);
+  const EnergyLedger& e = w.energy;
+  const Vec2 f = loadingForce(w, load);
+  std::vector<double> row = {w.time,
+                             double(w.stepCount),
+                             loadingDisplacement(w, load, start),
+                             f.x,
+                             f.y,
+                             e.kinetic,
+                             e.strain,
+                             e.wallWork,
+                             e.fixityWork,
+                             e.bodyWork,
+                             e.damping,
+                             e.friction,
+                             e.softening,
+                             e.imbalance(),
+                             e.strain > 0 ? e.kinetic / e.strain : 0};
+  for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
+    for (int s = 0; s < 3; ++s)
+      row.push_back(k < w.bondCounts.byKind.size() ? double(w.bondCounts.byKind[k][s]) : 0);
+  row.push_back(debondedLength(w));
+  return row;
+}
+
+void writeWorldPicture(const World& w, const std::filesystem::path& pngPath,
+                       const std::filesystem::path& svgPath, const std::string& title,
+                       std::optional<PictureBox> view, bool network) {
+  const ParticleStore& P = w.particles;
+  PictureScene scene;
+  scene.pos = P.pos;
+  scene.radius = P.radius;
+  scene.group = P.group;
+  scene.title = title;
+  scene.view = view;
+  forEachBond(w, [&](std::uint32_t i, std::uint32_t j, const BondState& s, BondKindId) {
+    if (s.status == BondStatus::Intact) return;
+    scene.markers.push_back({bondPoint(P, i, j),
+                             s.status == BondStatus::Broken ? kColorRed : kColorBlack});
+  });
+  for (const Wall& wall : w.walls) {
+    PicturePolyline line;
+    for (std::size_t k = 0; k < wall.points.size(); ++k) line.points.push_back(wall.vertex(k));
+    line.color = {0.35, 0.35, 0.35};
+    line.widthPx = 3;
+    scene.polylines.push_back(line);
+  }
+  if (network) {
+    std::vector<std::int32_t> ci, cj;
+    std::vector<Real> fn;
+    forEachStore(w.bonds, [&](const auto& store) {
+      for (std::size_t b = 0; b < store.size(); ++b) {
+        if (store.state[b].status == BondStatus::Broken) continue;
+        ci.push_back(std::int32_t(store.i[b]));
+        cj.push_back(std::int32_t(store.j[b]));
+        fn.push_back(store.state[b].normal);
+      }
+    });
+    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+      const auto [i, j] = w.contacts.pair[c];
+      const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+      if (overlap <= 0) continue;
+      ci.push_back(std::int32_t(i));
+      cj.push_back(std::int32_t(j));
+      fn.push_back(w.contacts.kn[c] * overlap);
+    }
+    scene.lines = contactNetworkLines(P.pos, ci, cj, fn);
+  }
+  PictureOptions opt;
+  if (view) opt.discAlpha = network ? 0.35 : 1.0;
+  writePicture(scene, opt, pngPath.string(), svgPath.string());
+}
+
+void writeWorldVtu(const World& w, const std::filesystem::path& dir, int frame, PvdIndex& index) {
+  const ParticleStore& P = w.particles;
+  const std::string pname = fmt::format("particles_{:05d}.vtu", frame);
+  const std::string bname = fmt::format("bonds_{:05d}.vtu", frame);
+  ParticlesVtuView pv;
+  pv.pos = P.pos;
+  pv.radius = P.radius;
+  pv.velocity = P.vel;
+  pv.group = P.group;
+  // Average stress of each disc: sigma = -(1/V) sum x_c (x) f over its
+  // interactions would need the records; the resultant force is written as
+  // a per-particle field instead until the stress tensor lands.
+  std::vector<Real> fx(P.size()), fy(P.size());
+  for (std::size_t p = 0; p < P.size(); ++p) fx[p] = P.force[p].x, fy[p] = P.force[p].y;
+  pv.extra = {{"force_x", fx}, {"force_y", fy}};
+  pv.time = w.time;
+  writeParticlesVtu(dir / pname, pv);
+  std::vector<std::int32_t> bi, bj, kind, state;
+  std::vector<Real> force;
+  forEachBond(w, [&](std::uint32_t i, std::uint32_t j, const BondState& s, BondKindId k) {
+    bi.push_back(std::int32_t(i));
+    bj.push_back(std::int32_t(j));
+    kind.push_back(k);
+    state.push_back(static_cast<std::int32_t>(s.status));
+    force.push_back(s.normal);
+  });
+  BondsVtuView bv;
+  bv.points = P.pos;
+  bv.i = bi;
+  bv.j = bj;
+  bv.kind = kind;
+  bv.state = state;
+  bv.force = force;
+  bv.time = w.time;
+  writeBondsVtu(dir / bname, bv);
+  index.add(w.time, pname, 0);
+  index.add(w.time, bname, 1);
+}
+
+}  // namespace debond

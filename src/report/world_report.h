@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// Read-only views of a World for the writers: the history row (energies,
+// loading, bond counts by kind and state), the picture scene (discs by
+// group, yielded bonds black, broken bonds red, walls), and the ParaView
+// frames. Nothing here mutates the world.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/picture.h"
+#include "io/vtu_writer.h"
+#include "setup/build_world.h"
+#include "world/world.h"
+
+namespace debond {
+
+/// Columns of history.csv for this world (SI units in the names).
+std::vector<std::string> historyColumns(const World& w);
+
+/// Loading displacement (unit: m): the blade's travel, else the mean
+/// displacement of the driven particles along the loading direction.
+Real loadingDisplacement(const World& w, const Loading& load, const std::vector<Vec2>& start);
+
+/// Loading force (unit: N): x force on the blade, else the sum of the
+/// reactions on the driven particles along their velocity.
+Vec2 loadingForce(const World& w, const Loading& load);
+
+/// Length of the interface (bonds of kind "interface") whose bonds are
+/// broken, measured along x (unit: m).
+Real debondedLength(const World& w);
+
+/// One history row, matching historyColumns. Refreshes the strain energy.
+std::vector<double> historyRow(World& w, const Loading& load, const std::vector<Vec2>& start);
+
+/// Picture of the specimen with bond-state markers and walls.
+/// `view` crops (e.g. a close-up of the blade tip); `network` adds contact
+/// force lines.
+void writeWorldPicture(const World& w, const std::filesystem::path& pngPath,
+                       const std::filesystem::path& svgPath, const std::string& title,
+                       std::optional<PictureBox> view = {}, bool network = false);
+
+/// One ParaView frame: particles_<k>.vtu and bonds_<k>.vtu, added to `index`.
+void writeWorldVtu(const World& w, const std::filesystem::path& dir, int frame, PvdIndex& index);
+
+}  // namespace debond

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// ScenarioDef: a scenario file after parsing, includes and overrides, as
+// plain data in SI units. The parser (scenario/parse.h) fills and validates
+// it; the run layer (app/) turns it into a World. No physics here, and no
+// TOML types leak out of the parser.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/vec2.h"
+
+namespace debond {
+
+/// A region in a scenario: a primitive or a boolean combination.
+struct RegionDef {
+  enum class Shape { Rectangle, Ellipse, HalfEllipse, Union, Difference };
+  Shape shape = Shape::Rectangle;
+  Vec2 min, max;           ///< rectangle corners (unit: m)
+  Vec2 center;             ///< ellipse centre (unit: m)
+  Vec2 semiAxes;           ///< ellipse semi-axes a (x), b (y) (unit: m)
+  bool upperHalf = true;   ///< half-ellipse: keep y >= center.y (else y <= center.y)
+  std::vector<RegionDef> parts;  ///< union: all parts; difference: parts[0] minus the rest
+
+  friend bool operator==(const RegionDef&, const RegionDef&) = default;
+};
+
+/// A contact-and-mass material.
+struct MaterialDef {
+  std::string name;
+  Real density = 2500;          ///< (unit: kg/m^3)
+  Real contactModulus = 0;      ///< Ec of the linear contact (unit: Pa); or contactStiffness
+  Real contactStiffness = 0;    ///< Kn (unit: N/m)
+  Real stiffnessRatio = 1;      ///< Kn / Ks
+  Real friction = 0.5;          ///< mu
+
+  friend bool operator==(const MaterialDef&, const MaterialDef&) = default;
+};
+
+struct GroupDef {
+  std::string name;
+  std::string material;         ///< a MaterialDef name
+  std::optional<RegionDef> region;  ///< particles whose centre lies here; none = the rest
+
+  friend bool operator==(const GroupDef&, const GroupDef&) = default;
+};
+
+struct SpecimenDef {
+  enum class Kind { Random, Hexagonal, Square, File };
+  Kind kind = Kind::Random;
+  RegionDef region;
+  Real radiusMin = 1e-6;        ///< (unit: m)
+  Real radiusMax = 1.5e-6;      ///< (unit: m)
+  Real porosity = 0.16;         ///< target 2D porosity
+  std::uint64_t seed = 1;
+  Real radius = 0;              ///< lattice radius (unit: m)
+  std::string file;             ///< saved specimen (kind File)
+
+  friend bool operator==(const SpecimenDef&, const SpecimenDef&) = default;
+};
+
+/// One bond rule: which groups, which model, its parameters (SI units).
+/// Only the fields of the chosen model are used; the parser rejects others.
+struct BondDef {
+  std::string groupA, groupB;   ///< group names ("*" = any)
+  std::string kind;             ///< label for counts and pictures (e.g. "interface")
+  std::string model;            ///< "contact_bond", "parallel_bond" or "softening_bond"
+  Real modulus = 0;             ///< (unit: Pa)
+  Real stiffness = 0;           ///< Kn (N/m) or kn_b (Pa/m) when no modulus
+  Real shearStiffness = 0;      ///< Ks (N/m) or ks_b (Pa/m); 0 = stiffness / stiffnessRatio
+  Real stiffnessRatio = 1;
+  Real tensileStrength = 0;     ///< force (N) for contact/softening, stress (Pa) for parallel
+  Real shearStrength = 0;       ///< as above
+  Real tensileStress = 0;       ///< softening: sigma_c (unit: Pa)
+  Real shearStress = 0;         ///< softening: tau_c (unit: Pa)
+  Real maxPlasticDisp = 0;      ///< softening: Up_max (unit: m)
+  Real fractureEnergy = 0;      ///< softening: G (unit: J/m^2)
+  Real radiusMultiplier = 1;    ///< parallel: lambda
+  Real momentFactor = 1;        ///< parallel: beta
+  Real cohesion = 0;            ///< parallel: c (unit: Pa); > 0 replaces shearStrength
+  Real frictionAngle = 0;       ///< parallel: phi with cohesion (unit: rad)
+
+  friend bool operator==(const BondDef&, const BondDef&) = default;
+};
+
+/// Particles chosen by group and/or region.
+struct SelectionDef {
+  std::vector<std::string> groups;  ///< empty = all groups
+  std::optional<RegionDef> region;  ///< centre inside; none = anywhere
+
+  friend bool operator==(const SelectionDef&, const SelectionDef&) = default;
+};
+
+/// Fixity or prescribed velocity on a selection.
+struct BoundaryDef {
+  std::string name;
+  SelectionDef select;
+  bool fixVx = false, fixVy = false, fixSpin = false;
+  Vec2 velocity;                ///< prescribed value of fixed components (unit: m/s)
+  Real spin = 0;                ///< (unit: rad/s)
+
+  friend bool operator==(const BoundaryDef&, const BoundaryDef&) = default;
+};
+
+struct WallDef {
+  std::string name;
+  std::vector<Vec2> points;     ///< polyline (unit: m)
+  Vec2 velocity;                ///< (unit: m/s)
+  Real stiffness = 0;           ///< Kn (unit: N/m); 0 = stiffnessFactor x stiffest contact
+  Real stiffnessFactor = 10;
+  Real stiffnessRatio = 1;
+  Real friction = 0.2;
+
+  friend bool operator==(const WallDef&, const WallDef&) = default;
+};
+
+/// The microbond vise blade (SCENARIOS.md section 6), turned into a wall.
+struct BladeDef {
+  bool enabled = false;
+  std::string style = "vertical";   ///< "vertical" (face leans away) or "inclined" (leans over)
+  Real faceAngle = 7 * kPi / 180;   ///< phi (unit: rad)
+  Real wedgeAngle = 30 * kPi / 180; ///< angle between face and back (unit: rad)
+  Real tipGap = 2.5e-6;             ///< tip height above the fibre surface (unit: m)
+  Real height = 0;                  ///< face length above the tip; 0 = to the droplet top (unit: m)
+  Real clearance = 0.5e-6;          ///< start clear of the droplet by this (unit: m)
+  Real velocity = 0.1;              ///< along +x (unit: m/s)
+  Real travel = 50e-6;              ///< (unit: m)
+  Real stiffnessFactor = 10;        ///< x the stiffest particle contact
+  Real friction = 0.2;
+
+  friend bool operator==(const BladeDef&, const BladeDef&) = default;
+};
+
+struct StopDef {
+  Real time = 0;                ///< simulated time (unit: s); 0 = none
+  std::int64_t steps = 0;       ///< 0 = none
+  Real displacement = 0;        ///< loading displacement (unit: m); 0 = none
+  Real forceDropFraction = 0;   ///< stop when the force falls below this x its peak (after peak)
+
+  friend bool operator==(const StopDef&, const StopDef&) = default;
+};
+
+struct OutputDef {
+  std::int64_t recordEvery = 0;      ///< history rows every N steps; 0 = ~1000 rows
+  std::int64_t vtuEvery = 0;         ///< VTU frames every N steps; 0 = none
+  std::int64_t checkpointEvery = 0;  ///< steps; 0 = every checkpointMinutes
+  Real checkpointMinutes = 5;
+  std::vector<Real> pictureAt;       ///< loading displacements for pictures (unit: m)
+  bool contactNetwork = true;        ///< close-up of the contact network near the blade
+
+  friend bool operator==(const OutputDef&, const OutputDef&) = default;
+};
+
+struct ScenarioDef {
+  std::string name;                  ///< run folder name
+  std::string file;                  ///< path of the top scenario file
+  std::string type = "generic";      ///< "generic", "tension", "microbond", "dcb"
+  // World settings.
+  Real thickness = 1;
+  Vec2 gravity;
+  Real localDamping = 0.7;
+  Real viscousDamping = 0;
+  Real timeStepSafety = 0.5;
+  Real fixedTimeStep = 0;
+  Real densityScale = 1;
+  std::vector<MaterialDef> materials;
+  std::vector<GroupDef> groups;
+  SpecimenDef specimen;
+  Real bondGapTolerance = 0.1e-6;    ///< (unit: m)
+  std::vector<BondDef> bonds;
+  std::vector<BoundaryDef> boundaries;
+  std::vector<WallDef> walls;
+  BladeDef blade;
+  StopDef stop;
+  OutputDef output;
+
+  friend bool operator==(const ScenarioDef&, const ScenarioDef&) = default;
+};
+
+}  // namespace debond

@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// ScenarioDef -> World. The order matters: specimen, groups, materials and
+// contact laws, bonds, boundary conditions, walls (whose default stiffness
+// depends on the particle contacts), and last the blade, which is placed
+// just clear of the specimen it will cut.
+#include "setup/build_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "bonds/install.h"
+#include "setup/blade.h"
+#include "specimen/groups.h"
+
+namespace debond {
+
+Region toRegion(const RegionDef& d) {
+  using S = RegionDef::Shape;
+  switch (d.shape) {
+    case S::Rectangle:
+      return Region::rectangle(d.min, d.max);
+    case S::Ellipse:
+      return Region::ellipse(d.center, d.semiAxes);
+    case S::HalfEllipse:
+      return Region::halfEllipse(d.center, d.semiAxes, Axis::Y, d.center.y,
+                                 d.upperHalf ? Keep::Above : Keep::Below);
+    case S::Union:
+    case S::Difference: {
+      Region r = toRegion(d.parts.at(0));
+      for (std::size_t k = 1; k < d.parts.size(); ++k)
+        r = d.shape == S::Union ? r.unite(toRegion(d.parts[k])) : r.subtract(toRegion(d.parts[k]));
+      return r;
+    }
+  }
+  return Region::rectangle({}, {});
+}
+
+namespace {
+
+const MaterialDef* findMaterial(const ScenarioDef& def, const std::string& name) {
+  for (const auto& m : def.materials)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+/// Linear contact between two materials: moduli combined as two half-contact
+/// springs in series (harmonic mean), friction the smaller of the two
+/// (MODELS.md section 3, PFC convention), stiffness ratio the mean.
+LinearContactParams combine(const MaterialDef& a, const MaterialDef& b) {
+  LinearContactParams p;
+  auto series = [](Real x, Real y) { return x > 0 && y > 0 ? 2 * x * y / (x + y) : std::max(x, y); };
+  p.modulus = series(a.contactModulus, b.contactModulus);
+  p.normalStiffness = p.modulus > 0 ? 0 : series(a.contactStiffness, b.contactStiffness);
+  p.stiffnessRatio = 0.5 * (a.stiffnessRatio + b.stiffnessRatio);
+  p.friction = std::min(a.friction, b.friction);
+  return p;
+}
+
+BondParams toBondParams(const BondDef& b) {
+  if (b.model == ParallelBond::kName) {
+    ParallelBond::Params p;
+    p.modulus = b.modulus;
+    p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
+    p.stiffnessRatio = b.stiffnessRatio;
+    p.tensileStrength = b.tensileStrength;
+    p.shearStrength = b.shearStrength;
+    p.radiusMultiplier = b.radiusMultiplier;
+    p.momentFactor = b.momentFactor;
+    return p;
+  }
+  if (b.model == ContactBond::kName) {
+    ContactBond::Params p;
+    p.modulus = b.modulus;
+    p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
+    p.stiffnessRatio = b.stiffnessRatio;
+    p.tensileStrength = b.tensileStrength;
+    p.shearStrength = b.shearStrength;
+    return p;
+  }
+  SofteningBond::Params p;
+  p.modulus = b.modulus;
+  p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
+  p.stiffnessRatio = b.stiffnessRatio;
+  p.tensileStrength = b.tensileStress > 0 ? 0 : b.tensileStrength;
+  p.shearStrength = b.shearStress > 0 ? 0 : b.shearStrength;
+  p.tensileStress = b.tensileStress;
+  p.shearStress = b.shearStress;
+  p.maxPlasticDisp = b.fractureEnergy > 0 ? 0 : b.maxPlasticDisp;
+  p.fractureEnergy = b.fractureEnergy;
+  return p;
+}
+
+std::vector<std::string> validateBondParams(const BondParams& p) {
+  return std::visit([](const auto& q) { return q.validate(); }, p);
+}
+
+/// Largest normal stiffness among the particle contacts and bonds (unit: N/m).
+Real stiffestContact(const World& w) {
+  Real k = 0;
+  for (Real kn : w.contacts.kn) k = std::max(k, kn);
+  forEachStore(w.bonds, [&](const auto& store) {
+    using M = typename std::decay_t<decltype(store)>::Model;
+    for (const auto& c : store.coeffs) k = std::max(k, M::stiffness(c));
+  });
+  return k;
+}
+
+std::vector<std::uint32_t> select(const World& w, const SelectionDef& s) {
+  std::vector<std::int32_t> groups;
+  for (const auto& name : s.groups)
+    for (std::int32_t g = 0; g < w.groupCount(); ++g)
+      if (w.groupNames[std::size_t(g)] == name) groups.push_back(g);
+  const ParticleStore& P = w.particles;
+  std::optional<Region> region;
+  if (s.region) region = toRegion(*s.region);
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t p = 0; p < P.size(); ++p) {
+    if (!s.groups.empty() && std::find(groups.begin(), groups.end(), P.group[p]) == groups.end())
+      continue;
+    if (region && !region->contains(P.pos[p])) continue;
+    out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+BuildResult buildWorld(const ScenarioDef& def) {
+  BuildResult out;
+  World& w = out.world;
+  auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
+
+  WorldSettings& s = w.settings;
+  s.thickness = def.thickness;
+  s.gravity = def.gravity;
+  s.localDamping = def.localDamping;
+  s.viscousDamping = def.viscousDamping;
+  s.timeStepSafety = def.timeStepSafety;
+  s.fixedTimeStep = def.fixedTimeStep;
+
+  // Groups and their materials.
+  if (def.groups.empty()) fail("the scenario defines no [[group]]");
+  std::vector<const MaterialDef*> material;
+  for (const auto& g : def.groups) {
+    w.group(g.name);
+    const MaterialDef* m = findMaterial(def, g.material);
+    if (!m) fail(fmt::format("group '{}' names unknown material '{}'", g.name, g.material));
+    material.push_back(m);
+  }
+  if (!out.errors.empty()) return out;
+  for (std::int32_t a = 0; a < w.groupCount(); ++a)
+    for (std::int32_t b = 0; b < w.groupCount(); ++b)
+      w.setContactLaw(a, b, combine(*material[std::size_t(a)], *material[std::size_t(b)]));
+
+  // Specimen.
+  const SpecimenDef& sp = def.specimen;
+  const Region region = toRegion(sp.region);
+  std::vector<Vec2> pos;
+  std::vector<Real> radius;
+  if (sp.kind == SpecimenDef::Kind::Random) {
+    PackingParams pp;
+    pp.sizes = SizeDistribution::uniform(sp.radiusMin, sp.radiusMax);
+    pp.porosity = sp.porosity;
+    pp.seed = sp.seed;
+    for (auto& e : pp.validate()) fail("specimen: " + e);
+    if (!out.errors.empty()) return out;
+    Packing packing = packDiscs(region, pp);
+    pos = std::move(packing.pos);
+    radius = std::move(packing.radius);
+    out.packing = packing.report;
+  } else {
+    fail("specimen kind not supported by this build: use kind = \"random\"");
+    return out;
+  }
+  if (pos.empty()) {
+    fail("the specimen region contains no particles");
+    return out;
+  }
+  std::vector<GroupRule> rules;
+  std::int32_t defaultGroup = 0;
+  for (std::int32_t g = 0; g < w.groupCount(); ++g) {
+    const GroupDef& gd = def.groups[std::size_t(g)];
+    if (gd.region) rules.push_back({g, toRegion(*gd.region)});
+    else defaultGroup = g;
+  }
+  const std::vector<std::int32_t> groupOf = assignGroups(pos, rules, defaultGroup);
+  std::vector<std::size_t> perGroup(def.groups.size(), 0);
+  for (std::size_t p = 0; p < pos.size(); ++p) {
+    const MaterialDef& m = *material[std::size_t(groupOf[p])];
+    w.particles.add(pos[p], radius[p], m.density, s.thickness, groupOf[p]);
+    ++perGroup[std::size_t(groupOf[p])];
+  }
+  for (std::size_t g = 0; g < def.groups.size(); ++g) {
+    if (perGroup[g] == 0) fail(fmt::format("group '{}' holds no particles", def.groups[g].name));
+    else out.notes.push_back(fmt::format("group {}: {} particles", def.groups[g].name, perGroup[g]));
+  }
+  if (!out.errors.empty()) return out;
+
+  // Bonds by group pair.
+  std::vector<BondRule> bondRules;
+  for (const auto& b : def.bonds) {
+    BondRule r;
+    auto groupId = [&](const std::string& name) {
+      if (name == "*") return BondRule::kAnyGroup;
+      for (std::int32_t g = 0; g < w.groupCount(); ++g)
+        if (w.groupNames[std::size_t(g)] == name) return g;
+      fail(fmt::format("bond rule names unknown group '{}'", name));
+      return BondRule::kAnyGroup;
+    };
+    r.groupA = groupId(b.groupA);
+    r.groupB = groupId(b.groupB);
+    r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
+    r.params = toBondParams(b);
+    for (auto& e : validateBondParams(r.params)) fail(fmt::format("bond rule '{}': {}", r.kind, e));
+    bondRules.push_back(r);
+  }
+  if (!out.errors.empty()) return out;
+  if (!bondRules.empty()) {
+    const InstallReport rep = installBonds(w, bondRules, def.bondGapTolerance);
+    for (std::size_t k = 0; k < bondRules.size(); ++k)
+      out.notes.push_back(fmt::format("bonds {}: {}", bondRules[k].kind, rep.perRule[k]));
+  }
+
+  // Boundary conditions.
+  for (const auto& bc : def.boundaries) {
+    const auto chosen = select(w, bc.select);
+    if (chosen.empty()) {
+      fail(fmt::format("boundary '{}' selects no particles", bc.name));
+      continue;
+    }
+    ParticleStore& P = w.particles;
+    for (std::uint32_t p : chosen) {
+      if (bc.fixVx) P.fixity[p] |= kFixVx, P.fixedVel[p].x = bc.velocity.x, P.vel[p].x = bc.velocity.x;
+      if (bc.fixVy) P.fixity[p] |= kFixVy, P.fixedVel[p].y = bc.velocity.y, P.vel[p].y = bc.velocity.y;
+      if (bc.fixSpin) P.fixity[p] |= kFixSpin, P.fixedSpin[p] = bc.spin, P.spin[p] = bc.spin;
+      const bool moving = bc.velocity.x != 0 || bc.velocity.y != 0;
+      (moving ? out.loading.driven : out.loading.held).push_back(P.tag[p]);
+    }
+    out.notes.push_back(fmt::format("boundary {}: {} particles", bc.name, chosen.size()));
+  }
+  if (!out.errors.empty()) return out;
+
+  // Density scaling (quasi-static device, MODELS.md section 2).
+  if (def.densityScale != 1) w.particles.scaleMass(def.densityScale);
+
+  // Walls need the contact stiffness for their default; a first neighbour
+  // list gives it.
+  for (auto& e : initialize(w)) fail(e);
+  if (!out.errors.empty()) return out;
+  const Real kRef = stiffestContact(w);
+  for (const auto& wd : def.walls) {
+    Wall wall;
+    wall.name = wd.name;
+    wall.points = wd.points;
+    wall.velocity = wd.velocity;
+    wall.contact.normalStiffness = wd.stiffness > 0 ? wd.stiffness : wd.stiffnessFactor * kRef;
+    wall.contact.stiffnessRatio = wd.stiffnessRatio;
+    wall.contact.friction = wd.friction;
+    wall.reference = wd.points.empty() ? Vec2{} : wd.points.front();
+    w.walls.push_back(wall);
+  }
+  if (def.blade.enabled) {
+    const BladeGeometry blade = placeBlade(w, def.blade);
+    if (!blade.error.empty()) {
+      fail(blade.error);
+      return out;
+    }
+    Wall wall;
+    wall.name = "blade";
+    wall.points = blade.points;
+    wall.velocity = {def.blade.velocity, 0};
+    // The blade cuts the matrix: ten times its stiffest contact (SCENARIOS.md 6).
+    Real kMatrix = 0;
+    for (std::size_t c = 0; c < w.contacts.size(); ++c) kMatrix = std::max(kMatrix, w.contacts.kn[c]);
+    forEachStore(w.bonds, [&](const auto& store) {
+      using M = typename std::decay_t<decltype(store)>::Model;
+      if constexpr (M::kReplacesContact)
+        for (const auto& c : store.coeffs) kMatrix = std::max(kMatrix, M::stiffness(c) / 2);
+    });
+    wall.contact.normalStiffness = def.blade.stiffnessFactor * kMatrix;
+    wall.contact.stiffnessRatio = 1;
+    wall.contact.friction = def.blade.friction;
+    wall.reference = blade.tip;
+    w.walls.push_back(wall);
+    out.loading.bladeWall = static_cast<int>(w.walls.size() - 1);
+    out.loading.speed = def.blade.velocity;
+    out.notes.push_back(fmt::format("blade: {} vise, face angle {:.1f} deg, tip at ({:.2f}, {:.2f}) um",
+                                    def.blade.style, def.blade.faceAngle * 180 / kPi,
+                                    blade.tip.x * 1e6, blade.tip.y * 1e6));
+  }
+  if (!def.walls.empty() || def.blade.enabled)
+    for (auto& e : initialize(w)) fail(e);
+  return out;
+}
+
+}  // namespace debond
