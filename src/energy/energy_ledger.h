@@ -20,7 +20,7 @@ struct EnergyLedger {
   // Cumulative since the start (unit: J).
   Real wallWork = 0;      ///< done by the walls on the particles
   Real fixityWork = 0;    ///< done by prescribed velocity components
-  Real bodyWork = 0;      ///< done by gravity / body forces
+  Real bodyWork = 0;      ///< done by gravity and applied forces / moments
   Real damping = 0;       ///< dissipated by local and viscous damping (>= 0)
   Real friction = 0;      ///< dissipated by Coulomb slip (>= 0)
   Real softening = 0;     ///< dissipated by bonds: plastic work of softening bonds and the

@@ -30,6 +30,8 @@ void ParticleStore::permute(std::span<const std::uint32_t> perm) {
   applyPermutation(fixity, perm);
   applyPermutation(fixedVel, perm);
   applyPermutation(fixedSpin, perm);
+  applyPermutation(appliedForce, perm);
+  applyPermutation(appliedMoment, perm);
   applyPermutation(group, perm);
   applyPermutation(tag, perm);
   for (std::size_t k = 0; k < tag.size(); ++k) tagToIndex[tag[k]] = static_cast<std::uint32_t>(k);

@@ -39,6 +39,8 @@ struct ParticleStore {
   std::vector<std::uint8_t> fixity;  ///< FixBits
   std::vector<Vec2> fixedVel;   ///< prescribed velocity for fixed components (unit: m/s)
   std::vector<Spin> fixedSpin;  ///< prescribed spin (unit: rad/s)
+  std::vector<Vec2> appliedForce;   ///< external force added every step, PFC's applied force (unit: N)
+  std::vector<Spin> appliedMoment;  ///< external moment added every step (unit: N m)
   std::vector<std::int32_t> group;   ///< group id (fibre, matrix, ...), index into World::groupNames
   std::vector<std::uint32_t> tag;    ///< stable identity
   std::vector<std::uint32_t> tagToIndex;  ///< inverse of tag
@@ -63,6 +65,8 @@ struct ParticleStore {
     fixity.push_back(0);
     fixedVel.push_back({});
     fixedSpin.push_back(0);
+    appliedForce.push_back({});
+    appliedMoment.push_back(0);
     group.push_back(groupId);
     tag.push_back(t);
     tagToIndex.push_back(static_cast<std::uint32_t>(pos.size() - 1));

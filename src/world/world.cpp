@@ -223,6 +223,14 @@ Real evaluateContacts(World& w) {
     Real friction = 0;
     for (std::size_t c = begin; c < end; ++c) {
       const auto [i, j] = C.pair[c];
+      // Most candidates in a bonded solid or a loose packing do not overlap:
+      // skip the frame (a sqrt and a division) for them.
+      const Real reach = P.radius[i] + P.radius[j];
+      if (lengthSq(P.pos[j] - P.pos[i]) >= reach * reach) {
+        C.shear[c] = 0;
+        w.records[c] = {};
+        continue;
+      }
       const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
                                        P.vel[j], P.spin[i], P.spin[j], dt);
       const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
@@ -379,8 +387,10 @@ ParticleStageTotals integrateParticles(World& w) {
         }
       }
       const Real mass = P.mass[p];
-      const Vec2 fg = mass * g;
+      const Vec2 fg = mass * g + P.appliedForce[p];  // body forces: gravity and applied
+      const Spin mg = P.appliedMoment[p];
       f += fg;
+      m += mg;
       P.force[p] = f;
       P.moment[p] = m;
       const std::uint8_t fx = P.fixity[p];
@@ -400,7 +410,7 @@ ParticleStageTotals integrateParticles(World& w) {
       const Vec2 vMid = 0.5 * (vOld + vNew);
       const Spin wMid = 0.5 * (wOld + wNew);
       kin += 0.5 * mass * lengthSq(vMid) + 0.5 * P.inertia[p] * wMid * wMid;
-      body += dot(fg, vMid) * dt;
+      body += (dot(fg, vMid) + mg * wMid) * dt;
       disp = std::max(disp, lengthSq(P.pos[p] - w.posAtRebuild[p]));
       if (!std::isfinite(P.pos[p].x) || !std::isfinite(P.pos[p].y) || !std::isfinite(wNew))
         bad = 1;
