@@ -6,6 +6,7 @@ add_library(debond_core STATIC
   src/collide/cell_grid.cpp
   src/world/world.cpp
   src/bonds/install.cpp
+  src/world/world_file.cpp
 )
 target_link_libraries(debond_core PUBLIC debond_options OpenMP::OpenMP_CXX fmt::fmt)
 

@@ -515,6 +515,16 @@ Real estimateTimeStep(const World& w) {
   return dt;
 }
 
+void restoreDerived(World& w) {
+  w.segments.clear();
+  for (std::uint32_t k = 0; k < w.walls.size(); ++k)
+    for (std::uint32_t v = 0; v < w.walls[k].segmentCount(); ++v)
+      w.segments.push_back({k, v, v > 0, v + 1 < w.walls[k].segmentCount()});
+  rebuildIncidence(w);
+  countBonds(w);
+  w.needsRebuild = false;
+}
+
 std::vector<std::string> initialize(World& w) {
   std::vector<std::string> problems;
   const WorldSettings& s = w.settings;

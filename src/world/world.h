@@ -132,6 +132,11 @@ struct World {
 /// a list of problems (empty when fine).
 std::vector<std::string> initialize(World& w);
 
+/// After loading a saved world: rebuild what is derived from the stored
+/// state (wall segments, the force-record layout, bond counts) without
+/// touching the neighbour lists, so the run continues bit for bit.
+void restoreDerived(World& w);
+
 /// Advance one time step. Returns StepStatus bits.
 std::uint32_t step(World& w);
 
