@@ -84,6 +84,11 @@ struct ParallelBond {
     Real cohesion = 0;  ///< c (unit: Pa)
     Real tanPhi = 0;    ///< tan(phi)
     Real beta = 1;      ///< moment contribution factor
+    // The strength test in force units, so the step needs no division:
+    // sigma >= sigma_c  <=>  tension + momentArm |M| >= tensileForce.
+    Real tensileForce = 0;  ///< sigma_c A (unit: N)
+    Real shearForce = 0;    ///< tau_c A (unit: N), when cohesion == 0
+    Real momentArm = 0;     ///< beta Rb A / J (unit: 1/m)
   };
 
   static Coeffs derive(const Params& p, Real ri, Real rj, Real thickness) {
@@ -101,6 +106,9 @@ struct ParallelBond {
     c.cohesion = p.cohesion;
     c.tanPhi = std::tan(p.frictionAngle);
     c.beta = p.momentFactor;
+    c.tensileForce = c.sigmaC * c.area;
+    c.shearForce = c.tauC * c.area;
+    c.momentArm = c.beta * c.radius * c.area / c.inertia;
     return c;
   }
 
@@ -134,9 +142,10 @@ struct ParallelBond {
     const Real normal = s.normal + c.kn * f.dUn;
     const Real shear = s.shear - c.ks * f.dUs;
     const Real moment = s.moment - c.kRot * f.dTheta;
-    const Real sigma = tensileStress(c, normal, moment);
-    const Real tau = std::abs(shear) / c.area;
-    if (sigma >= c.sigmaC || tau >= shearStrength(c, normal)) {
+    const bool tensileFailure = -normal + c.momentArm * std::abs(moment) >= c.tensileForce;
+    const bool shearFailure = c.cohesion <= 0 ? std::abs(shear) >= c.shearForce
+                                              : std::abs(shear) / c.area >= shearStrength(c, normal);
+    if (tensileFailure || shearFailure) {
       r.dissipated = breakRelease(c, s, f);
       r.broke = true;
       s.dissipated += r.dissipated;

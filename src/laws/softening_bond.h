@@ -164,8 +164,13 @@ struct SofteningBond {
     const Real shearTrial = s.shear - c.ks * f.dUs;
     const Real tTrial = std::max(-normalTrial, Real(0));
     const Real sTrial = std::abs(shearTrial);
-    const Real fTrial = std::hypot(tTrial, sTrial);
-    if (fTrial <= strength(c, std::atan2(sTrial, tTrial), s.plasticDisp)) {
+    // Cheap test first (no hypot, no atan2): below the weaker of the two
+    // strengths the step is elastic at any force angle.
+    const Real softened = std::max(1 - s.plasticDisp / c.upMax, Real(0));
+    const Real weakest = std::min(c.fnc, c.fsc) * softened;
+    const Real f2 = tTrial * tTrial + sTrial * sTrial;
+    if (f2 <= weakest * weakest ||
+        std::sqrt(f2) <= strength(c, std::atan2(sTrial, tTrial), s.plasticDisp)) {
       s.normal = normalTrial;
       s.shear = shearTrial;
       r.force = {normalTrial, shearTrial, 0};

@@ -67,8 +67,11 @@ BondParams toBondParams(const BondDef& b) {
     p.modulus = b.modulus;
     p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
     p.stiffnessRatio = b.stiffnessRatio;
+    p.shearStiffness = b.shearStiffness;
     p.tensileStrength = b.tensileStrength;
     p.shearStrength = b.shearStrength;
+    p.cohesion = b.cohesion;
+    p.frictionAngle = b.frictionAngle;
     p.radiusMultiplier = b.radiusMultiplier;
     p.momentFactor = b.momentFactor;
     return p;
@@ -78,11 +81,13 @@ BondParams toBondParams(const BondDef& b) {
     p.modulus = b.modulus;
     p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
     p.stiffnessRatio = b.stiffnessRatio;
+    p.shearStiffness = b.shearStiffness;
     p.tensileStrength = b.tensileStrength;
     p.shearStrength = b.shearStrength;
     return p;
   }
   SofteningBond::Params p;
+  p.shearStiffness = b.shearStiffness;
   p.modulus = b.modulus;
   p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
   p.stiffnessRatio = b.stiffnessRatio;

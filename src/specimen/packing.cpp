@@ -1,21 +1,19 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The advancing-front packer described in packing.h: a deterministic RNG
-// (xoshiro256** seeded by splitmix64, so the stream is the same on every
-// platform), a growable cell grid for the neighbour queries, the candidate
-// positions (tangent to two discs, or to one disc and the boundary), the front
-// as a heap of discs ordered by distance from the start point, and the final
-// clean-up and report.
+// The packing entry point: size distributions, parameter checks, the
+// porosity search over the advancing front's density knob
+// (advancing_front.h), the floater clean-up and the report.
 #include "specimen/packing.h"
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <queue>
+#include <limits>
+#include <string>
 #include <stdexcept>
 #include <utility>
 
+#include "specimen/advancing_front.h"
 #include "specimen/groups.h"
 
 namespace debond {
@@ -32,6 +30,17 @@ Real SizeDistribution::meanSquareRadius() const {
     sum += (table[k].fraction - table[k - 1].fraction) * (a * a + a * b + b * b) / 3;
   }
   return sum;
+}
+
+Real SizeDistribution::cdf(Real r) const {
+  if (table.empty() || r < table.front().radius) return 0;
+  for (std::size_t k = 1; k < table.size(); ++k) {
+    if (r < table[k].radius) {
+      const Real t = (r - table[k - 1].radius) / (table[k].radius - table[k - 1].radius);
+      return table[k - 1].fraction + t * (table[k].fraction - table[k - 1].fraction);
+    }
+  }
+  return 1;
 }
 
 Real SizeDistribution::sample(Real u) const {
@@ -73,293 +82,188 @@ std::vector<std::string> PackingParams::validate() const {
   }
   if (!(porosityTolerance > 0)) out.push_back("packing: porosityTolerance must be > 0");
   if (!(contactTolerance >= 0)) out.push_back("packing: contactTolerance must be >= 0");
+  if (density && !(*density >= -1 && *density <= 1)) {
+    out.push_back("packing: density must be in [-1, 1]");
+  }
+  if (maxAttempts < 1) out.push_back("packing: maxAttempts must be >= 1");
   return out;
 }
 
 namespace {
 
-// xoshiro256** (Blackman and Vigna), seeded through splitmix64: the same
-// stream on every platform, unlike the standard distributions.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) {
-    for (auto& s : m_state) {
-      seed += 0x9e3779b97f4a7c15ull;
-      std::uint64_t z = seed;
-      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-      z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-      s = z ^ (z >> 31);
+// Remove interior discs with fewer than 2 contacts and any disc without one,
+// until none is left; returns how many were removed.
+std::size_t removeFloaters(const Region& region, Real interiorDepth, Real tolerance,
+                           std::vector<Vec2>& pos, std::vector<Real>& radius) {
+  std::size_t removed = 0;
+  for (int pass = 0; pass < 64; ++pass) {
+    const auto contacts = findContacts(pos, radius, tolerance);
+    const auto count = contactCounts(pos.size(), contacts);
+    std::size_t kept = 0;
+    for (std::size_t p = 0; p < pos.size(); ++p) {
+      const bool interior = region.signedDistance(pos[p], interiorDepth) < -interiorDepth;
+      if (count[p] == 0 || (interior && count[p] < 2)) continue;
+      pos[kept] = pos[p];
+      radius[kept] = radius[p];
+      ++kept;
     }
+    if (kept == pos.size()) break;
+    removed += pos.size() - kept;
+    pos.resize(kept);
+    radius.resize(kept);
   }
-  std::uint64_t next() {
-    const std::uint64_t result = rotl(m_state[1] * 5, 7) * 9;
-    const std::uint64_t t = m_state[1] << 17;
-    m_state[2] ^= m_state[0];
-    m_state[3] ^= m_state[1];
-    m_state[1] ^= m_state[2];
-    m_state[0] ^= m_state[3];
-    m_state[2] ^= t;
-    m_state[3] = rotl(m_state[3], 45);
-    return result;
-  }
-  /// Uniform in [0, 1), 53 bits.
-  Real uniform() { return static_cast<Real>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
-  std::uint64_t m_state[4] = {};
-};
-
-// Uniform grid over a fixed box with a linked list per cell; discs are only
-// ever added. Cell size 2 r_max, so a disc's possible contacts lie in the
-// 3 x 3 block around its cell.
-class DiscGrid {
- public:
-  DiscGrid(Box box, Real cell) : m_origin(box.lo), m_cell(cell) {
-    m_nx = static_cast<std::int64_t>(box.width() / cell) + 1;
-    m_ny = static_cast<std::int64_t>(box.height() / cell) + 1;
-    m_head.assign(static_cast<std::size_t>(m_nx * m_ny), -1);
-  }
-  void insert(std::int32_t index, Vec2 p) {
-    const std::size_t c = cellOf(p);
-    if (static_cast<std::size_t>(index) >= m_next.size()) m_next.resize(index + 1, -1);
-    m_next[index] = m_head[c];
-    m_head[c] = index;
-  }
-  /// Calls f(index) for every disc in the cells overlapping the box p +- reach.
-  template <class F>
-  void forEachNear(Vec2 p, Real reach, F&& f) const {
-    const std::int64_t x0 = clampX((p.x - reach - m_origin.x) / m_cell);
-    const std::int64_t x1 = clampX((p.x + reach - m_origin.x) / m_cell);
-    const std::int64_t y0 = clampY((p.y - reach - m_origin.y) / m_cell);
-    const std::int64_t y1 = clampY((p.y + reach - m_origin.y) / m_cell);
-    for (std::int64_t y = y0; y <= y1; ++y) {
-      for (std::int64_t x = x0; x <= x1; ++x) {
-        for (std::int32_t k = m_head[static_cast<std::size_t>(y * m_nx + x)]; k >= 0;
-             k = m_next[static_cast<std::size_t>(k)]) {
-          if (!f(k)) return;
-        }
-      }
-    }
-  }
-
- private:
-  std::int64_t clampX(Real v) const {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(v)), 0, m_nx - 1);
-  }
-  std::int64_t clampY(Real v) const {
-    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(v)), 0, m_ny - 1);
-  }
-  std::size_t cellOf(Vec2 p) const {
-    return static_cast<std::size_t>(clampY((p.y - m_origin.y) / m_cell) * m_nx +
-                                    clampX((p.x - m_origin.x) / m_cell));
-  }
-  Vec2 m_origin;
-  Real m_cell;
-  std::int64_t m_nx = 0;
-  std::int64_t m_ny = 0;
-  std::vector<std::int32_t> m_head;
-  std::vector<std::int32_t> m_next;
-};
-
-// Mutable state of one packing run.
-class Packer {
- public:
-  Packer(const Region& region, const PackingParams& params)
-      : m_region(region),
-        m_params(params),
-        m_rMin(params.sizes.minRadius()),
-        m_rMax(params.sizes.maxRadius()),
-        m_start(params.start ? *params.start : region.interiorPoint()),
-        m_grid(grownBox(region.bounds(), 2 * m_rMax), 2 * m_rMax),
-        m_rng(params.seed) {
-    m_overlapSlack = 1e-12 * m_rMin;
-  }
-
-  void run();
-  std::vector<Vec2> pos;
-  std::vector<Real> radius;
-
- private:
-  struct Candidate {
-    Vec2 p;
-    Real key = 1e300;  // squared distance from the start point
-    bool found = false;
-  };
-
-  static Box grownBox(Box b, Real m) { return {b.lo - Vec2{m, m}, b.hi + Vec2{m, m}}; }
-  Real drawRadius() { return m_params.sizes.sample(m_rng.uniform()); }
-  Real keyOf(Vec2 p) const { return lengthSq(p - m_start); }
-  bool isFree(Vec2 p, Real r, std::int32_t i, std::int32_t j) const;
-  void consider(Candidate& best, Vec2 p, Real r, std::int32_t i, std::int32_t j) const;
-  void aroundPair(Candidate& best, std::int32_t i, Real r) const;
-  void aroundWall(Candidate& best, std::int32_t i, Real r) const;
-  Candidate around(std::int32_t i, Real r) const;
-  void add(Vec2 p, Real r);
-  bool placeFirstPair();
-
-  const Region& m_region;
-  const PackingParams& m_params;
-  Real m_rMin;
-  Real m_rMax;
-  Vec2 m_start;
-  DiscGrid m_grid;
-  Rng m_rng;
-  Real m_overlapSlack;
-  using HeapEntry = std::pair<Real, std::int32_t>;
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, std::greater<>> m_front;
-};
-
-bool Packer::isFree(Vec2 p, Real r, std::int32_t i, std::int32_t j) const {
-  if (!m_region.contains(p, r)) return false;
-  bool free = true;
-  m_grid.forEachNear(p, r + m_rMax, [&](std::int32_t k) {
-    if (k == i || k == j) return true;
-    const Real reach = r + radius[k] - m_overlapSlack;
-    if (lengthSq(pos[k] - p) < reach * reach) free = false;
-    return free;
-  });
-  return free;
-}
-
-void Packer::consider(Candidate& best, Vec2 p, Real r, std::int32_t i, std::int32_t j) const {
-  const Real key = keyOf(p);
-  if (key >= best.key || !isFree(p, r, i, j)) return;
-  best = {p, key, true};
-}
-
-// Positions of a disc of radius r tangent to disc i and to a neighbour j: the
-// intersections of the circles of radii r_i + r and r_j + r about them.
-void Packer::aroundPair(Candidate& best, std::int32_t i, Real r) const {
-  const Vec2 pi = pos[i];
-  const Real di = radius[i] + r;
-  m_grid.forEachNear(pi, di + r + m_rMax, [&](std::int32_t j) {
-    if (j == i) return true;
-    const Real dj = radius[j] + r;
-    const Vec2 e = pos[j] - pi;
-    const Real d2 = lengthSq(e);
-    if (d2 >= (di + dj) * (di + dj) || d2 <= (di - dj) * (di - dj)) return true;
-    const Real d = std::sqrt(d2);
-    const Real a = (di * di - dj * dj + d2) / (2 * d);
-    const Real h = std::sqrt(std::max<Real>(di * di - a * a, 0));
-    const Vec2 u = (1 / d) * e;
-    const Vec2 mid = pi + a * u;
-    consider(best, mid + h * perp(u), r, i, j);
-    consider(best, mid - h * perp(u), r, i, j);
-    return true;
-  });
-}
-
-// Positions of a disc of radius r tangent to disc i and to the boundary: the
-// points of the circle of radius r_i + r about disc i where the signed distance
-// is -r, bracketed by sampling and refined by bisection (kept on the inside).
-void Packer::aroundWall(Candidate& best, std::int32_t i, Real r) const {
-  const Real d = radius[i] + r;
-  if (m_region.signedDistance(pos[i], d + r) > -(d + r)) {
-    constexpr int kSamples = 32;
-    auto f = [&](Real theta) {
-      const Vec2 p = pos[i] + d * Vec2{std::cos(theta), std::sin(theta)};
-      return m_region.signedDistance(p, 2 * r) + r;
-    };
-    const Real step = 2 * kPi / kSamples;
-    Real t0 = 0;
-    Real f0 = f(t0);
-    for (int s = 1; s <= kSamples; ++s) {
-      const Real t1 = s * step;
-      const Real f1 = f(t1);
-      if ((f0 <= 0) != (f1 <= 0)) {
-        Real in = f0 <= 0 ? t0 : t1;
-        Real out = f0 <= 0 ? t1 : t0;
-        for (int it = 0; it < 30; ++it) {
-          const Real mid = 0.5 * (in + out);
-          (f(mid) <= 0 ? in : out) = mid;
-        }
-        consider(best, pos[i] + d * Vec2{std::cos(in), std::sin(in)}, r, i, -1);
-      }
-      t0 = t1;
-      f0 = f1;
-    }
-  }
-}
-
-Packer::Candidate Packer::around(std::int32_t i, Real r) const {
-  Candidate best;
-  aroundPair(best, i, r);
-  aroundWall(best, i, r);
-  return best;
-}
-
-void Packer::add(Vec2 p, Real r) {
-  const auto index = static_cast<std::int32_t>(pos.size());
-  pos.push_back(p);
-  radius.push_back(r);
-  m_grid.insert(index, p);
-  m_front.push({keyOf(p), index});
-}
-
-bool Packer::placeFirstPair() {
-  const Real r0 = drawRadius();
-  if (!m_region.contains(m_start, r0)) return false;
-  add(m_start, r0);
-  const Real r1 = drawRadius();
-  const Real phase = 2 * kPi * m_rng.uniform();
-  for (int k = 0; k < 16; ++k) {
-    const Real theta = phase + k * kPi / 8;
-    const Vec2 p = m_start + (r0 + r1) * Vec2{std::cos(theta), std::sin(theta)};
-    if (m_region.contains(p, r1)) {
-      add(p, r1);
-      return true;
-    }
-  }
-  return true;
-}
-
-void Packer::run() {
-  if (!placeFirstPair()) return;
-  std::vector<HeapEntry> skipped;
-  Real r = drawRadius();
-  while (!m_front.empty()) {
-    bool placed = false;
-    skipped.clear();
-    while (!m_front.empty()) {
-      const HeapEntry top = m_front.top();
-      const Candidate c = around(top.second, r);
-      if (c.found) {
-        add(c.p, r);
-        placed = true;
-        break;
-      }
-      m_front.pop();
-      // Keep the disc on the front only if a smallest disc still fits by it.
-      if (r > m_rMin && around(top.second, m_rMin).found) skipped.push_back(top);
-    }
-    for (const HeapEntry& e : skipped) m_front.push(e);
-    // A radius that fits nowhere (rare, only large radii near the end) is redrawn.
-    (void)placed;
-    r = drawRadius();
-  }
+  return removed;
 }
 
 }  // namespace
 
+PackingReport measurePacking(const Region& region, const PackingParams& params,
+                             const std::vector<Vec2>& pos, const std::vector<Real>& radius) {
+  PackingReport rep;
+  const Real rMin = params.sizes.minRadius();
+  const Real depth = 2 * params.sizes.maxRadius();
+  rep.particleCount = pos.size();
+  rep.regionArea = region.area();
+  rep.targetPorosity = params.porosity;
+  rep.porosity = porosity(radius, rep.regionArea);
+  rep.contactTolerance = params.contactTolerance > 0 ? params.contactTolerance : 1e-3 * rMin;
+  const auto contacts = findContacts(pos, radius, rep.contactTolerance);
+  const auto count = contactCounts(pos.size(), contacts);
+  rep.contactCount = contacts.size();
+  rep.meanCoordination = meanCoordination(pos.size(), contacts);
+  std::vector<std::uint8_t> interior(pos.size(), 0);
+  std::size_t interiorContacts = 0;
+  rep.minInteriorContacts = std::numeric_limits<std::uint32_t>::max();
+  for (std::size_t p = 0; p < pos.size(); ++p) {
+    rep.maxCrossing = std::max(rep.maxCrossing, region.crossing(pos[p], radius[p]));
+    if (region.signedDistance(pos[p], depth) >= -depth) continue;
+    interior[p] = 1;
+    ++rep.interiorCount;
+    interiorContacts += count[p];
+    rep.minInteriorContacts = std::min(rep.minInteriorContacts, count[p]);
+  }
+  if (rep.interiorCount == 0) rep.minInteriorContacts = 0;
+  // The bulk is measured deeper than the interior, past the layering that the
+  // boundary induces (about three layers), and with areas assigned by centre.
+  const Real bulkDepth = 3 * depth;
+  Real bulkSolidDeep = 0;
+  for (std::size_t p = 0; p < pos.size(); ++p) {
+    if (interior[p] && region.signedDistance(pos[p], bulkDepth) < -bulkDepth) {
+      bulkSolidDeep += kPi * radius[p] * radius[p];
+    }
+  }
+  rep.bulkArea = region.areaDeeperThan(bulkDepth);
+  rep.bulkPorosity = rep.bulkArea > 0 ? 1 - bulkSolidDeep / rep.bulkArea : 0;
+  rep.interiorCoordination =
+      rep.interiorCount ? static_cast<Real>(interiorContacts) / rep.interiorCount : 0;
+  for (const ContactPair& c : contacts) {
+    if (c.gap < 0) {
+      rep.maxOverlapRatio = std::max(rep.maxOverlapRatio, -c.gap / std::min(radius[c.i], radius[c.j]));
+    }
+  }
+  rep.anisotropy = fabricTensor(pos, contacts, interior).anisotropy;
+  if (!radius.empty()) {
+    std::vector<Real> sorted = radius;
+    std::sort(sorted.begin(), sorted.end());
+    const auto n = static_cast<Real>(sorted.size());
+    Real sum = 0;
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+      sum += sorted[k];
+      const Real f = params.sizes.cdf(sorted[k]);
+      rep.sizeDeviation = std::max({rep.sizeDeviation, std::abs(k / n - f), std::abs((k + 1) / n - f)});
+    }
+    rep.radiusMean = sum / n;
+    rep.radiusMin = sorted.front();
+    rep.radiusMax = sorted.back();
+  }
+  auto fmt = [](Real v) { return std::to_string(v); };
+  if (std::abs(rep.porosity - params.porosity) > params.porosityTolerance) {
+    rep.problems.push_back("porosity " + fmt(rep.porosity) + " is not within " +
+                           fmt(params.porosityTolerance) + " of the target " +
+                           fmt(params.porosity) + " (bulk porosity " + fmt(rep.bulkPorosity) + ")");
+  }
+  if (rep.meanCoordination < 3.5) {
+    rep.problems.push_back("mean coordination number " + fmt(rep.meanCoordination) + " < 3.5");
+  }
+  if (rep.interiorCount > 0 && rep.minInteriorContacts < 2) {
+    rep.problems.push_back("an interior particle has fewer than 2 contacts");
+  }
+  if (rep.maxOverlapRatio > 1e-6) {
+    rep.problems.push_back("locked-in overlap " + fmt(rep.maxOverlapRatio) + " R");
+  }
+  if (rep.maxCrossing > 1e-9 * rMin) {
+    rep.problems.push_back("a particle crosses the boundary by " + fmt(rep.maxCrossing) + " m");
+  }
+  return rep;
+}
+
 Packing packDiscs(const Region& region, const PackingParams& params) {
   const std::vector<std::string> problems = params.validate();
   if (!problems.empty()) throw std::invalid_argument(problems.front());
-  Packer packer(region, params);
-  packer.run();
-  Packing out;
-  out.pos = std::move(packer.pos);
-  out.radius = std::move(packer.radius);
-  PackingReport& rep = out.report;
-  rep.particleCount = out.pos.size();
-  rep.regionArea = region.area();
-  rep.targetPorosity = params.porosity;
-  rep.porosity = porosity(out.radius, rep.regionArea);
-  rep.contactTolerance =
+  const Vec2 centre = params.centre ? *params.centre : region.interiorPoint();
+  const Real area = region.area();
+  const Real tolerance =
       params.contactTolerance > 0 ? params.contactTolerance : 1e-3 * params.sizes.minRadius();
-  const auto contacts = findContacts(out.pos, out.radius, rep.contactTolerance);
-  rep.contactCount = contacts.size();
-  rep.meanCoordination = meanCoordination(out.pos.size(), contacts);
+  struct Attempt {
+    Real density = 0;
+    Real porosity = 0;
+    std::size_t removed = 0;
+    Packing packing;
+  };
+  std::vector<Attempt> attempts;
+  attempts.reserve(static_cast<std::size_t>(params.maxAttempts) + 1);
+  auto pack = [&](Real density) -> const Attempt& {
+    FrontPacking front = packFront(region, params, centre, density);
+    Attempt a;
+    a.density = density;
+    a.packing.pos = std::move(front.pos);
+    a.packing.radius = std::move(front.radius);
+    a.removed = removeFloaters(region, 2 * params.sizes.maxRadius(), tolerance, a.packing.pos,
+                               a.packing.radius);
+    a.porosity = porosity(a.packing.radius, area);
+    attempts.push_back(std::move(a));
+    return attempts.back();
+  };
+  // Porosity falls as the knob rises (roughly linearly). Try the densest
+  // first (the usual case: targets near random close packing), then bracket
+  // and refine by regula falsi; keep the attempt closest to the target.
+  const Real target = params.porosity;
+  const Real good = 0.25 * params.porosityTolerance;
+  if (params.density) {
+    pack(*params.density);
+  } else {
+    Attempt dense = {};
+    {
+      const Attempt& a = pack(1);
+      dense = {a.density, a.porosity, 0, {}};
+    }
+    if (target > dense.porosity + good && params.maxAttempts > 1) {
+      const Attempt& plain = pack(0);
+      Real dA = plain.density, pA = plain.porosity;
+      Real dB = dense.density, pB = dense.porosity;
+      if (target > pA + good && params.maxAttempts > 2) {
+        const Attempt& loose = pack(-1);
+        dB = dA, pB = pA;
+        dA = loose.density, pA = loose.porosity;
+      }
+      while (static_cast<int>(attempts.size()) < params.maxAttempts && pA > target + good &&
+             pB < target - good && pA > pB) {
+        const Real d = dA + (target - pA) * (dB - dA) / (pB - pA);
+        const Attempt& a = pack(d);
+        if (std::abs(a.porosity - target) <= good) break;
+        (a.porosity > target ? dA : dB) = d;
+        (a.porosity > target ? pA : pB) = a.porosity;
+      }
+    }
+  }
+  const auto best = std::min_element(attempts.begin(), attempts.end(), [&](const Attempt& a, const Attempt& b) {
+    return std::abs(a.porosity - target) < std::abs(b.porosity - target);
+  });
+  Packing out = std::move(best->packing);
+  out.report = measurePacking(region, params, out.pos, out.radius);
+  out.report.floatersRemoved = best->removed;
+  out.report.density = best->density;
+  out.report.attempts = static_cast<int>(attempts.size());
   return out;
 }
 

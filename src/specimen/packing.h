@@ -3,21 +3,24 @@
 //
 // Random dense packing of discs in a region (MODELS.md section 5).
 //
-// Method: a constructive advancing-front packing (after Feng, Han and Owen
-// 2003). Discs grow outwards from a start point; each new disc, its radius
-// drawn from the size distribution, is placed tangent to two existing discs
-// (or to one disc and the region's boundary) at the free position closest to
-// the start point, around the front disc closest to it. Every disc is
-// therefore born touching two neighbours and nothing is ever placed
-// overlapping, so the packing has no locked-in overlaps and needs no
-// relaxation, and contacts are exact tangencies (gaps ~1e-15 R), far inside any
-// contact tolerance used when installing bonds. The porosity is steered to the
-// target while the front advances: each placement compares the tangent-to-two
-// position with the densest (three-contact) positions for radii taken from a
-// short queue of drawn radii, and a feedback on the running porosity decides how
-// greedily to fill, which keeps the radii distribution (every drawn radius is
-// eventually placed) and reaches the target within a few thousandths.
-// Isolated discs are removed at the end and counted.
+// Method: a constructive advancing front (after Feng, Han and Owen 2003) that
+// sweeps the region from its boundary inwards. Every new disc is placed
+// tangent to two existing discs, or to one disc and the boundary, at the free
+// position farthest from a centre point, beside the front disc farthest from
+// it; the front starts at the boundary point farthest from the centre and ends
+// there. So the boundary layer is laid first, as a row that the bulk is then
+// deposited onto (a front that ends at a wall instead leaves a loose seam along it),
+// and nothing is ever placed overlapping: no locked-in overlaps, no relaxation,
+// and contacts are exact tangencies (gaps ~1e-15 R). A density knob in [-1, 1]
+// sets how often a placement takes, instead of the next drawn radius, the
+// queued radius that fits its pocket best, or the largest radius in range that
+// touches a third disc (a three-contact "pocket" disc); a histogram check on
+// those choices keeps the radii on the requested distribution. The porosity is
+// hit by a secant search on that knob over a few complete packings. The densest
+// setting gives a region porosity of about 0.17 for radii uniform in [1, 1.5]
+// (about 0.16 for [1, 2]), which is close to what any overlap-free random
+// packing reaches: a frictionless soft-disc packing compressed to jamming in the
+// same square gave 0.169. Discs left with too few contacts are removed and counted.
 #pragma once
 
 #include <cstdint>
@@ -50,19 +53,26 @@ struct SizeDistribution {
   Real meanSquareRadius() const;
   /// Inverse cumulative distribution: the radius at fraction u in [0, 1).
   Real sample(Real u) const;
+  /// Cumulative fraction of radii <= r.
+  Real cdf(Real r) const;
   /// Readable problems, empty if the table is valid.
   std::vector<std::string> validate() const;
 };
 
 struct PackingParams {
   SizeDistribution sizes = SizeDistribution::uniform(1e-6, 1.5e-6);
-  Real porosity = 0.16;            ///< target 2D porosity, in [0.12, 0.3]
+  Real porosity = 0.16;            ///< target region porosity, in [0.05, 0.4]
   Real porosityTolerance = 0.01;   ///< accepted |achieved - target|
   /// Gap below which two discs count as touching (unit: m); 0 means 1e-3 r_min.
   Real contactTolerance = 0;
   std::uint64_t seed = 1;          ///< same seed, same packing, bit for bit
-  /// Where the front starts (unit: m); default: the deepest point of the region.
-  std::optional<Vec2> start;
+  /// Centre of the sweep (unit: m): the front ends here. Default: the deepest
+  /// point of the region.
+  std::optional<Vec2> centre;
+  /// Fixed density knob in [-1, 1] (1 densest, 0 plain, -1 loosest); set, it
+  /// skips the porosity search and packs once.
+  std::optional<Real> density;
+  int maxAttempts = 6;             ///< complete packings the porosity search may try, >= 1
   /// Readable problems, empty if valid.
   std::vector<std::string> validate() const;
 };
@@ -73,18 +83,27 @@ struct PackingReport {
   Real regionArea = 0;          ///< (unit: m^2)
   Real targetPorosity = 0;
   Real porosity = 0;            ///< 1 - sum(pi r^2) / regionArea
+  /// Porosity of the bulk, the part more than 6 r_max inside (disc areas
+  /// assigned by centre): the material's own porosity, free of the boundary
+  /// layer and the layering next to it; 0 where that part is empty.
+  Real bulkPorosity = 0;
+  Real bulkArea = 0;            ///< area the bulk porosity is measured on (unit: m^2)
+  Real density = 0;             ///< the density knob used, in [-1, 1]
+  int attempts = 0;             ///< complete packings made by the porosity search
   Real contactTolerance = 0;    ///< gap counted as a contact (unit: m)
   std::size_t contactCount = 0;
   Real meanCoordination = 0;    ///< 2 contacts / particles, all particles
   Real interiorCoordination = 0;  ///< the same over interior particles (> 2 r_max inside)
   std::size_t interiorCount = 0;
   std::uint32_t minInteriorContacts = 0;  ///< fewest contacts of an interior particle
-  std::size_t floatersRemoved = 0;  ///< interior discs with < 2 contacts, other discs with 0
-  Real maxOverlapRatio = 0;     ///< max over contacts of overlap / min(r_i, r_j), >= 0
+  std::size_t floatersRemoved = 0;  ///< interior discs with < 2 contacts, others with 0
+  Real maxOverlapRatio = 0;     ///< max over pairs of overlap / min(r_i, r_j), >= 0
   Real maxCrossing = 0;         ///< largest boundary crossing of a disc (unit: m), >= 0
+  Real anisotropy = 0;          ///< fabric anisotropy of interior contacts (groups.h)
   Real radiusMean = 0;          ///< (unit: m)
   Real radiusMin = 0;           ///< (unit: m)
   Real radiusMax = 0;           ///< (unit: m)
+  Real sizeDeviation = 0;       ///< max |F_packed(r) - F_requested(r)| (Kolmogorov distance)
   /// Problems against MODELS.md section 5 (porosity, coordination >= 3.5, floaters,
   /// overlaps, crossings); empty when all criteria are met.
   std::vector<std::string> problems;
@@ -100,5 +119,9 @@ struct Packing {
 /// Pack discs into `region`. Deterministic: depends only on the arguments.
 /// Throws std::invalid_argument if params.validate() finds problems.
 Packing packDiscs(const Region& region, const PackingParams& params);
+
+/// Measure a packing (any, not only ours) against MODELS.md section 5.
+PackingReport measurePacking(const Region& region, const PackingParams& params,
+                             const std::vector<Vec2>& pos, const std::vector<Real>& radius);
 
 }  // namespace debond

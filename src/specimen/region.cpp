@@ -249,11 +249,20 @@ Real Region::areaAt(std::int32_t index) const {
       if (boxesDisjoint(boundsAt(n.left), boundsAt(n.right))) return areaAt(n.left);
       break;
   }
-  // Quadtree quadrature: a cell whose centre is farther from the boundary
-  // than its half-diagonal is wholly inside or outside (|distance| is a lower
-  // bound); at the finest level the inside fraction of a cut cell is
-  // estimated from the distance of its centre as 1/2 - d/h (exact for a
-  // straight axis-aligned boundary).
+  return quadratureArea(index, 0);
+}
+
+Real Region::areaDeeperThan(Real depth) const {
+  if (m_nodes.empty()) return 0;
+  return depth > 0 ? quadratureArea(root(), depth) : area();
+}
+
+// Quadtree quadrature of {p : d(p) < -depth}: a cell whose centre is farther
+// from that set's boundary than its half-diagonal is wholly inside or outside
+// (|distance| is a lower bound); at the finest level the inside fraction of a
+// cut cell is estimated from the distance of its centre as 1/2 - d/h (exact for
+// a straight axis-aligned boundary).
+Real Region::quadratureArea(std::int32_t index, Real depth) const {
   const Box box = boundsAt(index);
   const Real side = std::max(box.width(), box.height());
   if (!(side > 0)) return 0;
@@ -270,7 +279,7 @@ Real Region::areaAt(std::int32_t index) const {
     const Cell c = stack.back();
     stack.pop_back();
     const Real halfDiag = c.half * std::sqrt(Real(2));
-    const Real d = distanceAt(index, c.centre, halfDiag);
+    const Real d = distanceAt(index, c.centre, halfDiag + depth) + depth;
     const Real cellArea = 4 * c.half * c.half;
     if (d <= -halfDiag) {
       total += cellArea;

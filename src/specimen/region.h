@@ -82,6 +82,9 @@ class Region {
   /// Area (unit: m^2): exact for primitives and disjoint unions; otherwise adaptive
   /// quadrature on a quadtree, relative error about 1e-6 for smooth boundaries.
   Real area() const;
+  /// Area of the points at least `depth` inside (unit: m^2), by the quadrature;
+  /// depth 0 gives area().
+  Real areaDeeperThan(Real depth) const;
   /// A point well inside the region (for seeding): the centre of the largest
   /// inscribed disc found on a coarse grid.
   Vec2 interiorPoint() const;
@@ -94,6 +97,7 @@ class Region {
   Real distanceAt(std::int32_t node, Vec2 p, Real limit) const;
   Box boundsAt(std::int32_t node) const;
   Real areaAt(std::int32_t node) const;
+  Real quadratureArea(std::int32_t node, Real depth) const;
   std::int32_t root() const { return static_cast<std::int32_t>(m_nodes.size()) - 1; }
   static Region combine(const Region& a, const Region& b, Kind kind);
 

@@ -1,1 +1,11 @@
-# placeholder: sources of this layer are added here
+# SPDX-License-Identifier: MIT
+# Specimen generation: regions, random dense packing (advancing front),
+# regular lattices, groups and fabric.
+add_library(debond_specimen STATIC
+  src/specimen/region.cpp
+  src/specimen/advancing_front.cpp
+  src/specimen/packing.cpp
+  src/specimen/lattice.cpp
+  src/specimen/groups.cpp
+)
+target_link_libraries(debond_specimen PUBLIC debond_options)

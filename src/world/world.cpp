@@ -18,6 +18,8 @@
 
 #include <fmt/format.h>
 
+#include <omp.h>
+
 #include "core/parallel.h"
 
 namespace debond {
@@ -212,8 +214,24 @@ bool wallsMovedPastSkin(const World& w, Real skin) {
   return 2 * particleMax > skin || particleMax + wallMax > skin;
 }
 
+/// Deliver one interaction's force: on one thread straight onto the two
+/// particles, otherwise into its record for the ordered gather. Both add the
+/// contributions to each particle in record order, so both give the same bits.
+inline void deliver(World& w, bool scatter, std::size_t r, std::uint32_t i, std::uint32_t j,
+                    const ForceRecord& rec) {
+  if (!scatter) {
+    w.records[r] = rec;
+    return;
+  }
+  ParticleStore& P = w.particles;
+  P.force[i] -= rec.fj;
+  P.moment[i] += rec.mi;
+  P.force[j] += rec.fj;
+  P.moment[j] += rec.mj;
+}
+
 /// Stage: linear contacts into records; returns the friction work of the step.
-Real evaluateContacts(World& w) {
+Real evaluateContacts(World& w, bool scatter) {
   const ParticleStore& P = w.particles;
   ContactStore& C = w.contacts;
   const std::size_t blocks = blockCount(C.size(), kBlock);
@@ -228,15 +246,15 @@ Real evaluateContacts(World& w) {
       const Real reach = P.radius[i] + P.radius[j];
       if (lengthSq(P.pos[j] - P.pos[i]) >= reach * reach) {
         C.shear[c] = 0;
-        w.records[c] = {};
+        if (!scatter) w.records[c] = {};
         continue;
       }
       const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
                                        P.vel[j], P.spin[i], P.spin[j], dt);
       const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
       friction += r.frictionWork;
-      w.records[c] = {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]),
-                      momentOnJ(f, r.force, P.pos[j])};
+      deliver(w, scatter, c, i, j,
+              {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]), momentOnJ(f, r.force, P.pos[j])});
     }
     w.blockScratch[blk] = friction;
   });
@@ -250,7 +268,7 @@ struct BondStageTotals {
 
 /// Stage: one bond model's loop into records.
 template <class Store>
-BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset) {
+BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset, bool scatter) {
   using M = typename Store::Model;
   const ParticleStore& P = w.particles;
   const std::size_t blocks = blockCount(B.size(), kBlock);
@@ -262,7 +280,7 @@ BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset) {
     for (std::size_t b = begin; b < end; ++b) {
       BondState& s = B.state[b];
       if (s.status == BondStatus::Broken) {
-        w.records[offset + b] = {};
+        if (!scatter) w.records[offset + b] = {};
         continue;
       }
       const std::uint32_t i = B.i[b], j = B.j[b];
@@ -271,8 +289,8 @@ BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset) {
       const BondStepResult r = M::step(B.coeffs[b], f, s);
       dissipated += r.dissipated;
       if (r.broke || r.yielded) events += 1;
-      w.records[offset + b] = {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]),
-                               momentOnJ(f, r.force, P.pos[j])};
+      deliver(w, scatter, offset + b, i, j,
+              {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]), momentOnJ(f, r.force, P.pos[j])});
     }
     partial[2 * blk] = dissipated;
     partial[2 * blk + 1] = events;
@@ -305,7 +323,7 @@ bool wallContactPoint(const World& w, std::size_t c, Vec2& xw) {
 }
 
 /// Stage: disc-wall contacts into records (serial: walls touch few discs).
-Real evaluateWallContacts(World& w, std::size_t offset) {
+Real evaluateWallContacts(World& w, std::size_t offset, bool scatter) {
   const ParticleStore& P = w.particles;
   WallContactStore& C = w.wallContacts;
   Real friction = 0;
@@ -319,7 +337,7 @@ Real evaluateWallContacts(World& w, std::size_t offset) {
     Vec2 xw;
     if (!wallContactPoint(w, c, xw)) {
       C.shear[c] = 0;
-      w.records[offset + c] = {};
+      if (!scatter) w.records[offset + c] = {};
       continue;
     }
     const ContactFrame f = makeWallFrame(xw, wall.velocity, P.pos[p], P.radius[p], P.vel[p],
@@ -327,7 +345,13 @@ Real evaluateWallContacts(World& w, std::size_t offset) {
     const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
     friction += r.frictionWork;
     const Vec2 fj = forceOnJ(f, r.force);
-    w.records[offset + c] = {fj, 0, momentOnJ(f, r.force, P.pos[p])};
+    const Spin mj = momentOnJ(f, r.force, P.pos[p]);
+    if (scatter) {
+      w.particles.force[p] += fj;
+      w.particles.moment[p] += mj;
+    } else {
+      w.records[offset + c] = {fj, 0, mj};
+    }
     wall.force -= fj;
     wall.moment += cross(xw - (wall.reference + wall.displacement), -fj);
   }
@@ -361,7 +385,7 @@ inline Real advance(Real vOld, Real force, Real mass, Real invMass, bool fixed, 
 }
 
 /// Stage: gather the records per particle, damp, integrate (leapfrog).
-ParticleStageTotals integrateParticles(World& w) {
+ParticleStageTotals integrateParticles(World& w, bool scatter) {
   ParticleStore& P = w.particles;
   const std::size_t n = P.size();
   const std::size_t blocks = blockCount(n, kBlock);
@@ -373,9 +397,10 @@ ParticleStageTotals integrateParticles(World& w) {
   parallelForBlocks(n, kBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
     Real kin = 0, damp = 0, fix = 0, body = 0, disp = 0, bad = 0;
     for (std::size_t p = begin; p < end; ++p) {
-      Vec2 f{};
-      Real m = 0;
-      for (std::uint32_t k = w.incidenceStart[p]; k < w.incidenceStart[p + 1]; ++k) {
+      Vec2 f = scatter ? P.force[p] : Vec2{};
+      Real m = scatter ? P.moment[p] : 0;
+      for (std::uint32_t k = scatter ? w.incidenceStart[p + 1] : w.incidenceStart[p];
+           k < w.incidenceStart[p + 1]; ++k) {
         const std::uint32_t e = w.incidence[k];
         const ForceRecord& r = rec[e >> 1];
         if (e & 1u) {
@@ -565,17 +590,22 @@ std::uint32_t step(World& w) {
     status |= kStepDtAboveEstimate;
 
   const RecordLayout L = layoutOf(w);
-  Real friction = evaluateContacts(w);
+  const bool scatter = omp_get_max_threads() == 1;
+  if (scatter) {
+    std::fill(w.particles.force.begin(), w.particles.force.end(), Vec2{});
+    std::fill(w.particles.moment.begin(), w.particles.moment.end(), Spin{0});
+  }
+  Real friction = evaluateContacts(w, scatter);
   BondStageTotals bondTotals;
   std::size_t m = 0;
   forEachStore(w.bonds, [&](auto& store) {
-    const BondStageTotals t = evaluateBonds(w, store, L.bondOffset[m++]);
+    const BondStageTotals t = evaluateBonds(w, store, L.bondOffset[m++], scatter);
     bondTotals.dissipated += t.dissipated;
     bondTotals.events = bondTotals.events || t.events;
   });
-  friction += evaluateWallContacts(w, L.walls);
+  friction += evaluateWallContacts(w, L.walls, scatter);
 
-  const ParticleStageTotals pt = integrateParticles(w);
+  const ParticleStageTotals pt = integrateParticles(w, scatter);
 
   // Walls: work done on the particles over this step, then move.
   Real wallWork = 0;

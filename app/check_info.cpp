@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// `debond check` (validate a scenario and print it resolved, running
+// nothing) and `debond info` (summary of a finished run).
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "app/commands.h"
+#include "io/json_summary.h"
+#include "scenario/parse.h"
+#include "setup/build_world.h"
+
+namespace debond {
+
+int checkCommand(const std::string& scenario, const std::vector<std::string>& overrides) {
+  const ParseResult parsed = parseScenario(scenario, overrides);
+  if (!parsed.scenario) {
+    for (const auto& d : parsed.errors) fmt::print(stderr, "{}\n", formatDiagnostic(d));
+    return 2;
+  }
+  fmt::print("{}", formatScenario(*parsed.scenario));
+  fmt::print(stderr, "{}: ok\n", scenario);
+  return 0;
+}
+
+int infoCommand(const std::string& runDir) {
+  const auto path = std::filesystem::path(runDir) / "summary.json";
+  if (!std::filesystem::exists(path)) {
+    fmt::print(stderr, "debond: {} has no summary.json (not a finished run folder)\n", runDir);
+    return 2;
+  }
+  try {
+    const auto s = readJsonFile(path);
+    fmt::print("{}\n", s.dump(2));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "debond: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace debond

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The commands of the `debond` program, one file each.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace debond {
+
+struct RunOptions {
+  std::string scenario;
+  std::string outDir;
+  std::vector<std::string> overrides;  ///< "key.path=value"
+  bool force = false;
+  std::string sourceDir;               ///< where scripts/ lives
+};
+
+/// Exit codes: 0 done, 1 the run failed, 2 bad input.
+int runCommand(const RunOptions& opt);
+int checkCommand(const std::string& scenario, const std::vector<std::string>& overrides);
+int infoCommand(const std::string& runDir);
+
+}  // namespace debond

@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// formatScenario (parse.h): the resolved ScenarioDef written back as TOML,
+// in the layout of docs/scenarios.md, every value in SI with its unit in a
+// comment, for `debond check`. It must re-parse to the same def, bit for bit:
+// reals are written as the shortest decimal that reads back to the same
+// double (fmt's "{}"), and angles as the shortest number of degrees whose
+// conversion gives back the same radians (else as a "... rad" string).
+// Keys of other variants (another specimen kind or bond model) are left out;
+// alternatives that are 0 (not given) are left out too.
+#include <cstdlib>
+
+#include <fmt/format.h>
+
+#include "scenario/parse.h"
+
+namespace debond {
+
+namespace {
+
+// Shortest round-trip decimal; large round numbers in exponent form
+// ("6e+10", not "60000000000"), which TOML reads as the same float.
+std::string num(Real v) {
+  const std::string s = fmt::format("{}", v);
+  if (s.find_first_of("e.ni") != std::string::npos || s.size() < 7 ||
+      s.compare(s.size() - 4, 4, "0000") != 0)
+    return s;
+  const bool negative = s.front() == '-';
+  const std::string digits = s.substr(negative ? 1 : 0);
+  const std::string significant = digits.substr(0, digits.find_last_not_of('0') + 1);
+  const std::size_t exponent = digits.size() - 1;
+  const std::string mantissa =
+      significant.size() > 1 ? significant.substr(0, 1) + "." + significant.substr(1) : significant;
+  const std::string out = fmt::format("{}{}e+{:02}", negative ? "-" : "", mantissa, exponent);
+  return std::strtod(out.c_str(), nullptr) == v ? out : s;
+}
+
+std::string vec(Vec2 v) { return fmt::format("[{}, {}]", num(v.x), num(v.y)); }
+
+std::string degrees(Real rad) {
+  for (int digits = 1; digits <= 17; ++digits) {
+    const double deg = std::strtod(fmt::format("{:.{}g}", rad * 180 / kPi, digits).c_str(), nullptr);
+    if (deg * (kPi / 180) == rad) return num(deg);
+  }
+  return fmt::format("\"{} rad\"", num(rad));
+}
+
+std::string quote(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+          out += fmt::format("\\u{:04X}", static_cast<unsigned char>(c));
+        else
+          out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string stringArray(const std::vector<std::string>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + quote(v[i]);
+  return out + "]";
+}
+
+std::string region(const RegionDef& r) {
+  switch (r.shape) {
+    case RegionDef::Shape::Rectangle:
+      return fmt::format("{{ shape = \"rectangle\", min = {}, max = {} }}", vec(r.min), vec(r.max));
+    case RegionDef::Shape::Ellipse:
+      return fmt::format("{{ shape = \"ellipse\", center = {}, semi_axes = {} }}", vec(r.center),
+                         vec(r.semiAxes));
+    case RegionDef::Shape::HalfEllipse:
+      return fmt::format("{{ shape = \"half_ellipse\", center = {}, semi_axes = {}, half = \"{}\" }}",
+                         vec(r.center), vec(r.semiAxes), r.upperHalf ? "upper" : "lower");
+    case RegionDef::Shape::Union:
+    case RegionDef::Shape::Difference: {
+      std::string parts;
+      for (std::size_t i = 0; i < r.parts.size(); ++i) parts += (i ? ", " : "") + region(r.parts[i]);
+      return fmt::format("{{ shape = \"{}\", parts = [{}] }}",
+                         r.shape == RegionDef::Shape::Union ? "union" : "difference", parts);
+    }
+  }
+  return "{}";
+}
+
+// Appends "key = value  # comment" lines.
+struct Writer {
+  std::string out;
+  void line(std::string_view key, const std::string& value, std::string_view unit = {}) {
+    out += fmt::format("{} = {}", key, value);
+    if (!unit.empty()) out += fmt::format("  # {}", unit);
+    out += '\n';
+  }
+  void header(std::string_view h) { out += fmt::format("\n{}\n", h); }
+};
+
+void writeBond(Writer& w, const BondDef& b) {
+  const bool parallel = b.model == "parallel_bond";
+  const char* stiffnessUnit = parallel ? "Pa/m" : "N/m";
+  const char* strengthUnit = parallel ? "Pa" : "N";
+  w.header("[[bonds.rule]]");
+  w.line("groups", stringArray({b.groupA, b.groupB}));
+  w.line("kind", quote(b.kind));
+  w.line("model", quote(b.model));
+  if (b.modulus > 0) w.line("modulus", num(b.modulus), "Pa");
+  if (b.stiffness > 0) w.line("stiffness", num(b.stiffness), stiffnessUnit);
+  if (b.shearStiffness > 0) w.line("shear_stiffness", num(b.shearStiffness), stiffnessUnit);
+  w.line("stiffness_ratio", num(b.stiffnessRatio), "Kn / Ks");
+  if (b.model == "contact_bond") {
+    w.line("tensile_strength", num(b.tensileStrength), "N");
+    w.line("shear_strength", num(b.shearStrength), "N");
+  } else if (parallel) {
+    w.line("tensile_strength", num(b.tensileStrength), strengthUnit);
+    if (b.shearStrength > 0) w.line("shear_strength", num(b.shearStrength), strengthUnit);
+    if (b.cohesion > 0) w.line("cohesion", num(b.cohesion), "Pa");
+    if (b.frictionAngle > 0) w.line("friction_angle_deg", degrees(b.frictionAngle), "deg");
+    w.line("radius_multiplier", num(b.radiusMultiplier), "lambda");
+    w.line("moment_factor", num(b.momentFactor), "beta");
+  } else {
+    if (b.tensileStrength > 0) w.line("tensile_strength", num(b.tensileStrength), "N");
+    if (b.tensileStress > 0) w.line("tensile_stress", num(b.tensileStress), "Pa");
+    if (b.shearStrength > 0) w.line("shear_strength", num(b.shearStrength), "N");
+    if (b.shearStress > 0) w.line("shear_stress", num(b.shearStress), "Pa");
+    if (b.maxPlasticDisp > 0) w.line("max_plastic_disp", num(b.maxPlasticDisp), "m");
+    if (b.fractureEnergy > 0) w.line("fracture_energy", num(b.fractureEnergy), "J/m^2");
+  }
+}
+
+void writeSpecimen(Writer& w, const SpecimenDef& sp) {
+  static const char* const kKinds[] = {"random", "hexagonal", "square", "file"};
+  w.header("[specimen]");
+  w.line("kind", quote(kKinds[static_cast<int>(sp.kind)]));
+  if (sp.kind == SpecimenDef::Kind::File) {
+    w.line("file", quote(sp.file));
+    return;
+  }
+  w.line("region", region(sp.region), "m");
+  if (sp.kind == SpecimenDef::Kind::Random) {
+    w.line("radius_min", num(sp.radiusMin), "m");
+    w.line("radius_max", num(sp.radiusMax), "m");
+    w.line("porosity", num(sp.porosity));
+    w.line("seed", fmt::format("{}", sp.seed));
+  } else {
+    w.line("radius", num(sp.radius), "m");
+  }
+}
+
+}  // namespace
+
+std::string formatScenario(const ScenarioDef& s) {
+  Writer w;
+  w.out = fmt::format("# Resolved scenario{}: includes merged, overrides applied, SI units.\n",
+                      s.file.empty() ? "" : " from " + s.file);
+  w.line("name", quote(s.name));
+  w.line("type", quote(s.type));
+
+  w.header("[world]");
+  w.line("thickness", num(s.thickness), "m");
+  w.line("gravity", vec(s.gravity), "m/s^2");
+  w.line("density_scale", num(s.densityScale));
+  w.header("[world.damping]");
+  w.line("local", num(s.localDamping));
+  w.line("viscous", num(s.viscousDamping), "1/s");
+  w.header("[world.time_step]");
+  w.line("safety", num(s.timeStepSafety));
+  w.line("fixed", num(s.fixedTimeStep), "s; 0 = estimated");
+
+  for (const MaterialDef& m : s.materials) {
+    w.header("[[material]]");
+    w.line("name", quote(m.name));
+    w.line("density", num(m.density), "kg/m^3");
+    if (m.contactModulus > 0) w.line("contact_modulus", num(m.contactModulus), "Pa");
+    if (m.contactStiffness > 0) w.line("contact_stiffness", num(m.contactStiffness), "N/m");
+    w.line("stiffness_ratio", num(m.stiffnessRatio), "Kn / Ks");
+    w.line("friction", num(m.friction));
+  }
+  for (const GroupDef& g : s.groups) {
+    w.header("[[group]]");
+    w.line("name", quote(g.name));
+    w.line("material", quote(g.material));
+    if (g.region) w.line("region", region(*g.region), "m");
+  }
+  writeSpecimen(w, s.specimen);
+
+  w.header("[bonds]");
+  w.line("gap_tolerance", num(s.bondGapTolerance), "m");
+  for (const BondDef& b : s.bonds) writeBond(w, b);
+
+  for (const BoundaryDef& b : s.boundaries) {
+    w.header("[[boundary]]");
+    w.line("name", quote(b.name));
+    std::string select = "{";
+    if (!b.select.groups.empty()) select += " groups = " + stringArray(b.select.groups);
+    if (b.select.region)
+      select += std::string(b.select.groups.empty() ? "" : ",") + " region = " + region(*b.select.region);
+    w.line("select", select + (select.size() > 1 ? " }" : "}"));
+    std::vector<std::string> fix;
+    if (b.fixVx) fix.push_back("vx");
+    if (b.fixVy) fix.push_back("vy");
+    if (b.fixSpin) fix.push_back("spin");
+    w.line("fix", stringArray(fix));
+    w.line("velocity", vec(b.velocity), "m/s");
+    w.line("spin", num(b.spin), "rad/s");
+  }
+  for (const WallDef& wall : s.walls) {
+    w.header("[[wall]]");
+    w.line("name", quote(wall.name));
+    std::string points = "[";
+    for (std::size_t i = 0; i < wall.points.size(); ++i) points += (i ? ", " : "") + vec(wall.points[i]);
+    w.line("points", points + "]", "m");
+    w.line("velocity", vec(wall.velocity), "m/s");
+    w.line("stiffness", num(wall.stiffness), "N/m; 0 = stiffness_factor x stiffest contact");
+    w.line("stiffness_factor", num(wall.stiffnessFactor));
+    w.line("stiffness_ratio", num(wall.stiffnessRatio));
+    w.line("friction", num(wall.friction));
+  }
+
+  const BladeDef& b = s.blade;
+  w.header("[blade]");
+  w.line("enabled", b.enabled ? "true" : "false");
+  w.line("style", quote(b.style));
+  w.line("face_angle_deg", degrees(b.faceAngle), "deg");
+  w.line("wedge_angle_deg", degrees(b.wedgeAngle), "deg");
+  w.line("tip_gap", num(b.tipGap), "m");
+  w.line("height", num(b.height), "m; 0 = to the droplet top");
+  w.line("clearance", num(b.clearance), "m");
+  w.line("velocity", num(b.velocity), "m/s");
+  w.line("travel", num(b.travel), "m");
+  w.line("stiffness_factor", num(b.stiffnessFactor));
+  w.line("friction", num(b.friction));
+
+  w.header("[stop]");
+  w.line("time", num(s.stop.time), "s; 0 = none");
+  w.line("steps", fmt::format("{}", s.stop.steps), "0 = none");
+  w.line("displacement", num(s.stop.displacement), "m; 0 = none");
+  w.line("force_drop_fraction", num(s.stop.forceDropFraction), "0 = none");
+
+  const OutputDef& o = s.output;
+  w.header("[output]");
+  w.line("record_every", fmt::format("{}", o.recordEvery), "steps; 0 = about 1000 rows");
+  w.line("vtu_every", fmt::format("{}", o.vtuEvery), "steps; 0 = none");
+  w.line("checkpoint_every", fmt::format("{}", o.checkpointEvery), "steps; 0 = by time");
+  w.line("checkpoint_minutes", num(o.checkpointMinutes), "minutes");
+  std::string pictures = "[";
+  for (std::size_t i = 0; i < o.pictureAt.size(); ++i) pictures += (i ? ", " : "") + num(o.pictureAt[i]);
+  w.line("picture_at", pictures + "]", "m of loading displacement");
+  w.line("contact_network", o.contactNetwork ? "true" : "false");
+  return w.out;
+}
+
+}  // namespace debond

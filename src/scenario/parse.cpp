@@ -1,0 +1,328 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// parseScenario (parse.h): load the tree with its includes (tree.h), apply
+// the overrides, then read the sections in a fixed order, materials before
+// groups and groups before anything that names them, so that every name can
+// be checked where it is used. This file reads the top level, [world],
+// [[material]], [[group]], [specimen], [stop] and [output]; bonds.cpp,
+// loading.cpp and regions.cpp read the rest. Everything that could throw is
+// inside one try block: a failure there is reported as an internal error
+// diagnostic, never thrown to the caller.
+#include "scenario/parse.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "scenario/sections.h"
+#include "scenario/suggest.h"
+#include "scenario/tree.h"
+
+namespace debond {
+
+namespace fs = std::filesystem;
+
+std::string positionOf(const toml::node& n) {
+  const toml::source_region& s = n.source();
+  return fmt::format("{}:{}", s.path ? *s.path : std::string(kCommandLine), s.begin.line);
+}
+
+void forEachEntry(TableReader& r, std::string_view key,
+                  const std::function<void(const toml::table&, const std::string&)>& fn) {
+  const toml::node* n = r.node(key);
+  if (!n) return;
+  const auto* a = n->as_array();
+  if (!a) {
+    r.error(key, fmt::format("expected an array of tables ([[{}]]), got {}", r.keyPath(key),
+                             typeName(*n)));
+    return;
+  }
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (const auto* t = e.as_table())
+      fn(*t, indexPath(r.keyPath(key), i));
+    else
+      r.sink().add(e.source(), indexPath(r.keyPath(key), i),
+                   fmt::format("expected a table, got {}", typeName(e)));
+  }
+}
+
+bool checkNames(TableReader& r, std::string_view key, const std::vector<std::string>& names,
+                const std::vector<std::string>& defined, std::string_view what, bool wildcard) {
+  bool ok = true;
+  const toml::node* n = r.table().get(key);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
+    if ((wildcard && name == "*") ||
+        std::find(defined.begin(), defined.end(), name) != defined.end())
+      continue;
+    const toml::node* at = n && n->is_array() ? n->as_array()->get(i) : n;
+    std::string known;
+    for (const std::string& d : defined) known += (known.empty() ? "'" : ", '") + d + "'";
+    r.sink().add(at ? at->source() : r.table().source(),
+                 n && n->is_array() ? indexPath(r.keyPath(key), i) : r.keyPath(key),
+                 fmt::format("unknown {} '{}'{}{}", what, name, didYouMean(name, defined),
+                             defined.empty() ? fmt::format(" (no {} is defined)", what)
+                                             : fmt::format(" (defined: {})", known)));
+    ok = false;
+  }
+  return ok;
+}
+
+namespace {
+
+void readWorld(TableReader& top, ScenarioDef& s) {
+  const toml::table* t = top.subtable("world");
+  if (!t) return;
+  TableReader r(top.sink(), *t, "world");
+  r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
+  r.vec2("gravity", s.gravity, quantity::kAcceleration);
+  r.real("density_scale", s.densityScale, quantity::kNumber, Bounds::positive());
+  if (const toml::table* d = r.subtable("damping")) {
+    TableReader q(r.sink(), *d, "world.damping");
+    q.real("local", s.localDamping, quantity::kNumber, Bounds::range(0, 1, false, true));
+    q.real("viscous", s.viscousDamping, quantity::kRate, Bounds::nonNegative());
+    q.finish();
+  }
+  if (const toml::table* d = r.subtable("time_step")) {
+    TableReader q(r.sink(), *d, "world.time_step");
+    q.real("safety", s.timeStepSafety, quantity::kNumber, Bounds::range(0, 1, true, false));
+    q.real("fixed", s.fixedTimeStep, quantity::kTime, Bounds::nonNegative());
+    q.finish();
+  }
+  r.finish();
+}
+
+// "name" of an array-of-tables entry: required, not empty, unique.
+bool readName(TableReader& q, std::string& name,
+              std::vector<std::pair<std::string, const toml::node*>>& seen, std::string_view what) {
+  if (!q.text("name", name, Need::Required)) return false;
+  if (name.empty()) {
+    q.error("name", fmt::format("{} name must not be empty", what));
+    return false;
+  }
+  const auto prev =
+      std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == name; });
+  if (prev != seen.end()) {
+    q.error("name", fmt::format("{} '{}' is already defined at {}", what, name,
+                                positionOf(*prev->second)));
+    return false;
+  }
+  seen.emplace_back(name, q.table().get("name"));
+  return true;
+}
+
+void readMaterials(TableReader& top, ScenarioDef& s, std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, const toml::node*>> seen;
+  forEachEntry(top, "material", [&](const toml::table& t, const std::string& path) {
+    TableReader q(top.sink(), t, path);
+    MaterialDef m;
+    if (readName(q, m.name, seen, "material")) names.push_back(m.name);
+    q.real("density", m.density, quantity::kDensity, Bounds::positive());
+    const bool modulusFine =
+        q.real("contact_modulus", m.contactModulus, quantity::kPressure, Bounds::nonNegative()) ||
+        !q.has("contact_modulus");
+    const bool stiffnessFine = q.real("contact_stiffness", m.contactStiffness,
+                                      quantity::kStiffness, Bounds::nonNegative()) ||
+                               !q.has("contact_stiffness");
+    if (modulusFine && stiffnessFine) {
+      if (m.contactModulus > 0 && m.contactStiffness > 0)
+        q.error("contact_stiffness", "give 'contact_modulus' or 'contact_stiffness', not both");
+      else if (!(m.contactModulus > 0) && !(m.contactStiffness > 0))
+        q.error(q.has("contact_modulus") ? "contact_modulus" : "contact_stiffness",
+                fmt::format("give 'contact_modulus' (Pa) or 'contact_stiffness' (N/m), > 0, {}",
+                            q.where()));
+    }
+    q.real("stiffness_ratio", m.stiffnessRatio, quantity::kNumber, Bounds::positive());
+    q.real("friction", m.friction, quantity::kNumber, Bounds::range(0, 10, false, false));
+    q.finish();
+    s.materials.push_back(std::move(m));
+  });
+  if (s.materials.empty() && (!top.has("material") || top.table().get("material")->is_array()))
+    top.error("material", "no [[material]] is defined; a scenario needs at least one");
+}
+
+void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>& materials,
+                std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, const toml::node*>> seen;
+  const toml::table* rest = nullptr;  // the group without a region
+  std::string restName;
+  forEachEntry(top, "group", [&](const toml::table& t, const std::string& path) {
+    TableReader q(top.sink(), t, path);
+    GroupDef g;
+    if (readName(q, g.name, seen, "group")) names.push_back(g.name);
+    if (q.text("material", g.material, Need::Required))
+      checkNames(q, "material", {g.material}, materials, "material", false);
+    RegionDef region;
+    if (readRegion(q, "region", region, Need::Optional)) g.region = std::move(region);
+    if (!q.has("region")) {
+      if (rest)
+        q.error("name", fmt::format("groups '{}' (at {}) and '{}' both have no region; only one "
+                                    "group may take the rest of the specimen",
+                                    restName, positionOf(*rest), g.name));
+      rest = &t;
+      restName = g.name;
+    }
+    q.finish();
+    s.groups.push_back(std::move(g));
+  });
+  if (s.groups.empty() && (!top.has("group") || top.table().get("group")->is_array()))
+    top.error("group", "no [[group]] is defined; a scenario needs at least one");
+}
+
+void readSpecimen(TableReader& top, SpecimenDef& sp) {
+  const toml::table* t = top.subtable("specimen", Need::Required);
+  if (!t) return;
+  TableReader r(top.sink(), *t, "specimen");
+  using Kind = SpecimenDef::Kind;
+  const std::vector<std::pair<std::string, Kind>> kinds = {{"random", Kind::Random},
+                                                           {"hexagonal", Kind::Hexagonal},
+                                                           {"square", Kind::Square},
+                                                           {"file", Kind::File}};
+  const bool hasKind = r.choice("kind", sp.kind, kinds, Need::Required);
+  const bool random = !hasKind || sp.kind == Kind::Random;
+  const bool lattice = !hasKind || sp.kind == Kind::Hexagonal || sp.kind == Kind::Square;
+  const bool file = !hasKind || sp.kind == Kind::File;
+  std::string kindName;
+  for (const auto& [name, k] : kinds)
+    if (k == sp.kind) kindName = name;
+  const std::string notHere = fmt::format("to specimen kind '{}'", kindName);
+  if (random || lattice) {
+    readRegion(r, "region", sp.region, hasKind ? Need::Required : Need::Optional);
+  } else {
+    r.notHere("region", notHere + " (the file gives the geometry)");
+  }
+  if (random) {
+    const bool lo = r.real("radius_min", sp.radiusMin, quantity::kLength, Bounds::positive()) ||
+                    !r.has("radius_min");
+    const bool hi = r.real("radius_max", sp.radiusMax, quantity::kLength, Bounds::positive()) ||
+                    !r.has("radius_max");
+    if (lo && hi && sp.radiusMin > sp.radiusMax)
+      r.error(r.has("radius_min") ? "radius_min" : "radius_max",
+              fmt::format("radius_min ({} m) is larger than radius_max ({} m)", sp.radiusMin,
+                          sp.radiusMax));
+    r.real("porosity", sp.porosity, quantity::kNumber, Bounds::range(0, 0.5, true, true));
+    std::int64_t seed = static_cast<std::int64_t>(sp.seed);
+    if (r.integer("seed", seed, Bounds::nonNegative())) sp.seed = static_cast<std::uint64_t>(seed);
+  } else {
+    for (const char* k : {"radius_min", "radius_max", "porosity", "seed"})
+      r.notHere(k, notHere + " (it is a key of kind 'random')");
+  }
+  if (lattice)
+    r.real("radius", sp.radius, quantity::kLength, Bounds::positive(),
+           hasKind ? Need::Required : Need::Optional);
+  else
+    r.notHere("radius", notHere + " (it is a key of kinds 'hexagonal' and 'square')");
+  if (file) {
+    if (r.text("file", sp.file, hasKind ? Need::Required : Need::Optional)) {
+      // Relative to the file that gives the key; stored absolute, so that
+      // formatScenario's output means the same file wherever it is written.
+      const toml::source_region& src = r.table().get("file")->source();
+      fs::path p(sp.file);
+      if (p.is_relative() && src.path && *src.path != kCommandLine)
+        p = fs::path(*src.path).parent_path() / p;
+      std::error_code ec;
+      p = fs::absolute(p, ec).lexically_normal();
+      sp.file = p.string();
+      if (!fs::exists(p, ec)) r.error("file", fmt::format("specimen file '{}' does not exist", sp.file));
+    }
+  } else {
+    r.notHere("file", notHere + " (it is a key of kind 'file')");
+  }
+  r.finish();
+}
+
+void readStop(TableReader& top, StopDef& st) {
+  const toml::table* t = top.subtable("stop");
+  if (!t) {
+    if (!top.has("stop"))
+      top.error("stop", "missing [stop]: give at least one of time, steps, displacement or "
+                        "force_drop_fraction");
+    return;
+  }
+  TableReader r(top.sink(), *t, "stop");
+  bool fine = true;
+  fine &= r.real("time", st.time, quantity::kTime, Bounds::nonNegative()) || !r.has("time");
+  fine &= r.integer("steps", st.steps) || !r.has("steps");
+  fine &= r.real("displacement", st.displacement, quantity::kLength, Bounds::nonNegative()) ||
+          !r.has("displacement");
+  fine &= r.real("force_drop_fraction", st.forceDropFraction, quantity::kNumber,
+                 Bounds::range(0, 1, false, true)) ||
+          !r.has("force_drop_fraction");
+  if (fine && !(st.time > 0) && st.steps <= 0 && !(st.displacement > 0) &&
+      !(st.forceDropFraction > 0))
+    top.error("stop", "[stop] has no condition: give at least one of time, steps, displacement "
+                      "or force_drop_fraction (> 0)");
+  r.finish();
+}
+
+void readOutput(TableReader& top, OutputDef& o) {
+  const toml::table* t = top.subtable("output");
+  if (!t) return;
+  TableReader r(top.sink(), *t, "output");
+  r.integer("record_every", o.recordEvery);
+  r.integer("vtu_every", o.vtuEvery);
+  r.integer("checkpoint_every", o.checkpointEvery);
+  r.real("checkpoint_minutes", o.checkpointMinutes, quantity::kNumber, Bounds::positive());
+  r.realList("picture_at", o.pictureAt, quantity::kLength, Bounds::nonNegative());
+  r.boolean("contact_network", o.contactNetwork);
+  r.finish();
+}
+
+void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink) {
+  TableReader r(sink, root, "");
+  // The loader consumed every file's include list; one left is a --set.
+  r.notHere("include", "in a --set override (includes are merged before overrides)");
+  s.name = fs::path(s.file).stem().string();
+  if (r.text("name", s.name) &&
+      (s.name.empty() || s.name == "." || s.name == ".." ||
+       s.name.find_first_of("/\\") != std::string::npos))
+    r.error("name", fmt::format("name '{}' must be a plain folder name (no '/' or '\\')", s.name));
+  r.choice("type", s.type,
+           {{"generic", "generic"}, {"tension", "tension"}, {"microbond", "microbond"},
+            {"dcb", "dcb"}});
+  readWorld(r, s);
+  std::vector<std::string> materials, groups;
+  readMaterials(r, s, materials);
+  readGroups(r, s, materials, groups);
+  readSpecimen(r, s.specimen);
+  readBonds(r, groups, s);
+  readBoundaries(r, groups, s);
+  readWalls(r, s);
+  readBlade(r, s.blade);
+  readStop(r, s.stop);
+  readOutput(r, s.output);
+  r.finish();
+}
+
+}  // namespace
+
+ParseResult parseScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  DiagnosticSink sink(path);
+  ParseResult result;
+  try {
+    std::optional<toml::table> root = loadScenarioTree(path, sink);
+    if (root) {
+      applyOverrides(*root, overrides, sink);
+      ScenarioDef s;
+      s.file = path;
+      readScenario(*root, s, sink);
+      if (sink.empty()) result.scenario = std::move(s);
+    }
+  } catch (const std::exception& e) {
+    sink.add(Diagnostic{path, 0, 0, "", fmt::format("internal error while parsing: {}", e.what())});
+  }
+  result.errors = std::move(sink.list());
+  if (!result.errors.empty()) result.scenario.reset();
+  return result;
+}
+
+std::string formatDiagnostic(const Diagnostic& d) {
+  std::string out = fmt::format("{}:{}:{}: ", d.file, d.line, d.column);
+  if (!d.key.empty()) out += d.key + ": ";
+  return out + d.message;
+}
+
+}  // namespace debond

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: MIT
+# Tests of the scenario parser. Suites are named Scenario*, so `ctest -R Scenario`
+# runs them. The scenario files they read live in tests/scenario/good and bad.
+set(DEBOND_TEST_LIBS debond_scenario)
+debond_add_test_exe(debond_tests_scenario
+  scenario/test_bad_scenarios.cpp
+  scenario/test_parse.cpp
+  scenario/test_units.cpp
+)
+target_compile_definitions(debond_tests_scenario PRIVATE
+  DEBOND_SCENARIO_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenario")
