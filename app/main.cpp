@@ -26,6 +26,11 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--force", run.force, "if the output folder exists, use the next free suffix");
   runCmd->add_option("--threads", threads, "OpenMP threads");
 
+  std::string resumeDir;
+  auto* resumeCmd = app.add_subcommand("resume", "continue a stopped run from its last checkpoint");
+  resumeCmd->add_option("dir", resumeDir, "run folder")->required()->check(CLI::ExistingDirectory);
+  resumeCmd->add_option("--threads", threads, "OpenMP threads");
+
   std::string checkFile;
   std::vector<std::string> checkSet;
   auto* checkCmd = app.add_subcommand("check", "validate a scenario and print it resolved");
@@ -44,6 +49,7 @@ int main(int argc, char** argv) {
   }
   if (threads > 0) omp_set_num_threads(threads);
   if (*runCmd) return debond::runCommand(run);
+  if (*resumeCmd) return debond::resumeCommand(resumeDir, run.sourceDir);
   if (*checkCmd) return debond::checkCommand(checkFile, checkSet);
   if (*infoCmd) return debond::infoCommand(infoDir);
   return 2;

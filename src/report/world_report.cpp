@@ -60,7 +60,10 @@ Real loadingDisplacement(const World& w, const Loading& load, const std::vector<
 }
 
 Vec2 loadingForce(const World& w, const Loading& load) {
-  if (load.bladeWall >= 0) return w.walls[std::size_t(load.bladeWall)].force;
+  // The cutting force is what the blade exerts on the specimen: minus what
+  // the specimen pushes on the blade, so pushing the droplet along +x reads
+  // as a positive force.
+  if (load.bladeWall >= 0) return -w.walls[std::size_t(load.bladeWall)].force;
   // Reaction needed to keep the driven particles at their velocity: minus the
   // force the rest of the specimen puts on them.
   Vec2 f;

@@ -25,8 +25,9 @@ std::vector<std::string> historyColumns(const World& w);
 /// displacement of the driven particles along the loading direction.
 Real loadingDisplacement(const World& w, const Loading& load, const std::vector<Vec2>& start);
 
-/// Loading force (unit: N): x force on the blade, else the sum of the
-/// reactions on the driven particles along their velocity.
+/// Loading force (unit: N): the force the blade exerts on the specimen (the
+/// cutting force is its x component), else the reactions that keep the
+/// driven particles at their prescribed velocity.
 Vec2 loadingForce(const World& w, const Loading& load);
 
 /// Length of the interface (bonds of kind "interface") whose bonds are

@@ -142,7 +142,7 @@ class Packer {
   using HeapEntry = std::pair<Real, std::int32_t>;
   static constexpr Real kFar = 1e300;
   static constexpr std::size_t kQueueLength = 8;
-  static constexpr int kBins = 20;        // equal-probability radius bins of the histogram check
+  static constexpr int kBins = 20;  // equal-probability radius bins of the histogram check
   static constexpr int kMaxFronts = 10000;
 
   static Box grownBox(Box b, Real m) { return {b.lo - Vec2{m, m}, b.hi + Vec2{m, m}}; }
@@ -189,8 +189,8 @@ class Packer {
   bool m_tighter;
   DiscGrid m_grid;
   Rng m_rng;
-  Real m_overlapSlack;        // tolerated overlap from round-off (unit: m)
-  Real m_pocketCredit = 0;    // accumulators that spread the rates evenly
+  Real m_overlapSlack;      // tolerated overlap from round-off (unit: m)
+  Real m_pocketCredit = 0;  // accumulators that spread the rates evenly
   Real m_choiceCredit = 0;
   std::vector<Real> m_queue;  // radii drawn but not yet placed, in draw order (unit: m)
   std::vector<std::uint32_t> m_binCount = std::vector<std::uint32_t>(kBins, 0);
@@ -384,8 +384,8 @@ bool Packer::startFront() {
     }
   }
   std::erase_if(m_samples, [&](Vec2 q) { return !isFree(q, m_rMin, -1, -1, nullptr); });
-  const auto smallest = static_cast<std::size_t>(
-      std::min_element(m_queue.begin(), m_queue.end()) - m_queue.begin());
+  const auto smallest =
+      static_cast<std::size_t>(std::min_element(m_queue.begin(), m_queue.end()) - m_queue.begin());
   const Real r0 = m_queue[smallest];
   Vec2 best;
   Real bestKey = kFar;
@@ -418,7 +418,8 @@ bool Packer::startFront() {
     }
     for (int a = 0; a < 16; ++a) {  // nothing to be tangent to but the first disc
       const Real theta = a * kPi / 8;
-      const Vec2 p = pos[first] + (radius[first] + m_queue[k]) * Vec2{std::cos(theta), std::sin(theta)};
+      const Vec2 p =
+          pos[first] + (radius[first] + m_queue[k]) * Vec2{std::cos(theta), std::sin(theta)};
       if (isFree(p, m_queue[k], first, -1, nullptr)) {
         add(p, takeRadius(k));
         return true;

@@ -11,8 +11,7 @@
 
 namespace debond {
 
-std::vector<std::int32_t> assignGroups(std::span<const Vec2> pos,
-                                       std::span<const GroupRule> rules,
+std::vector<std::int32_t> assignGroups(std::span<const Vec2> pos, std::span<const GroupRule> rules,
                                        std::int32_t defaultGroup) {
   std::vector<std::int32_t> group(pos.size(), defaultGroup);
   for (std::size_t p = 0; p < pos.size(); ++p) {
@@ -69,8 +68,7 @@ std::vector<ContactPair> findContacts(std::span<const Vec2> pos, std::span<const
     const std::int64_t cx = cellOf[p] % nx;
     const std::int64_t cy = cellOf[p] / nx;
     for (std::int64_t y = std::max<std::int64_t>(cy - 1, 0); y <= std::min(cy + 1, ny - 1); ++y) {
-      for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, nx - 1);
-           ++x) {
+      for (std::int64_t x = std::max<std::int64_t>(cx - 1, 0); x <= std::min(cx + 1, nx - 1); ++x) {
         const auto c = static_cast<std::size_t>(y * nx + x);
         for (std::uint32_t s = cellStart[c]; s < cellStart[c + 1]; ++s) {
           const std::uint32_t q = sorted[s];

@@ -26,8 +26,7 @@ struct GroupRule {
 
 /// Group of each particle: the group of the first rule whose region contains
 /// its centre, `defaultGroup` where none does.
-std::vector<std::int32_t> assignGroups(std::span<const Vec2> pos,
-                                       std::span<const GroupRule> rules,
+std::vector<std::int32_t> assignGroups(std::span<const Vec2> pos, std::span<const GroupRule> rules,
                                        std::int32_t defaultGroup = 0);
 
 /// Indices (ascending) of the particles whose centre lies in `region`.
@@ -64,7 +63,8 @@ struct Fabric {
   Real f12 = 0;
   Real f22 = 0;
   Real anisotropy = 0;  ///< a, 0 for isotropic, 2 for all normals parallel
-  Real majorAngle = 0;  ///< thetaA, direction of the major eigenvector (unit: rad), in (-pi/2, pi/2]
+  Real majorAngle =
+      0;  ///< thetaA, direction of the major eigenvector (unit: rad), in (-pi/2, pi/2]
   std::size_t contactCount = 0;
 };
 

@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "specimen/advancing_front.h"
@@ -67,7 +67,8 @@ std::vector<std::string> SizeDistribution::validate() const {
     out.push_back("size distribution: cumulative fractions must run from 0 to 1");
   }
   for (std::size_t k = 1; k < table.size(); ++k) {
-    if (!(table[k].radius >= table[k - 1].radius) || !(table[k].fraction >= table[k - 1].fraction)) {
+    if (!(table[k].radius >= table[k - 1].radius) ||
+        !(table[k].fraction >= table[k - 1].fraction)) {
       out.push_back("size distribution: radius and fraction must not decrease (row " +
                     std::to_string(k) + ")");
     }
@@ -158,7 +159,8 @@ PackingReport measurePacking(const Region& region, const PackingParams& params,
       rep.interiorCount ? static_cast<Real>(interiorContacts) / rep.interiorCount : 0;
   for (const ContactPair& c : contacts) {
     if (c.gap < 0) {
-      rep.maxOverlapRatio = std::max(rep.maxOverlapRatio, -c.gap / std::min(radius[c.i], radius[c.j]));
+      rep.maxOverlapRatio =
+          std::max(rep.maxOverlapRatio, -c.gap / std::min(radius[c.i], radius[c.j]));
     }
   }
   rep.anisotropy = fabricTensor(pos, contacts, interior).anisotropy;
@@ -167,10 +169,18 @@ PackingReport measurePacking(const Region& region, const PackingParams& params,
     std::sort(sorted.begin(), sorted.end());
     const auto n = static_cast<Real>(sorted.size());
     Real sum = 0;
+    // Kolmogorov distance against a continuous distribution; for a single
+    // radius (a step) it is whether every disc has that radius.
+    const bool single = params.sizes.table.size() == 1;
     for (std::size_t k = 0; k < sorted.size(); ++k) {
       sum += sorted[k];
+      if (single) {
+        if (sorted[k] != params.sizes.minRadius()) rep.sizeDeviation = 1;
+        continue;
+      }
       const Real f = params.sizes.cdf(sorted[k]);
-      rep.sizeDeviation = std::max({rep.sizeDeviation, std::abs(k / n - f), std::abs((k + 1) / n - f)});
+      rep.sizeDeviation =
+          std::max({rep.sizeDeviation, std::abs(k / n - f), std::abs((k + 1) / n - f)});
     }
     rep.radiusMean = sum / n;
     rep.radiusMin = sorted.front();
@@ -232,15 +242,11 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
   if (params.density) {
     pack(*params.density);
   } else {
-    Attempt dense = {};
-    {
-      const Attempt& a = pack(1);
-      dense = {a.density, a.porosity, 0, {}};
-    }
-    if (target > dense.porosity + good && params.maxAttempts > 1) {
+    const Real densest = pack(1).porosity;
+    if (target > densest + good && params.maxAttempts > 1) {
       const Attempt& plain = pack(0);
       Real dA = plain.density, pA = plain.porosity;
-      Real dB = dense.density, pB = dense.porosity;
+      Real dB = 1, pB = densest;
       if (target > pA + good && params.maxAttempts > 2) {
         const Attempt& loose = pack(-1);
         dB = dA, pB = pA;
@@ -256,14 +262,20 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
       }
     }
   }
-  const auto best = std::min_element(attempts.begin(), attempts.end(), [&](const Attempt& a, const Attempt& b) {
-    return std::abs(a.porosity - target) < std::abs(b.porosity - target);
-  });
+  const auto best =
+      std::min_element(attempts.begin(), attempts.end(), [&](const Attempt& a, const Attempt& b) {
+        return std::abs(a.porosity - target) < std::abs(b.porosity - target);
+      });
   Packing out = std::move(best->packing);
   out.report = measurePacking(region, params, out.pos, out.radius);
   out.report.floatersRemoved = best->removed;
   out.report.density = best->density;
   out.report.attempts = static_cast<int>(attempts.size());
+  if (!out.report.problems.empty() && best->density == 1 && out.report.porosity > target &&
+      out.report.problems.front().starts_with("porosity")) {
+    out.report.problems.front() +=
+        ": the densest this method packs here, near the limit of overlap-free random packings";
+  }
   return out;
 }
 

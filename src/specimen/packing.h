@@ -4,23 +4,23 @@
 // Random dense packing of discs in a region (MODELS.md section 5).
 //
 // Method: a constructive advancing front (after Feng, Han and Owen 2003) that
-// sweeps the region from its boundary inwards. Every new disc is placed
-// tangent to two existing discs, or to one disc and the boundary, at the free
-// position farthest from a centre point, beside the front disc farthest from
-// it; the front starts at the boundary point farthest from the centre and ends
-// there. So the boundary layer is laid first, as a row that the bulk is then
-// deposited onto (a front that ends at a wall instead leaves a loose seam along it),
-// and nothing is ever placed overlapping: no locked-in overlaps, no relaxation,
-// and contacts are exact tangencies (gaps ~1e-15 R). A density knob in [-1, 1]
-// sets how often a placement takes, instead of the next drawn radius, the
-// queued radius that fits its pocket best, or the largest radius in range that
-// touches a third disc (a three-contact "pocket" disc); a histogram check on
-// those choices keeps the radii on the requested distribution. The porosity is
-// hit by a secant search on that knob over a few complete packings. The densest
-// setting gives a region porosity of about 0.17 for radii uniform in [1, 1.5]
-// (about 0.16 for [1, 2]), which is close to what any overlap-free random
-// packing reaches: a frictionless soft-disc packing compressed to jamming in the
-// same square gave 0.169. Discs left with too few contacts are removed and counted.
+// sweeps the region from its boundary inwards: each new disc is placed tangent
+// to two existing discs, or to one disc and the boundary, at the free position
+// farthest from a centre point, beside the front disc farthest from it.
+// Nothing is ever placed overlapping, so there are no locked-in overlaps and no
+// relaxation, and every disc is born with two exact contacts (gaps ~1e-15 R;
+// mean coordination about 4.3). Sweeping inwards lays the boundary row first
+// and deposits the bulk onto it; a front that ends at a wall instead (growth
+// from a seed) leaves a loose seam along it, which cost about 0.01 in porosity
+// on 2000 discs. A density knob sets how often a placement takes, instead of the
+// next drawn radius, the queued radius that best fills its pocket or the
+// largest radius in range touching a third obstacle; a histogram check keeps
+// the radii on the requested distribution, and a secant search on the knob
+// over a few complete packings hits the target porosity. The densest setting
+// gives about 0.17 for radii uniform in [1, 1.5] and 0.16 for [1, 2], close to
+// the limit of overlap-free random packings (a frictionless soft-disc packing
+// compressed to jamming in the same 2000-disc square reached 0.169), so lower
+// targets are reported as missed rather than forced with overlaps.
 #pragma once
 
 #include <cstdint>
@@ -61,18 +61,18 @@ struct SizeDistribution {
 
 struct PackingParams {
   SizeDistribution sizes = SizeDistribution::uniform(1e-6, 1.5e-6);
-  Real porosity = 0.16;            ///< target region porosity, in [0.05, 0.4]
-  Real porosityTolerance = 0.01;   ///< accepted |achieved - target|
+  Real porosity = 0.16;           ///< target region porosity, in [0.05, 0.4]
+  Real porosityTolerance = 0.01;  ///< accepted |achieved - target|
   /// Gap below which two discs count as touching (unit: m); 0 means 1e-3 r_min.
   Real contactTolerance = 0;
-  std::uint64_t seed = 1;          ///< same seed, same packing, bit for bit
+  std::uint64_t seed = 1;  ///< same seed, same packing, bit for bit
   /// Centre of the sweep (unit: m): the front ends here. Default: the deepest
   /// point of the region.
   std::optional<Vec2> centre;
   /// Fixed density knob in [-1, 1] (1 densest, 0 plain, -1 loosest); set, it
   /// skips the porosity search and packs once.
   std::optional<Real> density;
-  int maxAttempts = 6;             ///< complete packings the porosity search may try, >= 1
+  int maxAttempts = 6;  ///< complete packings the porosity search may try, >= 1
   /// Readable problems, empty if valid.
   std::vector<std::string> validate() const;
 };
@@ -80,30 +80,30 @@ struct PackingParams {
 /// What the packer achieved, measured on the final packing.
 struct PackingReport {
   std::size_t particleCount = 0;
-  Real regionArea = 0;          ///< (unit: m^2)
+  Real regionArea = 0;  ///< (unit: m^2)
   Real targetPorosity = 0;
-  Real porosity = 0;            ///< 1 - sum(pi r^2) / regionArea
+  Real porosity = 0;  ///< 1 - sum(pi r^2) / regionArea
   /// Porosity of the bulk, the part more than 6 r_max inside (disc areas
   /// assigned by centre): the material's own porosity, free of the boundary
   /// layer and the layering next to it; 0 where that part is empty.
   Real bulkPorosity = 0;
-  Real bulkArea = 0;            ///< area the bulk porosity is measured on (unit: m^2)
-  Real density = 0;             ///< the density knob used, in [-1, 1]
-  int attempts = 0;             ///< complete packings made by the porosity search
-  Real contactTolerance = 0;    ///< gap counted as a contact (unit: m)
+  Real bulkArea = 0;          ///< area the bulk porosity is measured on (unit: m^2)
+  Real density = 0;           ///< the density knob used, in [-1, 1]
+  int attempts = 0;           ///< complete packings made by the porosity search
+  Real contactTolerance = 0;  ///< gap counted as a contact (unit: m)
   std::size_t contactCount = 0;
-  Real meanCoordination = 0;    ///< 2 contacts / particles, all particles
+  Real meanCoordination = 0;      ///< 2 contacts / particles, all particles
   Real interiorCoordination = 0;  ///< the same over interior particles (> 2 r_max inside)
   std::size_t interiorCount = 0;
   std::uint32_t minInteriorContacts = 0;  ///< fewest contacts of an interior particle
-  std::size_t floatersRemoved = 0;  ///< interior discs with < 2 contacts, others with 0
-  Real maxOverlapRatio = 0;     ///< max over pairs of overlap / min(r_i, r_j), >= 0
-  Real maxCrossing = 0;         ///< largest boundary crossing of a disc (unit: m), >= 0
-  Real anisotropy = 0;          ///< fabric anisotropy of interior contacts (groups.h)
-  Real radiusMean = 0;          ///< (unit: m)
-  Real radiusMin = 0;           ///< (unit: m)
-  Real radiusMax = 0;           ///< (unit: m)
-  Real sizeDeviation = 0;       ///< max |F_packed(r) - F_requested(r)| (Kolmogorov distance)
+  std::size_t floatersRemoved = 0;        ///< interior discs with < 2 contacts, others with 0
+  Real maxOverlapRatio = 0;               ///< max over pairs of overlap / min(r_i, r_j), >= 0
+  Real maxCrossing = 0;                   ///< largest boundary crossing of a disc (unit: m), >= 0
+  Real anisotropy = 0;                    ///< fabric anisotropy of interior contacts (groups.h)
+  Real radiusMean = 0;                    ///< (unit: m)
+  Real radiusMin = 0;                     ///< (unit: m)
+  Real radiusMax = 0;                     ///< (unit: m)
+  Real sizeDeviation = 0;  ///< max |F_packed(r) - F_requested(r)| (Kolmogorov distance)
   /// Problems against MODELS.md section 5 (porosity, coordination >= 3.5, floaters,
   /// overlaps, crossings); empty when all criteria are met.
   std::vector<std::string> problems;

@@ -173,8 +173,7 @@ Real Region::distanceAt(std::int32_t index, Vec2 p, Real limit) const {
       const Real uy = (p.y - n.a.y) / n.b.y;
       const Real rho = std::sqrt(ux * ux + uy * uy);
       const Real bound = std::abs(1 - rho) * std::min(n.b.x, n.b.y);
-      Real d = bound >= limit ? (rho < 1 ? -bound : bound)
-                              : ellipseSignedDistance(p, n.a, n.b);
+      Real d = bound >= limit ? (rho < 1 ? -bound : bound) : ellipseSignedDistance(p, n.a, n.b);
       if (n.kind == Kind::HalfEllipse) {
         const Real coord = n.cutAxis == Axis::X ? p.x : p.y;
         const Real plane = n.keep == Keep::Above ? n.cut - coord : coord - n.cut;

@@ -43,13 +43,13 @@ class Region {
   /// child indices (into the same node vector).
   struct Node {
     Kind kind = Kind::Rectangle;
-    Vec2 a;               ///< rectangle: lower-left corner; ellipse: centre (unit: m)
-    Vec2 b;               ///< rectangle: upper-right corner; ellipse: semi-axes (unit: m), > 0
-    Real cut = 0;         ///< half-ellipse: coordinate of the cut line (unit: m)
-    Axis cutAxis = Axis::Y;    ///< half-ellipse: the line is `cutAxis == cut`
-    Keep keep = Keep::Above;   ///< half-ellipse: the side kept
-    std::int32_t left = -1;    ///< operator: first operand
-    std::int32_t right = -1;   ///< operator: second operand (subtracted for Difference)
+    Vec2 a;                   ///< rectangle: lower-left corner; ellipse: centre (unit: m)
+    Vec2 b;                   ///< rectangle: upper-right corner; ellipse: semi-axes (unit: m), > 0
+    Real cut = 0;             ///< half-ellipse: coordinate of the cut line (unit: m)
+    Axis cutAxis = Axis::Y;   ///< half-ellipse: the line is `cutAxis == cut`
+    Keep keep = Keep::Above;  ///< half-ellipse: the side kept
+    std::int32_t left = -1;   ///< operator: first operand
+    std::int32_t right = -1;  ///< operator: second operand (subtracted for Difference)
   };
 
   /// The region lo <= x <= hi (unit: m).

@@ -365,8 +365,10 @@ struct ParticleStageTotals {
 
 /// Damping force of one component (MODELS.md section 2).
 inline Real dampingForce(Real force, Real v, Real mass, Real alpha, Real c) {
-  const Real local = v > 0 ? -alpha * std::abs(force) : (v < 0 ? alpha * std::abs(force) : 0);
-  return local - c * mass * v;
+  // Branch-free sign: the sign of v is random from particle to particle, and
+  // a mispredicted branch per component costs more than the whole update.
+  const Real sign = Real(v > 0) - Real(v < 0);
+  return -alpha * std::abs(force) * sign - c * mass * v;
 }
 
 /// One velocity component's leapfrog update; returns the new velocity and
@@ -437,8 +439,8 @@ ParticleStageTotals integrateParticles(World& w, bool scatter) {
       kin += 0.5 * mass * lengthSq(vMid) + 0.5 * P.inertia[p] * wMid * wMid;
       body += (dot(fg, vMid) + mg * wMid) * dt;
       disp = std::max(disp, lengthSq(P.pos[p] - w.posAtRebuild[p]));
-      if (!std::isfinite(P.pos[p].x) || !std::isfinite(P.pos[p].y) || !std::isfinite(wNew))
-        bad = 1;
+      // NaN and infinity propagate through the sum: one test per particle.
+      bad = std::max(bad, Real(!std::isfinite(P.pos[p].x + P.pos[p].y + wNew)));
     }
     Real* out = &w.blockScratch[kFields * blk];
     out[0] = kin;

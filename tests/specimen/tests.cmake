@@ -1,1 +1,9 @@
-# tests of this folder are added here
+# SPDX-License-Identifier: MIT
+# Specimen generation: regions, packing, lattices, groups and fabric.
+set(DEBOND_TEST_LIBS debond_specimen)
+debond_add_test_exe(debond_tests_specimen
+  specimen/test_region.cpp
+  specimen/test_packing.cpp
+  specimen/test_lattice.cpp
+  specimen/test_groups.cpp
+)

@@ -1,0 +1,4 @@
+# SPDX-License-Identifier: MIT
+# Packing benchmark: the microbond specimen and a 100 000-disc rectangle.
+add_executable(debond_pack_bench pack_bench.cpp)
+target_link_libraries(debond_pack_bench PRIVATE debond_specimen)
