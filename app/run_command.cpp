@@ -313,6 +313,8 @@ int runCommand(const RunOptions& opt) {
     return 2;
   }
   writeFileAtomic(dir / "scenario.toml", formatScenario(def));
+  // The specimen (particles, groups, bonds) for reuse: specimen.kind = "file".
+  writeFileAtomic(dir / "specimen.dbw", built.specimen);
 
   RunState st;
   st.loading = built.loading;

@@ -16,6 +16,8 @@
 #include "bonds/install.h"
 #include "setup/blade.h"
 #include "specimen/groups.h"
+#include "specimen/lattice.h"
+#include "world/world_file.h"
 
 namespace debond {
 
@@ -133,6 +135,103 @@ std::vector<std::uint32_t> select(const World& w, const SelectionDef& s) {
   return out;
 }
 
+/// Boundary conditions, density scaling, walls and the blade: everything of
+/// a scenario that acts on an existing specimen.
+void applyLoading(const ScenarioDef& def, BuildResult& out) {
+  World& w = out.world;
+  auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
+  // Boundary conditions.
+  for (const auto& bc : def.boundaries) {
+    const auto chosen = select(w, bc.select);
+    if (chosen.empty()) {
+      fail(fmt::format("boundary '{}' selects no particles", bc.name));
+      continue;
+    }
+    ParticleStore& P = w.particles;
+    for (std::uint32_t p : chosen) {
+      if (bc.fixVx) P.fixity[p] |= kFixVx, P.fixedVel[p].x = bc.velocity.x, P.vel[p].x = bc.velocity.x;
+      if (bc.fixVy) P.fixity[p] |= kFixVy, P.fixedVel[p].y = bc.velocity.y, P.vel[p].y = bc.velocity.y;
+      if (bc.fixSpin) P.fixity[p] |= kFixSpin, P.fixedSpin[p] = bc.spin, P.spin[p] = bc.spin;
+      const bool moving = bc.velocity.x != 0 || bc.velocity.y != 0;
+      (moving ? out.loading.driven : out.loading.held).push_back(P.tag[p]);
+    }
+    out.notes.push_back(fmt::format("boundary {}: {} particles", bc.name, chosen.size()));
+  }
+  if (!out.errors.empty()) return;
+
+  // Density scaling (quasi-static device, MODELS.md section 2).
+  if (def.densityScale != 1) w.particles.scaleMass(def.densityScale);
+
+  // Walls need the contact stiffness for their default; a first neighbour
+  // list gives it.
+  for (auto& e : initialize(w)) fail(e);
+  if (!out.errors.empty()) return;
+  const Real kRef = stiffestContact(w);
+  for (const auto& wd : def.walls) {
+    Wall wall;
+    wall.name = wd.name;
+    wall.points = wd.points;
+    wall.velocity = wd.velocity;
+    wall.contact.normalStiffness = wd.stiffness > 0 ? wd.stiffness : wd.stiffnessFactor * kRef;
+    wall.contact.stiffnessRatio = wd.stiffnessRatio;
+    wall.contact.friction = wd.friction;
+    wall.reference = wd.points.empty() ? Vec2{} : wd.points.front();
+    w.walls.push_back(wall);
+  }
+  if (def.blade.enabled) {
+    const BladeGeometry blade = placeBlade(w, def.blade);
+    if (!blade.error.empty()) {
+      fail(blade.error);
+      return;
+    }
+    Wall wall;
+    wall.name = "blade";
+    wall.points = blade.points;
+    wall.velocity = {def.blade.velocity, 0};
+    // The blade cuts the matrix: ten times its stiffest contact (SCENARIOS.md 6).
+    Real kMatrix = 0;
+    for (std::size_t c = 0; c < w.contacts.size(); ++c) kMatrix = std::max(kMatrix, w.contacts.kn[c]);
+    forEachStore(w.bonds, [&](const auto& store) {
+      using M = typename std::decay_t<decltype(store)>::Model;
+      if constexpr (M::kReplacesContact)
+        for (const auto& c : store.coeffs) kMatrix = std::max(kMatrix, M::stiffness(c) / 2);
+    });
+    wall.contact.normalStiffness = def.blade.stiffnessFactor * kMatrix;
+    wall.contact.stiffnessRatio = 1;
+    wall.contact.friction = def.blade.friction;
+    wall.reference = blade.tip;
+    w.walls.push_back(wall);
+    out.loading.bladeWall = static_cast<int>(w.walls.size() - 1);
+    out.loading.speed = def.blade.velocity;
+    out.notes.push_back(fmt::format("blade: {} vise, face angle {:.1f} deg, tip at ({:.2f}, {:.2f}) um",
+                                    def.blade.style, def.blade.faceAngle * 180 / kPi,
+                                    blade.tip.x * 1e6, blade.tip.y * 1e6));
+  }
+  if (!def.walls.empty() || def.blade.enabled)
+    for (auto& e : initialize(w)) fail(e);
+}
+
+/// A saved specimen (kind = "file"): particles, groups, contact laws and
+/// bonds come from the file; the scenario adds its loading.
+BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
+  if (const std::string err = loadWorld(def.specimen.file, out.world); !err.empty()) {
+    out.errors.push_back(err);
+    return out;
+  }
+  restoreDerived(out.world);
+  out.specimen = encodeWorld(out.world);
+  WorldSettings& s = out.world.settings;
+  s.gravity = def.gravity;
+  s.localDamping = def.localDamping;
+  s.viscousDamping = def.viscousDamping;
+  s.timeStepSafety = def.timeStepSafety;
+  s.fixedTimeStep = def.fixedTimeStep;
+  out.notes.push_back(fmt::format("specimen from {}: {} particles", def.specimen.file,
+                                  out.world.particles.size()));
+  applyLoading(def, out);
+  return out;
+}
+
 }  // namespace
 
 BuildResult buildWorld(const ScenarioDef& def) {
@@ -178,9 +277,19 @@ BuildResult buildWorld(const ScenarioDef& def) {
     pos = std::move(packing.pos);
     radius = std::move(packing.radius);
     out.packing = packing.report;
+  } else if (sp.kind == SpecimenDef::Kind::Square || sp.kind == SpecimenDef::Kind::Hexagonal) {
+    LatticePacking lattice = fillLattice(
+        region, sp.kind == SpecimenDef::Kind::Square ? LatticeKind::Square : LatticeKind::Hexagonal,
+        sp.radius);
+    pos = std::move(lattice.pos);
+    radius = std::move(lattice.radius);
+    out.packing.particleCount = pos.size();
+    out.packing.regionArea = region.area();
+    Real solid = 0;
+    for (Real r : radius) solid += kPi * r * r;
+    out.packing.porosity = out.packing.regionArea > 0 ? 1 - solid / out.packing.regionArea : 0;
   } else {
-    fail("specimen kind not supported by this build: use kind = \"random\"");
-    return out;
+    return buildFromSpecimenFile(def, std::move(out));
   }
   if (pos.empty()) {
     fail("the specimen region contains no particles");
@@ -231,75 +340,8 @@ BuildResult buildWorld(const ScenarioDef& def) {
       out.notes.push_back(fmt::format("bonds {}: {}", bondRules[k].kind, rep.perRule[k]));
   }
 
-  // Boundary conditions.
-  for (const auto& bc : def.boundaries) {
-    const auto chosen = select(w, bc.select);
-    if (chosen.empty()) {
-      fail(fmt::format("boundary '{}' selects no particles", bc.name));
-      continue;
-    }
-    ParticleStore& P = w.particles;
-    for (std::uint32_t p : chosen) {
-      if (bc.fixVx) P.fixity[p] |= kFixVx, P.fixedVel[p].x = bc.velocity.x, P.vel[p].x = bc.velocity.x;
-      if (bc.fixVy) P.fixity[p] |= kFixVy, P.fixedVel[p].y = bc.velocity.y, P.vel[p].y = bc.velocity.y;
-      if (bc.fixSpin) P.fixity[p] |= kFixSpin, P.fixedSpin[p] = bc.spin, P.spin[p] = bc.spin;
-      const bool moving = bc.velocity.x != 0 || bc.velocity.y != 0;
-      (moving ? out.loading.driven : out.loading.held).push_back(P.tag[p]);
-    }
-    out.notes.push_back(fmt::format("boundary {}: {} particles", bc.name, chosen.size()));
-  }
-  if (!out.errors.empty()) return out;
-
-  // Density scaling (quasi-static device, MODELS.md section 2).
-  if (def.densityScale != 1) w.particles.scaleMass(def.densityScale);
-
-  // Walls need the contact stiffness for their default; a first neighbour
-  // list gives it.
-  for (auto& e : initialize(w)) fail(e);
-  if (!out.errors.empty()) return out;
-  const Real kRef = stiffestContact(w);
-  for (const auto& wd : def.walls) {
-    Wall wall;
-    wall.name = wd.name;
-    wall.points = wd.points;
-    wall.velocity = wd.velocity;
-    wall.contact.normalStiffness = wd.stiffness > 0 ? wd.stiffness : wd.stiffnessFactor * kRef;
-    wall.contact.stiffnessRatio = wd.stiffnessRatio;
-    wall.contact.friction = wd.friction;
-    wall.reference = wd.points.empty() ? Vec2{} : wd.points.front();
-    w.walls.push_back(wall);
-  }
-  if (def.blade.enabled) {
-    const BladeGeometry blade = placeBlade(w, def.blade);
-    if (!blade.error.empty()) {
-      fail(blade.error);
-      return out;
-    }
-    Wall wall;
-    wall.name = "blade";
-    wall.points = blade.points;
-    wall.velocity = {def.blade.velocity, 0};
-    // The blade cuts the matrix: ten times its stiffest contact (SCENARIOS.md 6).
-    Real kMatrix = 0;
-    for (std::size_t c = 0; c < w.contacts.size(); ++c) kMatrix = std::max(kMatrix, w.contacts.kn[c]);
-    forEachStore(w.bonds, [&](const auto& store) {
-      using M = typename std::decay_t<decltype(store)>::Model;
-      if constexpr (M::kReplacesContact)
-        for (const auto& c : store.coeffs) kMatrix = std::max(kMatrix, M::stiffness(c) / 2);
-    });
-    wall.contact.normalStiffness = def.blade.stiffnessFactor * kMatrix;
-    wall.contact.stiffnessRatio = 1;
-    wall.contact.friction = def.blade.friction;
-    wall.reference = blade.tip;
-    w.walls.push_back(wall);
-    out.loading.bladeWall = static_cast<int>(w.walls.size() - 1);
-    out.loading.speed = def.blade.velocity;
-    out.notes.push_back(fmt::format("blade: {} vise, face angle {:.1f} deg, tip at ({:.2f}, {:.2f}) um",
-                                    def.blade.style, def.blade.faceAngle * 180 / kPi,
-                                    blade.tip.x * 1e6, blade.tip.y * 1e6));
-  }
-  if (!def.walls.empty() || def.blade.enabled)
-    for (auto& e : initialize(w)) fail(e);
+  out.specimen = encodeWorld(w);
+  applyLoading(def, out);
   return out;
 }
 

@@ -31,6 +31,7 @@ struct BuildResult {
   World world;
   Loading loading;
   PackingReport packing;
+  std::string specimen;               ///< the specimen before loading, as a world file
   std::vector<std::string> errors;    ///< empty on success
   std::vector<std::string> notes;     ///< facts worth printing (counts, speed-ups)
 };
