@@ -157,6 +157,11 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     }
     out.notes.push_back(fmt::format("boundary {}: {} particles", bc.name, chosen.size()));
   }
+  // A particle chosen by two boundaries (a corner) is listed once.
+  for (auto* list : {&out.loading.driven, &out.loading.held}) {
+    std::sort(list->begin(), list->end());
+    list->erase(std::unique(list->begin(), list->end()), list->end());
+  }
   if (!out.errors.empty()) return;
 
   // Density scaling (quasi-static device, MODELS.md section 2).

@@ -1,0 +1,3 @@
+set(DEBOND_TEST_LIBS debond_report debond_scenario)
+debond_add_test_exe(debond_tests_microbond microbond/test_microbond.cpp)
+target_compile_definitions(debond_tests_microbond PRIVATE DEBOND_TEST_RUNS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/runs")
