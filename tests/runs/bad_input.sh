@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Bad input: exit code 2, a message naming file and key, no run folder.
+set -u
+debond=$1; root=$2
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+printf 'name = "x"\n[specimen]\nradius_mn = 1e-6\n' > "$tmp/bad.toml"
+"$debond" run "$tmp/bad.toml" -o "$tmp/out" > "$tmp/log" 2>&1
+rc=$?
+[ $rc -eq 2 ] || { echo "exit code $rc, expected 2"; cat "$tmp/log"; exit 1; }
+grep -q "bad.toml:3" "$tmp/log" || { echo "no file:line in the message"; cat "$tmp/log"; exit 1; }
+grep -q "radius_min" "$tmp/log" || { echo "no suggestion in the message"; cat "$tmp/log"; exit 1; }
+[ -e "$tmp/out" ] && { echo "a run folder was left behind"; exit 1; }
+# An existing explicit output folder is refused without --force.
+mkdir "$tmp/exists"
+"$debond" run "$root/tests/runs/microbond-coarse.toml" -o "$tmp/exists" --set stop.displacement=0.1e-6 > "$tmp/log2" 2>&1
+rc=$?
+[ $rc -eq 2 ] || { echo "existing folder: exit code $rc, expected 2"; cat "$tmp/log2"; exit 1; }
+[ -z "$(ls -A "$tmp/exists")" ] || { echo "existing folder was written into"; exit 1; }
+echo "bad input refused with exit 2, nothing written"
