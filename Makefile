@@ -4,6 +4,9 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 RUN_DIR ?= runs
+# One thread: at 7 600 particles the per-step fork/join of two threads costs
+# more than it gains on a 2-core machine (see DESIGN.md, Performance).
+RUN_THREADS ?= 1
 
 .PHONY: all deps configure build run test bench clean
 
@@ -19,7 +22,7 @@ build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
 run: build
-	@$(BUILD)/debond run scenarios/main.toml -o $(RUN_DIR)/main
+	@$(BUILD)/debond --threads $(RUN_THREADS) run scenarios/main.toml -o $(RUN_DIR)/main --force
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -111,8 +111,7 @@ Real stiffestContact(const World& w) {
   Real k = 0;
   for (Real kn : w.contacts.kn) k = std::max(k, kn);
   forEachStore(w.bonds, [&](const auto& store) {
-    using M = typename std::decay_t<decltype(store)>::Model;
-    for (const auto& c : store.coeffs) k = std::max(k, M::stiffness(c));
+    for (const auto& c : store.coeffs) k = std::max(k, c.kn);
   });
   return k;
 }
@@ -193,15 +192,8 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     wall.name = "blade";
     wall.points = blade.points;
     wall.velocity = {def.blade.velocity, 0};
-    // The blade cuts the matrix: ten times its stiffest contact (SCENARIOS.md 6).
-    Real kMatrix = 0;
-    for (std::size_t c = 0; c < w.contacts.size(); ++c) kMatrix = std::max(kMatrix, w.contacts.kn[c]);
-    forEachStore(w.bonds, [&](const auto& store) {
-      using M = typename std::decay_t<decltype(store)>::Model;
-      if constexpr (M::kReplacesContact)
-        for (const auto& c : store.coeffs) kMatrix = std::max(kMatrix, M::stiffness(c) / 2);
-    });
-    wall.contact.normalStiffness = def.blade.stiffnessFactor * kMatrix;
+    // Ten times the stiffest particle contact or bond (SCENARIOS.md 6).
+    wall.contact.normalStiffness = def.blade.stiffnessFactor * kRef;
     wall.contact.stiffnessRatio = 1;
     wall.contact.friction = def.blade.friction;
     wall.reference = blade.tip;
@@ -335,6 +327,7 @@ BuildResult buildWorld(const ScenarioDef& def) {
     r.groupB = groupId(b.groupB);
     r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
     r.params = toBondParams(b);
+    if (b.region) r.where = [region = toRegion(*b.region)](Vec2 x) { return region.contains(x); };
     for (auto& e : validateBondParams(r.params)) fail(fmt::format("bond rule '{}': {}", r.kind, e));
     bondRules.push_back(r);
   }
