@@ -214,49 +214,83 @@ bool wallsMovedPastSkin(const World& w, Real skin) {
   return 2 * particleMax > skin || particleMax + wallMax > skin;
 }
 
-/// Deliver one interaction's force: on one thread straight onto the two
-/// particles, otherwise into its record for the ordered gather. Both add the
-/// contributions to each particle in record order, so both give the same bits.
-inline void deliver(World& w, bool scatter, std::size_t r, std::uint32_t i, std::uint32_t j,
-                    const ForceRecord& rec) {
-  if (!scatter) {
-    w.records[r] = rec;
-    return;
+/// The particle arrays a force stage reads and writes, as raw pointers copied
+/// into each block's locals: the hot loops then keep them in registers
+/// instead of reloading them through the World after every store.
+struct ForceTarget {
+  const Vec2* pos;
+  const Vec2* vel;
+  const Spin* spin;
+  const Real* radius;
+  Vec2* force;
+  Spin* moment;
+  ForceRecord* records;
+  bool scatter;
+
+  ForceTarget(World& w, bool scatterToParticles)
+      : pos(w.particles.pos.data()),
+        vel(w.particles.vel.data()),
+        spin(w.particles.spin.data()),
+        radius(w.particles.radius.data()),
+        force(w.particles.force.data()),
+        moment(w.particles.moment.data()),
+        records(w.records.data()),
+        scatter(scatterToParticles) {}
+
+  ContactFrame frame(std::uint32_t i, std::uint32_t j, Real dt) const {
+    return makeFrame(pos[i], pos[j], radius[i], radius[j], vel[i], vel[j], spin[i], spin[j], dt);
   }
-  ParticleStore& P = w.particles;
-  P.force[i] -= rec.fj;
-  P.moment[i] += rec.mi;
-  P.force[j] += rec.fj;
-  P.moment[j] += rec.mj;
-}
+
+  /// Deliver one interaction's force: on one thread straight onto the two
+  /// particles, otherwise into its record for the ordered gather. Both add
+  /// the contributions to each particle in record order: the same bits.
+  void deliver(std::size_t r, std::uint32_t i, std::uint32_t j, const ContactFrame& f,
+               const FrameForce& q) const {
+    const ForceRecord rec{forceOnJ(f, q), momentOnI(f, q, pos[i]), momentOnJ(f, q, pos[j])};
+    if (!scatter) {
+      records[r] = rec;
+      return;
+    }
+    force[i] -= rec.fj;
+    moment[i] += rec.mi;
+    force[j] += rec.fj;
+    moment[j] += rec.mj;
+  }
+  void clear(std::size_t r) const {
+    if (!scatter) records[r] = {};
+  }
+};
 
 /// Stage: linear contacts into records; returns the friction work of the step.
 Real evaluateContacts(World& w, bool scatter) {
-  const ParticleStore& P = w.particles;
   ContactStore& C = w.contacts;
   const std::size_t blocks = blockCount(C.size(), kBlock);
   w.blockScratch.assign(std::max<std::size_t>(blocks, 1), 0);
   const Real dt = w.dt;
+  const ForceTarget target(w, scatter);
+  Real* partial = w.blockScratch.data();
   parallelForBlocks(C.size(), kBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    const ForceTarget t = target;
+    const IndexPair* pair = C.pair.data();
+    Real* shear = C.shear.data();
+    const Real *kn = C.kn.data(), *ks = C.ks.data(), *mu = C.mu.data();
     Real friction = 0;
     for (std::size_t c = begin; c < end; ++c) {
-      const auto [i, j] = C.pair[c];
+      const auto [i, j] = pair[c];
       // Most candidates in a bonded solid or a loose packing do not overlap:
       // skip the frame (a sqrt and a division) for them.
-      const Real reach = P.radius[i] + P.radius[j];
-      if (lengthSq(P.pos[j] - P.pos[i]) >= reach * reach) {
-        C.shear[c] = 0;
-        if (!scatter) w.records[c] = {};
+      const Real reach = t.radius[i] + t.radius[j];
+      if (lengthSq(t.pos[j] - t.pos[i]) >= reach * reach) {
+        shear[c] = 0;
+        t.clear(c);
         continue;
       }
-      const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
-                                       P.vel[j], P.spin[i], P.spin[j], dt);
-      const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
+      const ContactFrame f = t.frame(i, j, dt);
+      const LinearSlipResult r = linearSlip(kn[c], ks[c], mu[c], f, shear[c]);
       friction += r.frictionWork;
-      deliver(w, scatter, c, i, j,
-              {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]), momentOnJ(f, r.force, P.pos[j])});
+      t.deliver(c, i, j, f, r.force);
     }
-    w.blockScratch[blk] = friction;
+    partial[blk] = friction;
   });
   return sumBlocks(w.blockScratch, blocks);
 }
@@ -270,30 +304,34 @@ struct BondStageTotals {
 template <class Store>
 BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset, bool scatter) {
   using M = typename Store::Model;
-  const ParticleStore& P = w.particles;
   const std::size_t blocks = blockCount(B.size(), kBlock);
   std::vector<Real>& partial = w.blockScratch;
   partial.assign(2 * std::max<std::size_t>(blocks, 1), 0);
   const Real dt = w.dt;
+  const ForceTarget target(w, scatter);
+  Real* partialOut = partial.data();
   parallelForBlocks(B.size(), kBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    const ForceTarget t = target;
+    const std::uint32_t* bi = B.i.data();
+    const std::uint32_t* bj = B.j.data();
+    const typename M::Coeffs* coeffs = B.coeffs.data();
+    BondState* state = B.state.data();
     Real dissipated = 0, events = 0;
     for (std::size_t b = begin; b < end; ++b) {
-      BondState& s = B.state[b];
+      BondState& s = state[b];
       if (s.status == BondStatus::Broken) {
-        if (!scatter) w.records[offset + b] = {};
+        t.clear(offset + b);
         continue;
       }
-      const std::uint32_t i = B.i[b], j = B.j[b];
-      const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
-                                       P.vel[j], P.spin[i], P.spin[j], dt);
-      const BondStepResult r = M::step(B.coeffs[b], f, s);
+      const std::uint32_t i = bi[b], j = bj[b];
+      const ContactFrame f = t.frame(i, j, dt);
+      const BondStepResult r = M::step(coeffs[b], f, s);
       dissipated += r.dissipated;
       if (r.broke || r.yielded) events += 1;
-      deliver(w, scatter, offset + b, i, j,
-              {forceOnJ(f, r.force), momentOnI(f, r.force, P.pos[i]), momentOnJ(f, r.force, P.pos[j])});
+      t.deliver(offset + b, i, j, f, r.force);
     }
-    partial[2 * blk] = dissipated;
-    partial[2 * blk + 1] = events;
+    partialOut[2 * blk] = dissipated;
+    partialOut[2 * blk + 1] = events;
   });
   BondStageTotals t;
   for (std::size_t blk = 0; blk < blocks; ++blk) {
