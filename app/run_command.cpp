@@ -140,6 +140,7 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
                  {"body_work_J", e.bodyWork},   {"kinetic_J", e.kinetic},
                  {"strain_J", e.strain},        {"damping_J", e.damping},
                  {"friction_J", e.friction},    {"softening_J", e.softening},
+                 {"contact_formation_J", e.contactFormation},
                  {"imbalance_J", e.imbalance()}};
   r["kinetic_over_strain_end"] = e.strain > 0 ? e.kinetic / e.strain : 0;
   summary["performance"] = {

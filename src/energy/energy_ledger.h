@@ -26,8 +26,12 @@ struct EnergyLedger {
   Real softening = 0;     ///< dissipated by bonds: plastic work of softening bonds and the
                           ///< elastic energy released when brittle bonds break (>= 0)
   Real initial = 0;       ///< kinetic + strain when the ledger was started
+  /// Spring energy of contacts that appeared already overlapping (a bond
+  /// broken under compression falls back to a compressed contact): a source
+  /// the fall-back model itself creates, booked so that the balance shows it.
+  Real contactFormation = 0;
 
-  Real input() const { return wallWork + fixityWork + bodyWork; }
+  Real input() const { return wallWork + fixityWork + bodyWork + contactFormation; }
   Real dissipated() const { return damping + friction + softening; }
   /// input + initial - (kinetic + strain + dissipated): zero for a closed balance.
   Real imbalance() const { return input() + initial - (kinetic + strain + dissipated()); }

@@ -61,7 +61,11 @@ inline LinearSlipResult linearSlip(Real kn, Real ks, Real mu, const ContactFrame
   const Real limit = mu * r.force.normal;
   if (std::abs(trial) > limit) {
     const Real capped = std::copysign(limit, trial);
-    r.frictionWork = limit * (std::abs(trial) - limit) / ks;
+    // Work of the step (trapezoidal in the force, as the elastic part is)
+    // minus the change of the spring's energy: (Fs_old + Fs_new) times the
+    // slip (trial - Fs_new)/Ks, halved. Exact for a spring whose limit
+    // moves with Fn, and it also books the energy a falling Fn releases.
+    r.frictionWork = 0.5 * (shear + capped) * (trial - capped) / ks;
     shear = capped;
   } else {
     shear = trial;

@@ -38,7 +38,7 @@ std::vector<std::string> historyColumns(const World& w) {
   std::vector<std::string> c = {"time_s",        "step",          "disp_m",        "force_x_N",
                                 "force_y_N",     "kinetic_J",     "strain_J",      "wall_work_J",
                                 "fixity_work_J", "body_work_J",   "damping_J",     "friction_J",
-                                "softening_J",   "imbalance_J",   "kinetic_over_strain"};
+                                "softening_J",   "contact_formation_J", "imbalance_J", "kinetic_over_strain"};
   for (const auto& kind : w.bondKindNames)
     for (const char* s : kStatusName) c.push_back(fmt::format("{}_{}", kind, s));
   c.push_back("debonded_length_m");
@@ -115,6 +115,7 @@ std::vector<double> historyRow(World& w, const Loading& load, const std::vector<
                              e.damping,
                              e.friction,
                              e.softening,
+                             e.contactFormation,
                              e.imbalance(),
                              e.strain > 0 ? e.kinetic / e.strain : 0};
   for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)

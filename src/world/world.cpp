@@ -95,12 +95,19 @@ void rebuildContacts(World& w, Real skin) {
   for (std::size_t c = 0; c < nc; ++c) {
     const auto k = key(next.pair[c]);
     while (o < old.size() && key(old.pair[o]) < k) ++o;
-    if (o < old.size() && key(old.pair[o]) == k) next.shear[c] = old.shear[o];
+    const bool carried = o < old.size() && key(old.pair[o]) == k;
+    if (carried) next.shear[c] = old.shear[o];
     const auto [i, j] = next.pair[c];
     const LinearContactParams& law = lawFor(w, P.group[i], P.group[j]);
     next.kn[c] = contactNormalStiffness(law, P.radius[i], P.radius[j], w.settings.thickness);
     next.ks[c] = next.kn[c] / law.stiffnessRatio;
     next.mu[c] = law.friction;
+    // A contact that appears already overlapping (the pair of a bond that
+    // just broke under compression) starts with spring energy nobody put in.
+    if (!carried) {
+      const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+      if (overlap > 0) w.energy.contactFormation += 0.5 * next.kn[c] * overlap * overlap;
+    }
   }
   w.contacts = std::move(next);
 }
