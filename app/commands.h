@@ -14,12 +14,13 @@ struct RunOptions {
   std::string outDir;
   std::vector<std::string> overrides;  ///< "key.path=value"
   bool force = false;
+  bool profile = false;                ///< print the time per step stage at the end
   std::string sourceDir;               ///< where scripts/ lives
 };
 
 /// Exit codes: 0 done, 1 the run failed, 2 bad input.
 int runCommand(const RunOptions& opt);
-int resumeCommand(const std::string& runDir, const std::string& sourceDir);
+int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool profile);
 int checkCommand(const std::string& scenario, const std::vector<std::string>& overrides);
 int infoCommand(const std::string& runDir);
 

@@ -152,7 +152,8 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
 
 /// The stepping loop shared by run and resume.
 int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenarioFile, World& w,
-          RunState& st, CsvWriter& history, const std::string& sourceDir) {
+          RunState& st, CsvWriter& history, const std::string& sourceDir, bool profile) {
+  w.profile.enabled = profile;
   const Loading& load = st.loading;
   PvdIndex pvd;
   if (fs::exists(dir / "particles.pvd")) pvd = PvdIndex::read(dir / "particles.pvd");
@@ -259,6 +260,15 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       sourceDir, (dir / "history.csv").string(), plot);
   const bool plotted = std::system(cmd.c_str()) == 0;
 
+  if (profile) {
+    double total = 0;
+    for (double t : w.profile.seconds) total += t;
+    fmt::print("  profile ({} steps, {:.1f} ns per particle-step in the step):\n", st.step,
+               st.step > 0 ? 1e9 * total / (double(st.step) * double(w.particles.size())) : 0.0);
+    for (int k = 0; k < static_cast<int>(Stage::Count); ++k)
+      fmt::print("    {:<24} {:8.2f} s  {:5.1f} %\n", kStageNames[k], w.profile.seconds[std::size_t(k)],
+                 total > 0 ? 100 * w.profile.seconds[std::size_t(k)] / total : 0.0);
+  }
   fmt::print("  steps: {}   wall time: {}   peak force: {:.4g} N at {:.3g} um\n", st.step,
              Progress::formatSeconds(wall), st.peakForce, st.peakDisp * 1e6);
   updateStrainEnergy(w);
@@ -338,10 +348,10 @@ int runCommand(const RunOptions& opt) {
     writeWorldVtu(w, dir, st.vtuFrame++, pvd);
     pvd.write(dir / "particles.pvd");
   }
-  return drive(dir, def, opt.scenario, w, st, history, opt.sourceDir);
+  return drive(dir, def, opt.scenario, w, st, history, opt.sourceDir, opt.profile);
 }
 
-int resumeCommand(const std::string& runDir, const std::string& sourceDir) {
+int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool profile) {
   const fs::path dir(runDir);
   if (!fs::exists(dir / "checkpoint.dbw")) {
     fmt::print(stderr, "debond: {} has no checkpoint.dbw: nothing to resume{}\n", runDir,
@@ -369,7 +379,7 @@ int resumeCommand(const std::string& runDir, const std::string& sourceDir) {
   fmt::print("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name, st.step,
              st.estimatedSteps);
   CsvWriter history = CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows);
-  return drive(dir, def, (dir / "scenario.toml").string(), w, st, history, sourceDir);
+  return drive(dir, def, (dir / "scenario.toml").string(), w, st, history, sourceDir, profile);
 }
 
 }  // namespace debond

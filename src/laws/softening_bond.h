@@ -166,7 +166,7 @@ struct SofteningBond {
     const Real sTrial = std::abs(shearTrial);
     // Cheap test first (no hypot, no atan2): below the weaker of the two
     // strengths the step is elastic at any force angle.
-    const Real softened = std::max(1 - s.plasticDisp / c.upMax, Real(0));
+    const Real softened = s.plasticDisp > 0 ? std::max(1 - s.plasticDisp / c.upMax, Real(0)) : 1;
     const Real weakest = std::min(c.fnc, c.fsc) * softened;
     const Real f2 = tTrial * tTrial + sTrial * sTrial;
     if (f2 <= weakest * weakest ||

@@ -632,7 +632,9 @@ std::vector<std::string> initialize(World& w) {
 
 std::uint32_t step(World& w) {
   std::uint32_t status = kStepOk;
+  StageClock clock(w.profile);
   if (w.needsRebuild || wallsMovedPastSkin(w, skinOf(w))) rebuild(w);
+  clock.lap(Stage::Rebuild);
   if (w.settings.fixedTimeStep > 0 && w.settings.fixedTimeStep > w.dtEstimate)
     status |= kStepDtAboveEstimate;
 
@@ -643,6 +645,7 @@ std::uint32_t step(World& w) {
     std::fill(w.particles.moment.begin(), w.particles.moment.end(), Spin{0});
   }
   Real friction = evaluateContacts(w, scatter);
+  clock.lap(Stage::Contacts);
   BondStageTotals bondTotals;
   std::size_t m = 0;
   forEachStore(w.bonds, [&](auto& store) {
@@ -650,9 +653,12 @@ std::uint32_t step(World& w) {
     bondTotals.dissipated += t.dissipated;
     bondTotals.events = bondTotals.events || t.events;
   });
+  clock.lap(Stage::Bonds);
   friction += evaluateWallContacts(w, L.walls, scatter);
+  clock.lap(Stage::Walls);
 
   const ParticleStageTotals pt = integrateParticles(w, scatter);
+  clock.lap(Stage::Integrate);
 
   // Walls: work done on the particles over this step, then move.
   Real wallWork = 0;
@@ -677,6 +683,7 @@ std::uint32_t step(World& w) {
     w.needsRebuild = true;  // a broken bond's pair becomes an ordinary contact
   }
 
+  clock.lap(Stage::Bookkeeping);
   w.time += w.dt;
   ++w.stepCount;
   if (!pt.finite) status |= kStepNaN;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <tuple>
@@ -86,6 +87,36 @@ struct BondCounts {
   }
 };
 
+/// The stages of a step, for the built-in profile (`debond --profile`).
+enum class Stage : int { Rebuild, Contacts, Bonds, Walls, Integrate, Bookkeeping, Count };
+inline constexpr const char* kStageNames[] = {"neighbour rebuild", "contacts", "bonds",
+                                              "wall contacts", "gather + integrate",
+                                              "walls, energy, events"};
+
+/// Wall time per stage, summed over steps; off unless `enabled`.
+struct StageProfile {
+  bool enabled = false;
+  std::array<double, static_cast<int>(Stage::Count)> seconds{};
+};
+
+/// Laps of one step into a StageProfile (does nothing when disabled).
+class StageClock {
+ public:
+  explicit StageClock(StageProfile& p) : m_profile(p) {
+    if (p.enabled) m_last = std::chrono::steady_clock::now();
+  }
+  void lap(Stage s) {
+    if (!m_profile.enabled) return;
+    const auto now = std::chrono::steady_clock::now();
+    m_profile.seconds[static_cast<int>(s)] += std::chrono::duration<double>(now - m_last).count();
+    m_last = now;
+  }
+
+ private:
+  StageProfile& m_profile;
+  std::chrono::steady_clock::time_point m_last;
+};
+
 struct World {
   WorldSettings settings;
   ParticleStore particles;
@@ -103,6 +134,8 @@ struct World {
   std::int64_t stepCount = 0;
   Real dt = 0;
   Real dtEstimate = 0;
+
+  StageProfile profile;
 
   // Bookkeeping of the neighbour lists (not physics state).
   bool needsRebuild = true;
