@@ -20,7 +20,7 @@ struct RunOptions {
 
 /// Exit codes: 0 done, 1 the run failed, 2 bad input.
 int runCommand(const RunOptions& opt);
-int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool profile);
+int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool profile = false);
 int checkCommand(const std::string& scenario, const std::vector<std::string>& overrides);
 int infoCommand(const std::string& runDir);
 
