@@ -2,7 +2,8 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // Bond installation: candidate pairs from the cell grid with the gap
-// tolerance as the search skin, then one bond per matched pair.
+// tolerance as the search skin, then one bond per pair that a rule matches
+// (by groups, and by contact point where the rule has a region).
 #include "bonds/install.h"
 
 #include <algorithm>
@@ -23,6 +24,14 @@ bool alreadyBonded(const World& w, std::uint32_t i, std::uint32_t j) {
       found = (store.i[b] == i && store.j[b] == j) || (store.i[b] == j && store.j[b] == i);
   });
   return found;
+}
+
+/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (MODELS.md section 1).
+Vec2 contactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
+  const Vec2 d = P.pos[j] - P.pos[i];
+  const Real L = length(d);
+  const Real overlap = P.radius[i] + P.radius[j] - L;
+  return P.pos[i] + (P.radius[i] - 0.5 * overlap) * (L > 0 ? (1 / L) * d : Vec2{});
 }
 
 }  // namespace
@@ -76,7 +85,7 @@ InstallReport installBonds(World& w, std::span<const BondRule> rules, Real gapTo
     const std::uint32_t i = index[p.i], j = index[p.j];
     if (hadBonds && alreadyBonded(w, i, j)) continue;
     const auto rule = std::find_if(rules.begin(), rules.end(), [&](const BondRule& r) {
-      return r.matches(P.group[i], P.group[j]);
+      return r.matches(P.group[i], P.group[j]) && (!r.where || r.where(contactPoint(P, i, j)));
     });
     if (rule == rules.end()) {
       ++report.unmatched;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <variant>
@@ -29,6 +30,9 @@ struct BondRule {
   std::int32_t groupB = kAnyGroup;
   std::string kind;   ///< label for counts and pictures (e.g. "interface")
   BondParams params;
+  /// Where the rule applies: true for the contact points (unit: m) it bonds;
+  /// empty = everywhere. A pair it rejects is left to the next rule.
+  std::function<bool(Vec2)> where;
 
   bool matches(std::int32_t a, std::int32_t b) const {
     const auto ok = [](std::int32_t want, std::int32_t g) { return want == kAnyGroup || want == g; };
@@ -44,7 +48,8 @@ struct InstallReport {
 
 /// Bond every pair of particles in `subset` (all particles when empty) whose
 /// gap |x_j - x_i| - R_i - R_j is below `gapTolerance` (unit: m), with the
-/// first rule that matches its groups. Pairs already bonded are skipped.
+/// first rule that matches its groups and whose `where` accepts the pair's
+/// contact point (MODELS.md section 1). Pairs already bonded are skipped.
 InstallReport installBonds(World& w, std::span<const BondRule> rules, Real gapTolerance,
                            std::span<const std::uint32_t> subset = {});
 

@@ -2,7 +2,8 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // [bonds] and its [[bonds.rule]] entries: which pair of groups gets which
-// bond model with which parameters (MODELS.md section 4). Each model has its
+// bond model with which parameters (MODELS.md section 4), optionally only
+// where the pair's contact point lies in a region. Each model has its
 // own keys, with the units its law uses: strengths are forces (N) for
 // contact_bond and softening_bond but stresses (Pa) for parallel_bond, and
 // `stiffness` is N/m except for parallel_bond (Pa/m). A key of another model
@@ -71,6 +72,9 @@ void readRule(TableReader& r, const std::vector<std::string>& groups, BondDef& d
     }
   }
   const bool hasModel = r.choice("model", d.model, models, Need::Required);
+  // Any model: only pairs whose contact point lies in the region are bonded.
+  RegionDef region;
+  if (readRegion(r, "region", region, Need::Optional)) d.region = std::move(region);
   // The default label: the group's name within one group, "interface" between two.
   if (r.text("kind", d.kind)) {
     if (d.kind.empty()) r.error("kind", "kind must not be empty");

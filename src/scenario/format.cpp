@@ -111,6 +111,7 @@ void writeBond(Writer& w, const BondDef& b) {
   w.line("groups", stringArray({b.groupA, b.groupB}));
   w.line("kind", quote(b.kind));
   w.line("model", quote(b.model));
+  if (b.region) w.line("region", region(*b.region), "m; contact points inside are bonded");
   if (b.modulus > 0) w.line("modulus", num(b.modulus), "Pa");
   if (b.stiffness > 0) w.line("stiffness", num(b.stiffness), stiffnessUnit);
   if (b.shearStiffness > 0) w.line("shear_stiffness", num(b.shearStiffness), stiffnessUnit);

@@ -84,6 +84,9 @@ struct BondDef {
   Real momentFactor = 1;        ///< parallel: beta
   Real cohesion = 0;            ///< parallel: c (unit: Pa); > 0 replaces shearStrength
   Real frictionAngle = 0;       ///< parallel: phi with cohesion (unit: rad)
+  /// Bond only the pairs whose contact point lies inside (e.g. the DCB's
+  /// initial crack leaves part of the interface unbonded); none = anywhere.
+  std::optional<RegionDef> region;
 
   friend bool operator==(const BondDef&, const BondDef&) = default;
 };

@@ -83,6 +83,7 @@ const BadCase kCases[] = {
     {"region_key_elsewhere", 5, "group[1].region.center",
      "key 'center' does not apply to shape 'rectangle'"},
     {"unknown_shape", 4, "specimen.region.shape", "'circle' is not one of"},
+    {"rule_region_inverted", 10, "bonds.rule[0].region.max", "must be above and to the right of min"},
     {"semi_axes_zero", 5, "group[1].region.semi_axes", "must both be > 0"},
     {"half_unknown", 5, "group[1].region.half", "'left' is not one of 'upper' or 'lower'"},
     {"difference_one_part", 4, "specimen.region.parts", "a difference needs at least 2 parts"},

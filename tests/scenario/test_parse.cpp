@@ -167,6 +167,11 @@ TEST(ScenarioParse, DcbFileCoversTheOtherVariants) {
   EXPECT_EQ(s.bonds[1].kind, "lower_any");
   EXPECT_EQ(s.bonds[1].shearStrength, 500);
   EXPECT_EQ(s.bonds[2].maxPlasticDisp, 2e-6);
+  EXPECT_FALSE(s.bonds[0].region.has_value());
+  ASSERT_TRUE(s.bonds[2].region.has_value());  // the initial crack: no interface bonds before 20 mm
+  EXPECT_EQ(s.bonds[2].region->shape, RegionDef::Shape::Rectangle);
+  EXPECT_EQ(s.bonds[2].region->min, (Vec2{20e-3, 0}));
+  EXPECT_EQ(s.bonds[2].region->max, (Vec2{40e-3, 2e-3}));
   EXPECT_EQ(s.boundaries[0].spin, 0.5);
   EXPECT_TRUE(s.boundaries[0].select.groups.empty());
   EXPECT_EQ(s.boundaries[1].name, "boundary1");
