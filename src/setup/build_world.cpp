@@ -192,8 +192,23 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     wall.name = "blade";
     wall.points = blade.points;
     wall.velocity = {def.blade.velocity, 0};
-    // Ten times the stiffest particle contact or bond (SCENARIOS.md 6).
-    wall.contact.normalStiffness = def.blade.stiffnessFactor * kRef;
+    // Ten times the stiffest contact or bond among the discs it cuts (the
+    // droplet: every group but the fibre). Rigid against what it touches;
+    // ten times the fibre's would only divide the time step by about three.
+    std::int32_t fibre = -1;
+    for (std::int32_t g = 0; g < w.groupCount(); ++g)
+      if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
+    const auto cut = [&](std::uint32_t i, std::uint32_t j) {
+      return w.particles.group[i] != fibre && w.particles.group[j] != fibre;
+    };
+    Real kCut = 0;
+    for (std::size_t c = 0; c < w.contacts.size(); ++c)
+      if (cut(w.contacts.pair[c].i, w.contacts.pair[c].j)) kCut = std::max(kCut, w.contacts.kn[c]);
+    forEachStore(w.bonds, [&](const auto& store) {
+      for (std::size_t b = 0; b < store.size(); ++b)
+        if (cut(store.i[b], store.j[b])) kCut = std::max(kCut, store.coeffs[b].kn);
+    });
+    wall.contact.normalStiffness = def.blade.stiffnessFactor * (kCut > 0 ? kCut : kRef);
     wall.contact.stiffnessRatio = 1;
     wall.contact.friction = def.blade.friction;
     wall.reference = blade.tip;
