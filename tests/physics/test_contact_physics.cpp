@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "scenes/scenes.h"
 #include "world/world.h"
@@ -58,9 +59,13 @@ TEST(LinearContact, ContactLastsHalfTheSpringPeriod) {
   }
   ASSERT_TRUE(touched);
   // Contact time of a linear spring is half its period.
+  std::printf("measured: contact duration / half period - 1 = %.2e (step resolution 1e-4)\n",
+              2 * inContact / period - 1);
   EXPECT_NEAR(2 * inContact / period, 1.0, 0.005);
   const Real p1 = m1 * w.particles.vel[0].x + m2 * w.particles.vel[1].x;
   const Real e1 = 0.5 * m1 * lengthSq(w.particles.vel[0]) + 0.5 * m2 * lengthSq(w.particles.vel[1]);
+  std::printf("measured: momentum relative error %.2e, kinetic energy relative error %.2e\n",
+              std::abs(p1 - p0) / std::abs(p0), std::abs(e1 / e0 - 1));
   EXPECT_NEAR(p1, p0, 1e-12 * std::abs(p0) + 1e-15);
   EXPECT_NEAR(e1 / e0, 1.0, 1e-6);
   // Momentum exchange of an elastic collision: v1' = ((m1-m2)v1 + 2 m2 v2)/(m1+m2).
@@ -131,6 +136,7 @@ TEST(LinearContact, SlidesWhenTangentialForceReachesMuN) {
       // Sliding: x = (ratio - 1) mu g t^2 / 2 after the spring's short travel.
       const Real expected = 0.5 * (ratio - 1) * mu * kG * 0.25;
       EXPECT_GT(x, 10 * elastic);
+      std::printf("measured: sliding at 1.01 mu N, travel error %.2e\n", x / expected - 1);
       EXPECT_NEAR(x, expected, 0.05 * expected);
     }
   }
@@ -146,9 +152,12 @@ TEST(LinearContact, InclineSticksBelowFrictionAngleAndSlidesAbove) {
     const Real s = slideAfter(w, theta, 0.4);
     const Real elastic = w.particles.mass[0] * kG / 1e6;
     if (theta < critical) {
+      std::printf("measured: %.2f deg below atan(mu): travel %.2e m (spring travel %.2e m)\n",
+                  (critical - theta) * 180 / kPi, s, elastic);
       EXPECT_LT(std::abs(s), 3 * elastic);
     } else {
       const Real a = kG * (std::sin(theta) - mu * std::cos(theta));
+      std::printf("measured: above atan(mu): slide / (a t^2 / 2) - 1 = %.2e\n", s / (0.5 * a * 0.16) - 1);
       EXPECT_NEAR(s, 0.5 * a * 0.16, 0.02 * 0.5 * a * 0.16);
     }
   }
@@ -161,6 +170,8 @@ TEST(LinearContact, DiscRollsDownInclineAtTwoThirdsGSinTheta) {
   const Real t = 0.5;
   const Real s = slideAfter(w, theta, t);
   const Real a = 2 * s / (w.time * w.time);
+  std::printf("measured: rolling acceleration / (2/3 g sin theta) - 1 = %.2e\n",
+              a / ((2.0 / 3.0) * kG * std::sin(theta)) - 1);
   EXPECT_NEAR(a / ((2.0 / 3.0) * kG * std::sin(theta)), 1.0, 0.01);
   // Rolling without slip: the spin matches the speed.
   EXPECT_NEAR(-w.particles.spin[0] * 0.01 / length(w.particles.vel[0]), 1.0, 0.01);
@@ -179,6 +190,7 @@ TEST(EnergyLedger, DampedGranularCompressionBalances) {
   ASSERT_GT(e.strain, 0.05 * e.wallWork) << "the packing must be loaded, not just pushed";
   ASSERT_GT(e.damping, 0);
   ASSERT_GT(e.friction, 0);
+  std::printf("measured: energy imbalance / wall work = %.2e\n", e.imbalance() / e.wallWork);
   EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.wallWork)
       << "wall " << e.wallWork << " kinetic " << e.kinetic << " strain " << e.strain
       << " damping " << e.damping << " friction " << e.friction;
