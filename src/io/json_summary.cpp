@@ -18,7 +18,10 @@ namespace debond {
 nlohmann::json makeSummary(std::string_view scenario) {
   nlohmann::json doc;
   doc["scenario"] = std::string(scenario);
-  doc["code"] = {{"name", "debond"}, {"version", DEBOND_VERSION}};
+#ifndef DEBOND_GIT_HASH
+#define DEBOND_GIT_HASH "unknown"
+#endif
+  doc["code"] = {{"name", "debond"}, {"version", DEBOND_VERSION}, {"git", DEBOND_GIT_HASH}};
   doc["results"] = nlohmann::json::object();
   doc["performance"] = nlohmann::json::object();
   return doc;

@@ -9,3 +9,13 @@ add_library(debond_io STATIC
   src/io/vtu_writer.cpp
 )
 target_link_libraries(debond_io PUBLIC debond_options PkgConfig::CAIRO nlohmann_json::nlohmann_json fmt::fmt)
+
+# The commit a build comes from, for summary.json (read when configuring;
+# only this one file depends on it).
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE DEBOND_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT DEBOND_GIT_HASH)
+  set(DEBOND_GIT_HASH "unknown")
+endif()
+set_source_files_properties(src/io/json_summary.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "DEBOND_GIT_HASH=\"${DEBOND_GIT_HASH}\"")

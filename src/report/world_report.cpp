@@ -182,12 +182,35 @@ void writeWorldVtu(const World& w, const std::filesystem::path& dir, int frame, 
   pv.radius = P.radius;
   pv.velocity = P.vel;
   pv.group = P.group;
-  // Average stress of each disc: sigma = -(1/V) sum x_c (x) f over its
-  // interactions would need the records; the resultant force is written as
-  // a per-particle field instead until the stress tensor lands.
-  std::vector<Real> fx(P.size()), fy(P.size());
-  for (std::size_t p = 0; p < P.size(); ++p) fx[p] = P.force[p].x, fy[p] = P.force[p].y;
-  pv.extra = {{"force_x", fx}, {"force_y", fy}};
+  // Average stress of each disc (tension positive): sigma = (1/V) sum over
+  // its contacts and bonds of f (x) r, with f the force the disc receives,
+  // r = x_c - x_p the branch vector, V = pi R^2 t. Wall contacts are left out.
+  std::vector<Stress2D> stress(P.size());
+  auto addPair = [&](std::uint32_t i, std::uint32_t j, Real normal, Real shear) {
+    const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], {}, {}, 0, 0, 0);
+    const Vec2 fj = normal * f.n + shear * f.s;
+    for (const auto [p, force] : {std::pair{j, fj}, std::pair{i, -fj}}) {
+      const Vec2 r = f.xc - P.pos[p];
+      stress[p].xx += force.x * r.x;
+      stress[p].yy += force.y * r.y;
+      stress[p].xy += 0.5 * (force.x * r.y + force.y * r.x);
+    }
+  };
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+    if (overlap > 0) addPair(i, j, w.contacts.kn[c] * overlap, w.contacts.shear[c]);
+  }
+  forEachBond(w, [&](std::uint32_t i, std::uint32_t j, const BondState& s, BondKindId) {
+    if (s.status != BondStatus::Broken) addPair(i, j, s.normal, s.shear);
+  });
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const Real volume = kPi * P.radius[p] * P.radius[p] * w.settings.thickness;
+    stress[p].xx /= volume;
+    stress[p].yy /= volume;
+    stress[p].xy /= volume;
+  }
+  pv.stress = stress;
   pv.time = w.time;
   writeParticlesVtu(dir / pname, pv);
   std::vector<std::int32_t> bi, bj, kind, state;

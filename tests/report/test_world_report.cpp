@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// What a run shows of a World: bond states as dots at the right places in
+// the picture, and the per-disc average stress written to ParaView.
+#include <gtest/gtest.h>
+
+#include <cairo.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bonds/install.h"
+#include "report/world_report.h"
+
+namespace debond {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A row of four discs with three softening bonds.
+World rowOfFour() {
+  World w;
+  w.group("matrix");
+  LinearContactParams law;
+  law.normalStiffness = 1e9;
+  w.setContactLawAll(law);
+  for (int k = 0; k < 4; ++k) w.particles.add({2e-6 * k, 0}, 1e-6, 1200, 1, 0);
+  SofteningBond::Params p;
+  p.normalStiffness = 1e9;
+  p.tensileStrength = 10;
+  p.shearStrength = 10;
+  p.maxPlasticDisp = 1e-7;
+  const BondRule rule{BondRule::kAnyGroup, BondRule::kAnyGroup, "matrix", p};
+  installBonds(w, std::span(&rule, 1), 1e-8);
+  return w;
+}
+
+struct Pixel {
+  unsigned char r, g, b;
+};
+
+Pixel pixelAt(cairo_surface_t* s, int x, int y) {
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  const auto* px = reinterpret_cast<const std::uint32_t*>(data + y * stride) + x;
+  return {static_cast<unsigned char>((*px >> 16) & 0xff), static_cast<unsigned char>((*px >> 8) & 0xff),
+          static_cast<unsigned char>(*px & 0xff)};
+}
+
+TEST(WorldPicture, YieldedBondIsABlackDotAndBrokenBondARedDotAtTheirContactPoints) {
+  World w = rowOfFour();
+  ASSERT_TRUE(initialize(w).empty());
+  auto& store = std::get<BondStore<SofteningBond>>(w.bonds);
+  ASSERT_EQ(store.size(), 3u);
+  store.state[0].status = BondStatus::Yielded;  // between discs 0 and 1: x = 1 um
+  store.state[2].status = BondStatus::Broken;   // between discs 2 and 3: x = 5 um
+  const fs::path dir = fs::temp_directory_path() / "debond-world-picture";
+  fs::create_directories(dir);
+  writeWorldPicture(w, dir / "bonds.png", {}, "bonds");
+
+  PictureScene scene;
+  scene.pos = w.particles.pos;
+  scene.radius = w.particles.radius;
+  scene.title = "bonds";
+  const PictureFrame frame = pictureFrame(scene, PictureOptions{});
+  cairo_surface_t* png = cairo_image_surface_create_from_png((dir / "bonds.png").c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  cairo_surface_flush(png);
+  auto at = [&](Vec2 x) {
+    const Vec2 p = frame.toPixel(x);
+    return pixelAt(png, int(std::lround(p.x)), int(std::lround(p.y)));
+  };
+  const Pixel yielded = at({1e-6, 0}), intact = at({3e-6, 0}), broken = at({5e-6, 0});
+  EXPECT_LT(yielded.r + yielded.g + yielded.b, 60) << "black dot at the yielded bond";
+  EXPECT_GT(broken.r, 180);
+  EXPECT_LT(broken.g, 80);
+  EXPECT_LT(broken.b, 80) << "red dot at the broken bond";
+  // No dot at the intact bond: neither black nor red (the group colour shows).
+  EXPECT_GT(intact.r + intact.g + intact.b, 150);
+  EXPECT_GT(intact.g, 80);
+  cairo_surface_destroy(png);
+  fs::remove_all(dir);
+}
+
+TEST(WorldVtu, TwoPressedDiscsCarryTheirContactStress) {
+  // Two discs overlapping by u along x: each carries F = Kn u at its contact
+  // point, distance R - u/2 from its centre; sigma_xx = -F (R - u/2) / (pi R^2 t).
+  World w;
+  w.group("grain");
+  LinearContactParams law;
+  law.normalStiffness = 1e6;
+  w.setContactLawAll(law);
+  const Real r = 1e-3, u = 1e-5;
+  w.particles.add({0, 0}, r, 1000, 1, 0);
+  w.particles.add({2 * r - u, 0}, r, 1000, 1, 0);
+  ASSERT_TRUE(initialize(w).empty());
+  const fs::path dir = fs::temp_directory_path() / "debond-world-vtu";
+  fs::create_directories(dir);
+  PvdIndex index;
+  writeWorldVtu(w, dir, 0, index);
+  const std::string text = [&] {
+    std::ifstream in(dir / "particles_00000.vtu");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  const auto at = text.find("Name=\"stress\"");
+  ASSERT_NE(at, std::string::npos);
+  const auto start = text.find('>', at) + 1;
+  std::istringstream values(text.substr(start, 400));
+  double sxx0, syy0, sxy0;
+  values >> sxx0 >> syy0 >> sxy0;
+  const double expected = -1e6 * u * (r - u / 2) / (kPi * r * r);
+  EXPECT_NEAR(sxx0, expected, 1e-9 * std::abs(expected));
+  EXPECT_NEAR(syy0, 0, 1e-9 * std::abs(expected));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace debond
