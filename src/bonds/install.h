@@ -32,7 +32,7 @@ struct BondRule {
   BondParams params;
   /// Where the rule applies: true for the contact points (unit: m) it bonds;
   /// empty = everywhere. A pair it rejects is left to the next rule.
-  std::function<bool(Vec2)> where;
+  std::function<bool(Vec2)> where = {};
 
   bool matches(std::int32_t a, std::int32_t b) const {
     const auto ok = [](std::int32_t want, std::int32_t g) { return want == kAnyGroup || want == g; };

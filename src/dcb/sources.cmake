@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: MIT
+# The DCB test (SCENARIOS.md section 4): measurements on a DCB world, the
+# arms' tension test, the run loop and the comparison with beam theory.
+add_library(debond_dcb_core STATIC
+  src/dcb/dcb_probe.cpp
+  src/dcb/arm_tension.cpp
+  src/dcb/dcb_run.cpp
+)
+target_link_libraries(debond_dcb_core PUBLIC debond_setup debond_scenario PRIVATE fmt::fmt)
