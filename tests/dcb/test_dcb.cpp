@@ -195,7 +195,9 @@ TEST_F(DcbCoarse, ElasticBranchLiesBetweenRigidRootAndRootRotationBeamTheory) {
   ASSERT_GT(c.elasticSamples, 20);
   EXPECT_GT(c.compliance, 0.99 * c.complianceSimple);
   EXPECT_LT(c.compliance, 1.02 * c.complianceCorrected);
-  EXPECT_NEAR(c.compliance / c.complianceSimple, 1, 0.10);
+  // The issue asks for 5 % of 2 a^3 / (3 E I): met at this radius (the finer
+  // radii sit near the root-rotation value, docs/dcb-results.md).
+  EXPECT_NEAR(c.compliance / c.complianceSimple, 1, 0.05);
   EXPECT_LT(std::abs(c.fitIntercept), 0.05 * c.peakSimple);
 }
 
