@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The `debond` command line: run, check, info.
+// The `debond` command line: run, check, info, calibrate, tension.
 #include <CLI/CLI.hpp>
+
+#include <cstdlib>
 #include <omp.h>
 
+#include "app/calibrate_command.h"
 #include "app/commands.h"
 
 #ifndef DEBOND_SOURCE_DIR
@@ -15,7 +18,7 @@ int main(int argc, char** argv) {
   CLI::App app{"debond: discrete element fracture of fibre composites (2D)"};
   app.require_subcommand(1);
   int threads = 0;
-  app.add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  app.add_option("--threads", threads, "OpenMP threads (default: 1, or OMP_NUM_THREADS)");
 
   debond::RunOptions run;
   run.sourceDir = DEBOND_SOURCE_DIR;
@@ -24,12 +27,14 @@ int main(int argc, char** argv) {
   runCmd->add_option("-o,--output", run.outDir, "output folder (default runs/<name>)");
   runCmd->add_option("--set", run.overrides, "override a key, e.g. --set blade.velocity=0.05");
   runCmd->add_flag("--force", run.force, "if the output folder exists, use the next free suffix");
+  runCmd->add_flag("--profile", run.profile, "print the time spent in each stage of the step");
   runCmd->add_option("--threads", threads, "OpenMP threads");
 
   std::string resumeDir;
   auto* resumeCmd = app.add_subcommand("resume", "continue a stopped run from its last checkpoint");
   resumeCmd->add_option("dir", resumeDir, "run folder")->required()->check(CLI::ExistingDirectory);
   resumeCmd->add_option("--threads", threads, "OpenMP threads");
+  resumeCmd->add_flag("--profile", run.profile, "print the time spent in each stage of the step");
 
   std::string checkFile;
   std::vector<std::string> checkSet;
@@ -41,16 +46,41 @@ int main(int argc, char** argv) {
   auto* infoCmd = app.add_subcommand("info", "summary of a finished run");
   infoCmd->add_option("dir", infoDir, "run folder")->required();
 
+  debond::CalibrateOptions calibrate;
+  auto* calibrateCmd = app.add_subcommand("calibrate", "calibrate a material's micro-parameters by virtual tension tests");
+  calibrateCmd->add_option("targets", calibrate.targets, "targets file (TOML, docs/calibration.md)")->required()->check(CLI::ExistingFile);
+  calibrateCmd->add_option("-o,--output", calibrate.output, "material file to write");
+  calibrateCmd->add_flag("-q,--quiet", calibrate.quiet, "no line per virtual test");
+  debond::TensionCommandOptions tension;
+  tension.sourceDir = DEBOND_SOURCE_DIR;
+  auto* tensionCmd = app.add_subcommand("tension", "run one virtual tension test of a scenario");
+  tensionCmd->add_option("scenario", tension.scenario, "scenario file (TOML, type tension)")->required()->check(CLI::ExistingFile);
+  tensionCmd->add_option("-o,--output", tension.outDir, "output folder (default runs/<name>)");
+  tensionCmd->add_option("--set", tension.overrides, "override a key");
+  tensionCmd->add_option("--strain", tension.strain, "target grip strain (default: the scenario's [stop])");
+  tensionCmd->add_option("--window", tension.window, "elastic window: LO HI fractions of the peak stress (default 0.1 0.5)")->expected(2);
+  tensionCmd->add_option("--ramp-strain", tension.rampStrain, "ramp the grip speed up over this strain (default 0)");
+  tensionCmd->add_flag("--force", tension.force, "if the output folder exists, use the next free suffix");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  // One thread unless asked: at the paper's 7 600 particles the fork/join of
+  // a parallel step costs more than it gains on a 2-core machine (DESIGN.md).
   if (threads > 0) omp_set_num_threads(threads);
+  else if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
   if (*runCmd) return debond::runCommand(run);
-  if (*resumeCmd) return debond::resumeCommand(resumeDir, run.sourceDir);
+  if (*resumeCmd) return debond::resumeCommand(resumeDir, run.sourceDir, run.profile);
   if (*checkCmd) return debond::checkCommand(checkFile, checkSet);
   if (*infoCmd) return debond::infoCommand(infoDir);
+  if (*calibrateCmd) {
+    calibrate.commandLine = "debond";  // the program's name, not the path it was started by
+    for (int k = 1; k < argc; ++k) calibrate.commandLine += " " + std::string(argv[k]);
+    return debond::calibrateCommand(calibrate);
+  }
+  if (*tensionCmd) return debond::tensionCommand(tension);
   return 2;
 }

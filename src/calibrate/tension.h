@@ -122,6 +122,8 @@ struct TensionResult {
   Real wallSeconds = 0;        ///< wall-clock time of the run (unit: s)
   Real gaugeLength = 0;        ///< (unit: m)
   Real width = 0;              ///< (unit: m)
+  Real porosity = 0;           ///< packing porosity reached (scenario runs only)
+  Real coordination = 0;       ///< mean coordination of the packing (scenario runs only)
   std::string status = "completed";  ///< or what stopped the run early
   std::vector<std::string> errors;   ///< empty when the test and its analysis are valid
   bool ok() const { return errors.empty(); }
@@ -137,6 +139,13 @@ struct TensionOptions {
   bool stopAtFailure = true;   ///< stop once the stress has dropped below failureFraction x peak
   Real maxStrain = 0.5;        ///< never pull beyond this grip strain (no unit)
   int samples = 200;           ///< samples up to the target strain, >= 10
+  /// Grip speed ramp: the grips start at rest and reach their prescribed
+  /// speed smoothly (half a cosine) over the time the full speed would take
+  /// to reach this grip strain (the strain at the ramp's end is half of it).
+  /// It keeps the stress wave of a sudden start out of the elastic slope
+  /// (a few wave transits of the gauge are enough). 0 = full speed from the
+  /// first step, as a scenario's prescribed velocity.
+  Real rampStrain = 0;
   Real width = 0;              ///< stress width (unit: m); 0 = the specimen's extent in y
   TensionWindow window;
   TensionCriteria criteria;

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+# Virtual tension tests and the automatic calibration of micro-parameters
+# (MODELS.md section 6): the test as a library, the targets file, the search
+# and the material file it writes.
+add_library(debond_calibrate STATIC
+  src/calibrate/tension.cpp
+  src/calibrate/targets.cpp
+  src/calibrate/search.cpp
+  src/calibrate/material_file.cpp
+)
+target_link_libraries(debond_calibrate PUBLIC debond_setup debond_scenario
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
