@@ -135,6 +135,13 @@ void writeWorldPicture(const World& w, const std::filesystem::path& pngPath,
   scene.group = P.group;
   scene.title = title;
   scene.view = view;
+  // Colours by group name, so a matrix is blue whatever its group index.
+  for (std::int32_t g = 0; g < w.groupCount(); ++g) {
+    const std::string& name = w.groupNames[std::size_t(g)];
+    scene.groupColors.push_back(name == "fibre"    ? kColorFibre
+                                : name == "matrix" ? kColorMatrix
+                                                   : defaultGroupColor(g));
+  }
   forEachBond(w, [&](std::uint32_t i, std::uint32_t j, const BondState& s, BondKindId) {
     if (s.status == BondStatus::Intact) return;
     scene.markers.push_back({bondPoint(P, i, j),
