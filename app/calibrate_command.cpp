@@ -9,6 +9,7 @@
 // (tension.csv, summary.json, pictures at the start and the end, and the
 // stress-strain plot), the tool behind Figs. 4, 5, 10 and 11.
 #include "app/calibrate_command.h"
+#include "app/commands.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -55,12 +56,7 @@ nlohmann::json resultJson(const TensionResult& r) {
 
 int tensionCommand(const TensionCommandOptions& opt) {
   const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
-  if (!parsed.scenario) {
-    for (const auto& d : parsed.errors) fmt::print(stderr, "{}\n", formatDiagnostic(d));
-    fmt::print(stderr, "debond: {} problem(s) in the scenario; nothing was run or written.\n",
-               parsed.errors.size());
-    return 2;
-  }
+  if (!parsed.scenario) return reportScenarioErrors(parsed);
   if (opt.window.size() == 2 && !(opt.window[0] >= 0 && opt.window[0] < opt.window[1] && opt.window[1] <= 1)) {
     fmt::print(stderr, "debond: --window LO HI needs 0 <= LO < HI <= 1 (fractions of the peak stress)\n");
     return 2;

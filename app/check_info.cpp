@@ -14,6 +14,13 @@
 
 namespace debond {
 
+int reportScenarioErrors(const ParseResult& parsed) {
+  for (const auto& d : parsed.errors) fmt::print(stderr, "{}\n", formatDiagnostic(d));
+  fmt::print(stderr, "debond: {} problem(s) in the scenario; nothing was run or written.\n",
+             parsed.errors.size());
+  return 2;
+}
+
 int checkCommand(const std::string& scenario, const std::vector<std::string>& overrides) {
   const ParseResult parsed = parseScenario(scenario, overrides);
   if (!parsed.scenario) {

@@ -9,6 +9,12 @@
 
 namespace debond {
 
+struct ParseResult;
+
+/// Prints a failed parse's diagnostics (file:line:column: key: message) and
+/// returns exit code 2: bad input, nothing run or written.
+int reportScenarioErrors(const ParseResult& parsed);
+
 struct RunOptions {
   std::string scenario;
   std::string outDir;

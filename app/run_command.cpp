@@ -291,12 +291,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
 
 int runCommand(const RunOptions& opt) {
   const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
-  if (!parsed.scenario) {
-    for (const auto& d : parsed.errors) fmt::print(stderr, "{}\n", formatDiagnostic(d));
-    fmt::print(stderr, "debond: {} problem(s) in the scenario; nothing was run or written.\n",
-               parsed.errors.size());
-    return 2;
-  }
+  if (!parsed.scenario) return reportScenarioErrors(parsed);
   const ScenarioDef& def = *parsed.scenario;
   fmt::print("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
   BuildResult built = buildWorld(def);
