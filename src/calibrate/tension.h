@@ -28,7 +28,8 @@
 // would make a grip-strain modulus depend on the specimen's aspect ratio);
 // the grip-strain slope is reported beside it ("grip modulus"). Yield, peak,
 // plateau and failure are read on the stress-grip strain curve, because after
-// localisation only the grips see the whole elongation.
+// localisation only the grips see the whole elongation. 2D is read as plane
+// stress: a sheet of thickness t, whose E and nu compare directly with 3D ones.
 #pragma once
 
 #include <cstdint>
@@ -138,7 +139,7 @@ struct TensionOptions {
   Real targetStrain = 0;       ///< stop at this grip strain; 0 = the scenario's [stop]
   bool stopAtFailure = true;   ///< stop once the stress has dropped below failureFraction x peak
   Real maxStrain = 0.5;        ///< never pull beyond this grip strain (no unit)
-  int samples = 200;           ///< samples up to the target strain, >= 10
+  int samples = 200;           ///< samples up to the target (else the maximum) strain, >= 10
   /// Grip speed ramp: the grips start at rest and reach their prescribed
   /// speed smoothly (half a cosine) over the time the full speed would take
   /// to reach this grip strain (the strain at the ramp's end is half of it).
@@ -146,7 +147,9 @@ struct TensionOptions {
   /// (a few wave transits of the gauge are enough). 0 = full speed from the
   /// first step, as a scenario's prescribed velocity.
   Real rampStrain = 0;
-  Real width = 0;              ///< stress width (unit: m); 0 = the specimen's extent in y
+  /// Stress width (unit: m); 0 = the specimen rectangle's height (scenario
+  /// runs), else the particles' extent in y.
+  Real width = 0;
   TensionWindow window;
   TensionCriteria criteria;
   /// Called after each sample (progress); may be empty.

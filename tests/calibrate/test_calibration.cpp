@@ -9,7 +9,8 @@
 //   * a softening-bonded specimen's yield point, first yield and peak move
 //     in proportion to the bond strengths (strengths and Up_max doubled);
 //   * the loading-rate study (Fig. 5): the moduli at 0.02 and 0.1 m/s agree
-//     within 2 %, as the paper found for v <= 0.1 m/s.
+//     within 2 %, as the paper found for v <= 0.1 m/s;
+//   * mistakes in a targets file come back as file:line diagnostics.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -86,6 +87,28 @@ TEST(Calibration, GlassOnAShortStripReachesItsModulusAndPoissonRatio) {
   EXPECT_NEAR(s.materials[0].contactModulus / out.params.bondModulus, 1, 1e-6);
   EXPECT_EQ(s.materials[0].density, 2540);
   fs::remove_all(dir);
+}
+
+TEST(Calibration, TargetsFileMistakesAreReportedWithFileLineAndSuggestion) {
+  const fs::path file = fs::temp_directory_path() / "debond-bad-targets.toml";
+  std::ofstream(file) << "[material]\nname = \"glass\"\nmodel = \"parallel_bond\"\n"
+                         "density = \"2540 kg/m^3\"\n[targets]\nmodulus = \"60 GPa\"\n"
+                         "poison = 0.23\n[specimen]\nlength = \"3 GPa\"\nwidth = \"28 um\"\n"
+                         "[start]\nmodulus = \"25 GPa\"\nstiffness_ratio = 2.5\n"
+                         "tensile_strength = \"2 GPa\"\nshear_strength = \"2 GPa\"\n"
+                         "max_plastic_disp = \"1 um\"\n";
+  const TargetsParse p = parseTargets(file.string());
+  fs::remove(file);
+  EXPECT_FALSE(p.targets);
+  std::string all;
+  for (const auto& d : p.errors) all += formatDiagnostic(d) + "\n";
+  EXPECT_NE(all.find(":7:1: targets.poison: unknown key 'poison' in [targets]; did you mean 'poisson'?"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("targets.poisson: missing required key"), std::string::npos) << all;
+  EXPECT_NE(all.find("specimen.length"), std::string::npos) << all;  // a pressure for a length
+  EXPECT_NE(all.find("start.max_plastic_disp: key 'max_plastic_disp' does not apply to model "
+                     "'parallel_bond'"),
+            std::string::npos) << all;
 }
 
 /// Stress at the first sample where a bond has yielded (unit: Pa), 0 if none.
