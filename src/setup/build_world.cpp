@@ -63,38 +63,33 @@ LinearContactParams combine(const MaterialDef& a, const MaterialDef& b) {
   return p;
 }
 
+/// The fields every bond model shares: stiffness (a modulus, else a direct
+/// stiffness), stiffness ratio, an explicit shear stiffness, strengths.
+template <class Params>
+Params stiffnessAndStrength(const BondDef& b) {
+  Params p;
+  p.modulus = b.modulus;
+  p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
+  p.stiffnessRatio = b.stiffnessRatio;
+  p.shearStiffness = b.shearStiffness;
+  p.tensileStrength = b.tensileStrength;
+  p.shearStrength = b.shearStrength;
+  return p;
+}
+
 BondParams toBondParams(const BondDef& b) {
   if (b.model == ParallelBond::kName) {
-    ParallelBond::Params p;
-    p.modulus = b.modulus;
-    p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
-    p.stiffnessRatio = b.stiffnessRatio;
-    p.shearStiffness = b.shearStiffness;
-    p.tensileStrength = b.tensileStrength;
-    p.shearStrength = b.shearStrength;
+    auto p = stiffnessAndStrength<ParallelBond::Params>(b);
     p.cohesion = b.cohesion;
     p.frictionAngle = b.frictionAngle;
     p.radiusMultiplier = b.radiusMultiplier;
     p.momentFactor = b.momentFactor;
     return p;
   }
-  if (b.model == ContactBond::kName) {
-    ContactBond::Params p;
-    p.modulus = b.modulus;
-    p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
-    p.stiffnessRatio = b.stiffnessRatio;
-    p.shearStiffness = b.shearStiffness;
-    p.tensileStrength = b.tensileStrength;
-    p.shearStrength = b.shearStrength;
-    return p;
-  }
-  SofteningBond::Params p;
-  p.shearStiffness = b.shearStiffness;
-  p.modulus = b.modulus;
-  p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
-  p.stiffnessRatio = b.stiffnessRatio;
-  p.tensileStrength = b.tensileStress > 0 ? 0 : b.tensileStrength;
-  p.shearStrength = b.shearStress > 0 ? 0 : b.shearStrength;
+  if (b.model == ContactBond::kName) return stiffnessAndStrength<ContactBond::Params>(b);
+  auto p = stiffnessAndStrength<SofteningBond::Params>(b);
+  if (b.tensileStress > 0) p.tensileStrength = 0;
+  if (b.shearStress > 0) p.shearStrength = 0;
   p.tensileStress = b.tensileStress;
   p.shearStress = b.shearStress;
   p.maxPlasticDisp = b.fractureEnergy > 0 ? 0 : b.maxPlasticDisp;
