@@ -6,6 +6,7 @@ option(DEBOND_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(DEBOND_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(DEBOND_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(DEBOND_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+option(DEBOND_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,6 +31,16 @@ target_compile_options(debond_options INTERFACE -Wall -Wextra -pedantic
   # reproducibility across thread counts and builds is a promise we test.
   -ffp-contract=off)
 target_include_directories(debond_options INTERFACE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+# The build runs where it is built (make run, make test, CI): let the compiler
+# use the machine's vector instructions. With -ffp-contract=off no FMA is
+# fused: the arithmetic is operation for operation that of a generic build. errno from
+# sqrt is never read; without it the square root is one instruction.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native DEBOND_HAS_MARCH_NATIVE)
+if(DEBOND_NATIVE AND DEBOND_HAS_MARCH_NATIVE)
+  target_compile_options(debond_options INTERFACE -march=native)
+endif()
+target_compile_options(debond_options INTERFACE -fno-math-errno)
 if(DEBOND_WARNINGS_AS_ERRORS)
   target_compile_options(debond_options INTERFACE -Werror)
 endif()

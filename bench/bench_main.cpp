@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -40,8 +41,17 @@ World makeCase(const std::string& name, std::size_t n) {
   return scenes::bondedStrip(n, 1e-6, 1.5e-6, 2540, 0.1, 1);
 }
 
-Timing timeCase(const std::string& name, std::size_t n, std::int64_t steps, std::int64_t warmup) {
+/// Peak resident memory of this process so far (unit: bytes).
+double peakRssBytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return 1024.0 * static_cast<double>(u.ru_maxrss);  // Linux reports KiB
+}
+
+Timing timeCase(const std::string& name, std::size_t n, std::int64_t steps, std::int64_t warmup,
+                std::int64_t sortInterval) {
   World w = makeCase(name, n);
+  w.settings.sortInterval = sortInterval;
   const auto problems = initialize(w);
   if (!problems.empty()) {
     fmt::print(stderr, "bench: {}\n", problems.front());
@@ -70,6 +80,7 @@ int main(int argc, char** argv) {
   std::size_t n = 10000;
   std::int64_t steps = 2000, warmup = 3000;
   int threads = 1, repeat = 3;
+  std::int64_t sortInterval = 0;
   std::string csv;
   app.add_option("--case", cases, "cases to run (B1, B2)");
   app.add_option("-n,--particles", n, "particles per scene");
@@ -77,24 +88,28 @@ int main(int argc, char** argv) {
   app.add_option("--warmup", warmup, "untimed steps before timing");
   app.add_option("--threads", threads, "OpenMP threads");
   app.add_option("--repeat", repeat, "repeats (the median is reported)");
+  app.add_option("--sort", sortInterval,
+                 "Hilbert re-sort every N neighbour rebuilds (0 = never, the default of runs)");
   app.add_option("--csv", csv, "append results to this CSV file");
   CLI11_PARSE(app, argc, argv);
   omp_set_num_threads(threads);
 
-  fmt::print("{:<5} {:>10} {:>8} {:>8} {:>10} {:>22}\n", "case", "particles", "threads", "steps",
-             "seconds", "ns/particle-step (med)");
+  fmt::print("{:<5} {:>10} {:>8} {:>8} {:>10} {:>22} {:>16}\n", "case", "particles", "threads",
+             "steps", "seconds", "ns/particle-step (med)", "peak RSS B/part");
   for (const auto& name : cases) {
     std::vector<Timing> runs;
-    for (int r = 0; r < repeat; ++r) runs.push_back(timeCase(name, n, steps, warmup));
+    for (int r = 0; r < repeat; ++r) runs.push_back(timeCase(name, n, steps, warmup, sortInterval));
+    // Peak RSS over the process: one case per process gives that case's figure.
+    const double bytesPerParticle = peakRssBytes() / static_cast<double>(runs.front().particles);
     std::sort(runs.begin(), runs.end(),
               [](const Timing& a, const Timing& b) { return a.seconds < b.seconds; });
     const Timing& med = runs[runs.size() / 2];
-    fmt::print("{:<5} {:>10} {:>8} {:>8} {:>10.3f} {:>22.2f}\n", name, med.particles, threads,
-               med.steps, med.seconds, med.nsPerParticleStep());
+    fmt::print("{:<5} {:>10} {:>8} {:>8} {:>10.3f} {:>22.2f} {:>16.0f}\n", name, med.particles,
+               threads, med.steps, med.seconds, med.nsPerParticleStep(), bytesPerParticle);
     if (!csv.empty()) {
       std::ofstream out(csv, std::ios::app);
-      out << fmt::format("{},{},{},{},{:.6f},{:.3f}\n", name, med.particles, threads, med.steps,
-                         med.seconds, med.nsPerParticleStep());
+      out << fmt::format("{},{},{},{},{:.6f},{:.3f},{:.0f}\n", name, med.particles, threads,
+                         med.steps, med.seconds, med.nsPerParticleStep(), bytesPerParticle);
     }
   }
   return 0;

@@ -10,8 +10,10 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "core/permute.h"
 #include "laws/bond_common.h"
 
 namespace debond {
@@ -40,6 +42,17 @@ struct BondStore {
     coeffs.push_back(c);
     state.push_back({});
     kind.push_back(k);
+  }
+
+  /// Reorder every array so that new index k holds old index perm[k].
+  void permute(std::span<const std::uint32_t> perm) {
+    applyPermutation(tagI, perm);
+    applyPermutation(tagJ, perm);
+    applyPermutation(i, perm);
+    applyPermutation(j, perm);
+    applyPermutation(coeffs, perm);
+    applyPermutation(state, perm);
+    applyPermutation(kind, perm);
   }
 };
 

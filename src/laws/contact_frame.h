@@ -39,13 +39,26 @@ struct FrameForce {
   Real moment = 0;  ///< bond moment M_b on j (unit: N m); -M_b on i
 };
 
-/// Disc-disc frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt the step.
-inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, Real ri, Real rj, Vec2 vi, Vec2 vj, Spin wi,
-                              Spin wj, Real dt) {
+/// Centre distance L = |x_j - x_i| and 1 / L (0 when L = 0), the square root
+/// and the division of a frame. Loops over many pairs compute these for a run
+/// of pairs first: independent square roots and divisions then overlap in
+/// the pipeline instead of heading each law's chain of dependent operations.
+struct CentreDistance {
+  Real length;
+  Real inverse;
+};
+inline CentreDistance centreDistance(Vec2 xi, Vec2 xj) {
+  const Real l = length(xj - xi);
+  return {l, l > 0 ? 1 / l : 0};
+}
+
+/// Disc-disc frame from a precomputed centre distance (same bits as below).
+inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, CentreDistance cd, Real ri, Real rj, Vec2 vi,
+                              Vec2 vj, Spin wi, Spin wj, Real dt) {
   ContactFrame f;
   const Vec2 d = xj - xi;
-  f.distance = length(d);
-  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec2{1, 0};
+  f.distance = cd.length;
+  f.n = f.distance > 0 ? cd.inverse * d : Vec2{1, 0};
   f.s = perp(f.n);
   f.overlap = ri + rj - f.distance;
   f.xc = xi + (ri - 0.5 * f.overlap) * f.n;
@@ -54,6 +67,12 @@ inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, Real ri, Real rj, Vec2 vi, Vec2 
   f.dUn = -dot(vrel, f.n) * dt;
   f.dTheta = (wj - wi) * dt;
   return f;
+}
+
+/// Disc-disc frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt the step.
+inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, Real ri, Real rj, Vec2 vi, Vec2 vj, Spin wi,
+                              Spin wj, Real dt) {
+  return makeFrame(xi, xj, centreDistance(xi, xj), ri, rj, vi, vj, wi, wj, dt);
 }
 
 /// Disc-wall frame: the wall plays i (a point `xw` on the wall moving with

@@ -71,56 +71,39 @@ struct ParallelBond {
     }
   };
 
-  /// Per-bond constants, derived once at installation.
-  struct Coeffs {
-    Real kn = 0;        ///< kn_b A (unit: N/m)
-    Real ks = 0;        ///< ks_b A (unit: N/m)
-    Real kRot = 0;      ///< kn_b J (unit: N m/rad)
-    Real radius = 0;    ///< Rb (unit: m)
-    Real area = 0;      ///< A = 2 Rb t (unit: m^2)
-    Real inertia = 0;   ///< J = (2/3) Rb^3 t (unit: m^4)
-    Real sigmaC = 0;    ///< tensile strength (unit: Pa)
-    Real tauC = 0;      ///< shear strength when cohesion == 0 (unit: Pa)
-    Real cohesion = 0;  ///< c (unit: Pa)
-    Real tanPhi = 0;    ///< tan(phi)
-    Real beta = 1;      ///< moment contribution factor
-    // The strength test in force units, so the step needs no division:
-    // sigma >= sigma_c  <=>  tension + momentArm |M| >= tensileForce.
-    Real tensileForce = 0;  ///< sigma_c A (unit: N)
-    Real shearForce = 0;    ///< tau_c A (unit: N), when cohesion == 0
-    Real momentArm = 0;     ///< beta Rb A / J (unit: 1/m)
+  /// Per-bond constants, derived once at installation: only what the step
+  /// reads (one 64-byte line per bond), the strength test in force units so
+  /// that the step needs no division:
+  ///   sigma >= sigma_c  <=>  -Fn + momentArm |M| >= tensileForce,
+  ///   tau >= c - sigma tan(phi) (or tau_c)  <=>  |Fs| >= max(shearForce + shearSlope Fn, 0).
+  struct alignas(64) Coeffs {
+    Real kn = 0;           ///< kn_b A (unit: N/m)
+    Real ks = 0;           ///< ks_b A (unit: N/m)
+    Real kRot = 0;         ///< kn_b J (unit: N m/rad), J = (2/3) Rb^3 t
+    Real tensileForce = 0; ///< sigma_c A (unit: N), A = 2 Rb t
+    Real momentArm = 0;    ///< beta Rb A / J (unit: 1/m)
+    Real shearForce = 0;   ///< c A with a cohesion, else tau_c A (unit: N)
+    Real shearSlope = 0;   ///< tan(phi) with a cohesion, else 0
   };
+  static_assert(sizeof(Coeffs) == 64);
 
   static Coeffs derive(const Params& p, Real ri, Real rj, Real thickness) {
     Coeffs c;
     const Real knb = p.modulus > 0 ? p.modulus / (ri + rj) : p.normalStiffness;
     const Real ksb = p.shearStiffness > 0 ? p.shearStiffness : knb / p.stiffnessRatio;
-    c.radius = p.radiusMultiplier * std::min(ri, rj);
-    c.area = 2 * c.radius * thickness;
-    c.inertia = (2.0 / 3.0) * c.radius * c.radius * c.radius * thickness;
-    c.kn = knb * c.area;
-    c.ks = ksb * c.area;
-    c.kRot = knb * c.inertia;
-    c.sigmaC = p.tensileStrength;
-    c.tauC = p.shearStrength;
-    c.cohesion = p.cohesion;
-    c.tanPhi = std::tan(p.frictionAngle);
-    c.beta = p.momentFactor;
-    c.tensileForce = c.sigmaC * c.area;
-    c.shearForce = c.tauC * c.area;
-    c.momentArm = c.beta * c.radius * c.area / c.inertia;
+    const Real radius = p.radiusMultiplier * std::min(ri, rj);
+    const Real area = 2 * radius * thickness;
+    const Real inertia = (2.0 / 3.0) * radius * radius * radius * thickness;
+    c.kn = knb * area;
+    c.ks = ksb * area;
+    c.kRot = knb * inertia;
+    c.tensileForce = p.tensileStrength * area;
+    c.momentArm = p.momentFactor * radius * area / inertia;
+    // PFC 5: tau_c = c - sigma_n tan(phi) with sigma_n = -Fn / A (tension
+    // positive), so tau_c A = c A + Fn tan(phi).
+    c.shearForce = p.cohesion > 0 ? p.cohesion * area : p.shearStrength * area;
+    c.shearSlope = p.cohesion > 0 ? std::tan(p.frictionAngle) : 0;
     return c;
-  }
-
-  /// Maximum tensile stress at the periphery (unit: Pa), tension positive.
-  static Real tensileStress(const Coeffs& c, Real normal, Real moment) {
-    return -normal / c.area + c.beta * std::abs(moment) * c.radius / c.inertia;
-  }
-  /// Shear strength (unit: Pa): tau_c, or c - sigma_n tan(phi) (PFC 5), >= 0.
-  static Real shearStrength(const Coeffs& c, Real normal) {
-    if (c.cohesion <= 0) return c.tauC;
-    const Real sigmaN = -normal / c.area;  // tension positive
-    return std::max(c.cohesion - sigmaN * c.tanPhi, Real(0));
   }
 
   static Real strainEnergy(const Coeffs& c, const BondState& s) {
@@ -143,8 +126,8 @@ struct ParallelBond {
     const Real shear = s.shear - c.ks * f.dUs;
     const Real moment = s.moment - c.kRot * f.dTheta;
     const bool tensileFailure = -normal + c.momentArm * std::abs(moment) >= c.tensileForce;
-    const bool shearFailure = c.cohesion <= 0 ? std::abs(shear) >= c.shearForce
-                                              : std::abs(shear) / c.area >= shearStrength(c, normal);
+    const bool shearFailure =
+        std::abs(shear) >= std::max(c.shearForce + c.shearSlope * normal, Real(0));
     if (tensileFailure || shearFailure) {
       r.dissipated = breakRelease(c, s, f);
       r.broke = true;

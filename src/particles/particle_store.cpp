@@ -4,16 +4,9 @@
 // Reordering of the particle arrays (used for cache-friendly sorting).
 #include "particles/particle_store.h"
 
-namespace debond {
+#include "core/permute.h"
 
-namespace {
-template <class T>
-void applyPermutation(std::vector<T>& a, std::span<const std::uint32_t> perm) {
-  std::vector<T> out(a.size());
-  for (std::size_t k = 0; k < perm.size(); ++k) out[k] = a[perm[k]];
-  a.swap(out);
-}
-}  // namespace
+namespace debond {
 
 void ParticleStore::permute(std::span<const std::uint32_t> perm) {
   applyPermutation(pos, perm);

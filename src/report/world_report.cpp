@@ -196,7 +196,7 @@ void writeWorldVtu(const World& w, const std::filesystem::path& dir, int frame, 
   auto addPair = [&](std::uint32_t i, std::uint32_t j, Real normal, Real shear) {
     const ContactFrame f = makeFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], {}, {}, 0, 0, 0);
     const Vec2 fj = normal * f.n + shear * f.s;
-    for (const auto [p, force] : {std::pair{j, fj}, std::pair{i, -fj}}) {
+    for (const auto& [p, force] : {std::pair{j, fj}, std::pair{i, -fj}}) {
       const Vec2 r = f.xc - P.pos[p];
       stress[p].xx += force.x * r.x;
       stress[p].yy += force.y * r.y;

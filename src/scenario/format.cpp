@@ -168,6 +168,7 @@ std::string formatScenario(const ScenarioDef& s) {
   w.line("thickness", num(s.thickness), "m");
   w.line("gravity", vec(s.gravity), "m/s^2");
   w.line("density_scale", num(s.densityScale));
+  w.line("sort_interval", std::to_string(s.sortInterval), "neighbour rebuilds; 0 = never");
   w.header("[world.damping]");
   w.line("local", num(s.localDamping));
   w.line("viscous", num(s.viscousDamping), "1/s");

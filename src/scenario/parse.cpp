@@ -80,6 +80,7 @@ void readWorld(TableReader& top, ScenarioDef& s) {
   r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
   r.vec2("gravity", s.gravity, quantity::kAcceleration);
   r.real("density_scale", s.densityScale, quantity::kNumber, Bounds::positive());
+  r.integer("sort_interval", s.sortInterval);
   if (const toml::table* d = r.subtable("damping")) {
     TableReader q(r.sink(), *d, "world.damping");
     q.real("local", s.localDamping, quantity::kNumber, Bounds::range(0, 1, false, true));

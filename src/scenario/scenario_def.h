@@ -171,6 +171,7 @@ struct ScenarioDef {
   Real timeStepSafety = 0.5;
   Real fixedTimeStep = 0;
   Real densityScale = 1;
+  std::int64_t sortInterval = 0;     ///< Hilbert re-sort every N neighbour rebuilds; 0 = never
   std::vector<MaterialDef> materials;
   std::vector<GroupDef> groups;
   SpecimenDef specimen;

@@ -233,6 +233,7 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   s.viscousDamping = def.viscousDamping;
   s.timeStepSafety = def.timeStepSafety;
   s.fixedTimeStep = def.fixedTimeStep;
+  s.sortInterval = def.sortInterval;
   out.notes.push_back(fmt::format("specimen from {}: {} particles", def.specimen.file,
                                   out.world.particles.size()));
   applyLoading(def, out);
@@ -253,6 +254,7 @@ BuildResult buildWorld(const ScenarioDef& def) {
   s.viscousDamping = def.viscousDamping;
   s.timeStepSafety = def.timeStepSafety;
   s.fixedTimeStep = def.fixedTimeStep;
+  s.sortInterval = def.sortInterval;
 
   // Groups and their materials.
   if (def.groups.empty()) fail("the scenario defines no [[group]]");

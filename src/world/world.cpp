@@ -198,6 +198,8 @@ void rebuildIncidence(World& w) {
 }
 
 void rebuild(World& w) {
+  if (w.settings.sortInterval > 0 && w.rebuildCount % w.settings.sortInterval == 0)
+    sortAlongCurve(w);
   const Real skin = skinOf(w);
   rebuildContacts(w, skin);
   rebuildWallContacts(w, skin);
@@ -246,6 +248,10 @@ struct ForceTarget {
 
   ContactFrame frame(std::uint32_t i, std::uint32_t j, Real dt) const {
     return makeFrame(pos[i], pos[j], radius[i], radius[j], vel[i], vel[j], spin[i], spin[j], dt);
+  }
+  ContactFrame frame(std::uint32_t i, std::uint32_t j, CentreDistance cd, Real dt) const {
+    return makeFrame(pos[i], pos[j], cd, radius[i], radius[j], vel[i], vel[j], spin[i], spin[j],
+                     dt);
   }
 
   /// Deliver one interaction's force: on one thread straight onto the two
@@ -324,18 +330,27 @@ BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset, bool scatt
     const typename M::Coeffs* coeffs = B.coeffs.data();
     BondState* state = B.state.data();
     Real dissipated = 0, events = 0;
-    for (std::size_t b = begin; b < end; ++b) {
-      BondState& s = state[b];
-      if (s.status == BondStatus::Broken) {
-        t.clear(offset + b);
-        continue;
+    // In runs of kRun bonds: the centre distances first (independent square
+    // roots and divisions), then the laws.
+    constexpr std::size_t kRun = 64;
+    CentreDistance cd[kRun];
+    for (std::size_t run = begin; run < end; run += kRun) {
+      const std::size_t runEnd = std::min(end, run + kRun);
+      for (std::size_t b = run; b < runEnd; ++b)
+        cd[b - run] = centreDistance(t.pos[bi[b]], t.pos[bj[b]]);
+      for (std::size_t b = run; b < runEnd; ++b) {
+        BondState& s = state[b];
+        if (s.status == BondStatus::Broken) {
+          t.clear(offset + b);
+          continue;
+        }
+        const std::uint32_t i = bi[b], j = bj[b];
+        const ContactFrame f = t.frame(i, j, cd[b - run], dt);
+        const BondStepResult r = M::step(coeffs[b], f, s);
+        dissipated += r.dissipated;
+        if (r.broke || r.yielded) events += 1;
+        t.deliver(offset + b, i, j, f, r.force);
       }
-      const std::uint32_t i = bi[b], j = bj[b];
-      const ContactFrame f = t.frame(i, j, dt);
-      const BondStepResult r = M::step(coeffs[b], f, s);
-      dissipated += r.dissipated;
-      if (r.broke || r.yielded) events += 1;
-      t.deliver(offset + b, i, j, f, r.force);
     }
     partialOut[2 * blk] = dissipated;
     partialOut[2 * blk + 1] = events;

@@ -33,6 +33,10 @@ struct WorldSettings {
   Real fixedTimeStep = 0;     ///< > 0: use this dt (unit: s); warns when above the estimate
   Real skin = 0;              ///< Verlet skin (unit: m); 0 = 0.4 R_min
   Real blowUpRatio = 10;      ///< kinetic energy above ratio * (energy put in) is a blow-up
+  /// Re-sort the particles along a Hilbert curve (and the bonds and contacts
+  /// by their first particle) every this many neighbour rebuilds, the first
+  /// one included; 0 = never. Indices change, tags stay.
+  std::int64_t sortInterval = 0;
 };
 
 /// Status bits returned by World::step.
@@ -187,6 +191,12 @@ void countBonds(World& w);
 
 /// Human-readable explanation of error bits (names the step and particle).
 std::string describeStatus(const World& w, std::uint32_t status);
+
+/// Re-sort the particles along a Hilbert curve through their bounding box,
+/// with the bonds, contacts and wall contacts renumbered and re-sorted so that
+/// the interaction loops walk memory in order. Tags are unchanged; the
+/// neighbour lists stay valid (the next rebuild merges as usual).
+void sortAlongCurve(World& w);
 
 /// Stability estimate of the time step for the current interactions (unit: s).
 Real estimateTimeStep(const World& w);

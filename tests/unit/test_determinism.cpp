@@ -28,8 +28,9 @@ std::uint64_t stateHash(const World& w) {
   return h;
 }
 
-std::uint64_t runWith(int threads, World w, int steps) {
+std::uint64_t runWith(int threads, World w, int steps, std::int64_t sortInterval = 0) {
   omp_set_num_threads(threads);
+  w.settings.sortInterval = sortInterval;
   EXPECT_TRUE(initialize(w).empty());
   run(w, steps);
   return stateHash(w);
@@ -48,6 +49,14 @@ TEST(Determinism, BondedStripIsBitwiseTheSameOnOneAndTwoThreads) {
   const World scene = scenes::bondedStrip(6000, 1e-6, 1.5e-6, 2540, 0.5, 1);
   const auto one = runWith(1, scene, 500);
   const auto two = runWith(2, scene, 500);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(one, two);
+}
+
+TEST(Determinism, ResortingRunIsBitwiseTheSameOnOneAndTwoThreads) {
+  const World scene = scenes::granularBox(6000, 1e-6, 1.5e-6, 2500, 1e9, 0.5, 2.0, 5);
+  const auto one = runWith(1, scene, 1500, 1);
+  const auto two = runWith(2, scene, 1500, 1);
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_EQ(one, two);
 }
