@@ -1,20 +1,70 @@
 #!/usr/bin/env bash
-# `make bench`: the benchmark table (ns per particle-step, median of three)
-# for B1 (bonded tension) and B2 (granular) at 10 000 and 100 000 discs on
-# 1 and 2 threads, written to bench/results/<machine>/bench.csv.
+# `make bench`: the benchmark table, medians of three, written to
+# bench/results/<machine>/bench.csv and printed:
+#   B1 (bonded tension) and B2 (granular) at 10 000, 100 000 and 1 000 000
+#   discs on 1 and 2 threads: ns per particle-step, parallel efficiency
+#   (t1 / (2 t2)), peak RSS per particle (one case per process);
+#   the microbond vertical 7 degree case (real density, 0.1 m/s): time steps
+#   per second and the projected wall time of the full 50 um run.
+# Quick look: bench/run_all.sh build --quick (10 000 discs only).
 set -euo pipefail
 build=${1:-build}
+quick=${2:-}
 root=$(cd "$(dirname "$0")/.." && pwd)
 machine=$(hostname -s 2>/dev/null || echo local)
 out="$root/bench/results/$machine"
 mkdir -p "$out"
 csv="$out/bench.csv"
-echo "case,particles,threads,steps,seconds,ns_per_particle_step" > "$csv"
-for n in 10000 100000; do
-  steps=$(( n > 50000 ? 200 : 2000 ))
-  for t in 1 2; do
-    "$build/bench/debond_bench" --case B2 --case B1 -n "$n" --steps "$steps" --warmup 1000 \
-      --threads "$t" --repeat 3 --csv "$csv" | tail -n +2
+echo "case,particles,threads,steps,seconds,ns_per_particle_step,peak_rss_bytes_per_particle" > "$csv"
+sizes=(10000 100000 1000000)
+[ "$quick" = "--quick" ] && sizes=(10000)
+for n in "${sizes[@]}"; do
+  case $n in
+    10000) steps=2000; warmup=3000 ;;
+    100000) steps=200; warmup=300 ;;
+    *) steps=30; warmup=20 ;;
+  esac
+  for c in B1 B2; do
+    for t in 1 2; do
+      "$build/bench/debond_bench" --case "$c" -n "$n" --steps "$steps" --warmup "$warmup" \
+        --threads "$t" --repeat 3 --csv "$csv" | tail -n +2
+    done
   done
 done
-echo "wrote $csv"
+
+# The microbond case: a short run of the paper scenario at real density.
+mb="$build/bench/microbond-v7"
+for t in 1 2; do
+  rm -rf "$mb-$t"
+  "$build/debond" --threads "$t" run "$root/scenarios/paper/microbond-vertical-7.toml" \
+    -o "$mb-$t" --set stop.steps=20000 >/dev/null
+done
+
+/usr/bin/python3 - "$csv" "$mb" "$out/microbond.csv" <<'PY'
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+t = {(r["case"], int(r["particles"]), int(r["threads"])): r for r in rows}
+print(f"{'case':<5}{'particles':>10}{'ns/p-step 1T':>14}{'ns/p-step 2T':>14}"
+      f"{'efficiency':>12}{'B/particle':>12}")
+for (c, n, th), r in sorted(t.items(), key=lambda k: (k[0][1], k[0][0], k[0][2])):
+    if th != 1:
+        continue
+    one = float(r["ns_per_particle_step"])
+    two = t.get((c, n, 2))
+    two_ns = float(two["ns_per_particle_step"]) if two else float("nan")
+    eff = one / (2 * two_ns) if two else float("nan")
+    print(f"{c:<5}{n:>10}{one:>14.2f}{two_ns:>14.2f}{eff:>11.0%} {float(r['peak_rss_bytes_per_particle']):>11.0f}")
+with open(sys.argv[3], "w") as f:
+    f.write("threads,particles,steps,wall_s,steps_per_s,time_step_s,full_run_steps,projected_full_run_s\n")
+    for th in (1, 2):
+        s = json.load(open(f"{sys.argv[2]}-{th}/summary.json"))
+        perf = s["performance"]
+        steps_per_s = perf["particle_steps_per_s"] / s["particles"]
+        full = 50e-6 / 0.1 / s["time_step_s"]
+        proj = full / steps_per_s
+        f.write(f"{th},{s['particles']},{s['steps']},{perf['wall_time_s']:.2f},{steps_per_s:.1f},"
+                f"{s['time_step_s']:.4e},{full:.0f},{proj:.0f}\n")
+        print(f"microbond vertical 7 deg, {th} thread(s): {steps_per_s:.0f} steps/s, "
+              f"{full:.3g} steps for 50 um at 0.1 m/s: projected {proj/60:.0f} min")
+PY
+echo "wrote $csv and $out/microbond.csv"
