@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "debond_git_version.h"  // generated at build time: DEBOND_GIT_HASH
 #include "io/atomic_file.h"
 
 #ifndef DEBOND_VERSION
@@ -18,9 +19,6 @@ namespace debond {
 nlohmann::json makeSummary(std::string_view scenario) {
   nlohmann::json doc;
   doc["scenario"] = std::string(scenario);
-#ifndef DEBOND_GIT_HASH
-#define DEBOND_GIT_HASH "unknown"
-#endif
   doc["code"] = {{"name", "debond"}, {"version", DEBOND_VERSION}, {"git", DEBOND_GIT_HASH}};
   doc["results"] = nlohmann::json::object();
   doc["performance"] = nlohmann::json::object();

@@ -10,12 +10,14 @@ add_library(debond_io STATIC
 )
 target_link_libraries(debond_io PUBLIC debond_options PkgConfig::CAIRO nlohmann_json::nlohmann_json fmt::fmt)
 
-# The commit a build comes from, for summary.json (read when configuring;
-# only this one file depends on it).
-execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE DEBOND_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT DEBOND_GIT_HASH)
-  set(DEBOND_GIT_HASH "unknown")
-endif()
-set_source_files_properties(src/io/json_summary.cpp PROPERTIES
-                            COMPILE_DEFINITIONS "DEBOND_GIT_HASH=\"${DEBOND_GIT_HASH}\"")
+# The commit a build comes from, for summary.json: a header regenerated at
+# every build when the commit (or its dirty mark) changes; only
+# json_summary.cpp includes it.
+set(DEBOND_GIT_HEADER ${CMAKE_BINARY_DIR}/generated/debond_git_version.h)
+add_custom_target(debond_git_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${DEBOND_GIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${DEBOND_GIT_HEADER}
+  COMMENT "Reading the git commit")
+add_dependencies(debond_io debond_git_version)
+target_include_directories(debond_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
