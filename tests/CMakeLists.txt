@@ -4,7 +4,11 @@
 function(debond_add_test_exe name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${DEBOND_TEST_LIBS} GTest::gtest_main debond_options)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # ctest runs tests side by side on few cores: one OpenMP thread each (the
+  # determinism tests ask for their thread counts themselves), so that no
+  # thread spins at a barrier waiting for a core another test holds.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
 include(unit/tests.cmake)

@@ -64,13 +64,21 @@ Vec2 loadingForce(const World& w, const Loading& load) {
   // the specimen pushes on the blade, so pushing the droplet along +x reads
   // as a positive force.
   if (load.bladeWall >= 0) return -w.walls[std::size_t(load.bladeWall)].force;
-  // Reaction needed to keep the driven particles at their velocity: minus the
-  // force the rest of the specimen puts on them.
+  // Driven particles: the reaction that keeps each at its velocity (minus the
+  // force the rest of the specimen puts on it), resolved along its own
+  // direction of motion (x) and across it (y), and summed. Along the drive
+  // this is the force conjugate to loadingDisplacement (their product's rate
+  // is the power put in), so grips pulled apart add up instead of cancelling.
   Vec2 f;
   const ParticleStore& P = w.particles;
   for (std::uint32_t tag : load.driven) {
     const std::uint32_t p = P.indexOf(tag);
-    f -= P.force[p];
+    const Vec2 v = P.fixedVel[p];
+    const Real speed = length(v);
+    if (!(speed > 0)) continue;
+    const Vec2 along = (1 / speed) * v;
+    f.x -= dot(P.force[p], along);
+    f.y -= dot(P.force[p], perp(along));
   }
   return f;
 }

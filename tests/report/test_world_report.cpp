@@ -14,6 +14,7 @@
 
 #include "bonds/install.h"
 #include "report/world_report.h"
+#include "scenes/scenes.h"
 
 namespace debond {
 namespace {
@@ -115,6 +116,48 @@ TEST(WorldVtu, TwoPressedDiscsCarryTheirContactStress) {
   EXPECT_NEAR(sxx0, expected, 1e-9 * std::abs(expected));
   EXPECT_NEAR(syy0, 0, 1e-9 * std::abs(expected));
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace debond
+
+namespace debond {
+namespace {
+
+// The loading force of driven particles is the force conjugate to the
+// loading displacement: their product, summed over the steps, is the work
+// the prescribed velocities put in, also when two grips are pulled apart.
+TEST(LoadingForce, TimesTheLoadingDisplacementIsTheWorkOfTheGrips) {
+  World w = scenes::bondedStrip(2000, 1e-6, 1.5e-6, 2540, 0.5, 1);
+  ASSERT_TRUE(initialize(w).empty());
+  Loading load;
+  const ParticleStore& P = w.particles;
+  std::vector<Vec2> start(P.size());
+  int left = 0, right = 0;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    start[P.tag[p]] = P.pos[p];
+    if ((P.fixity[p] & kFixVx) && P.fixedVel[p].x != 0) {
+      load.driven.push_back(P.tag[p]);
+      (P.fixedVel[p].x > 0 ? right : left) += 1;
+    }
+  }
+  ASSERT_GT(left, 0);
+  ASSERT_GT(right, 0);  // two grips, pulled apart
+  run(w, 2000);         // past the start-up transient
+  const Real work0 = w.energy.fixityWork;
+  Real u = loadingDisplacement(w, load, start), force = loadingForce(w, load).x, work = 0;
+  for (int k = 0; k < 2000; ++k) {
+    run(w, 1);
+    const Real uNext = loadingDisplacement(w, load, start);
+    const Real fNext = loadingForce(w, load).x;
+    work += 0.5 * (force + fNext) * (uNext - u);
+    u = uNext;
+    force = fNext;
+  }
+  const Real fixity = w.energy.fixityWork - work0;
+  std::printf("work of the grips %.6e J, integral of F du %.6e J\n", fixity, work);
+  ASSERT_GT(fixity, 0);
+  EXPECT_NEAR(work / fixity, 1, 0.02);
 }
 
 }  // namespace
