@@ -30,6 +30,11 @@ void run(const char* name, const Region& region, const PackingParams& params) {
   std::printf("  particles            %zu\n", r.particleCount);
   std::printf("  seconds              %.3f (%d complete packing%s, density knob %.3f)\n", seconds,
               r.attempts, r.attempts == 1 ? "" : "s", r.density);
+  if (r.densified) {
+    std::printf("  densified            %zu discs inserted, %zu removed at jamming, %zu steps; "
+                "%zu holes filled, %zu loose discs settled\n",
+                r.inserted, r.removedAtJamming, r.relaxationSteps, r.holesFilled, r.settled);
+  }
   std::printf("  region area          %.6g um^2\n", r.regionArea / (kUm * kUm));
   std::printf("  porosity             %.4f (target %.4f; bulk %.4f over %.4g um^2)\n", r.porosity,
               r.targetPorosity, r.bulkPorosity, r.bulkArea / (kUm * kUm));
@@ -44,6 +49,7 @@ void run(const char* name, const Region& region, const PackingParams& params) {
   std::printf("  radius min/mean/max  %.4f / %.4f / %.4f um (Kolmogorov distance %.4f)\n",
               r.radiusMin / kUm, r.radiusMean / kUm, r.radiusMax / kUm, r.sizeDeviation);
   for (const std::string& problem : r.problems) std::printf("  problem: %s\n", problem.c_str());
+  if (!r.densifyNote.empty()) std::printf("  note: %s\n", r.densifyNote.c_str());
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 //
 // The packing entry point: size distributions, parameter checks, the
 // porosity search over the advancing front's density knob
-// (advancing_front.h), the floater clean-up and the report.
+// (advancing_front.h), the densification of the densest front packing
+// (densify.h) with its clean-up, the floater removal, the choice among the
+// packings made and the report.
 #include "specimen/packing.h"
 
 #include <algorithm>
@@ -14,6 +16,7 @@
 #include <utility>
 
 #include "specimen/advancing_front.h"
+#include "specimen/densify.h"
 #include "specimen/groups.h"
 
 namespace debond {
@@ -218,32 +221,71 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
     Real density = 0;
     Real porosity = 0;
     std::size_t removed = 0;
+    bool densified = false;
+    std::size_t inserted = 0, removedAtJamming = 0, steps = 0, holesFilled = 0, settled = 0;
     Packing packing;
   };
   std::vector<Attempt> attempts;
-  attempts.reserve(static_cast<std::size_t>(params.maxAttempts) + 1);
+  attempts.reserve(static_cast<std::size_t>(params.maxAttempts) + 2);
+  const Real interiorDepth = 2 * params.sizes.maxRadius();
+  auto clean = [&](Attempt& a) {
+    a.removed =
+        removeFloaters(region, interiorDepth, tolerance, a.packing.pos, a.packing.radius);
+    a.porosity = porosity(a.packing.radius, area);
+  };
   auto pack = [&](Real density) -> const Attempt& {
     FrontPacking front = packFront(region, params, centre, density);
     Attempt a;
     a.density = density;
     a.packing.pos = std::move(front.pos);
     a.packing.radius = std::move(front.radius);
-    a.removed = removeFloaters(region, 2 * params.sizes.maxRadius(), tolerance, a.packing.pos,
-                               a.packing.radius);
-    a.porosity = porosity(a.packing.radius, area);
+    clean(a);
     attempts.push_back(std::move(a));
     return attempts.back();
   };
   // Porosity falls as the knob rises (roughly linearly). Try the densest
-  // first (the usual case: targets near random close packing), then bracket
-  // and refine by regula falsi; keep the attempt closest to the target.
+  // first; a target it misses by more than the tolerance is reached by
+  // densifying it (densify.h); a looser one is bracketed and refined by
+  // regula falsi. Keep the attempt closest to the target among those that
+  // meet the criteria.
   const Real target = params.porosity;
   const Real good = 0.25 * params.porosityTolerance;
+  std::string densifyNote;
   if (params.density) {
     pack(*params.density);
   } else {
     const Real densest = pack(1).porosity;
-    if (target > densest + good && params.maxAttempts > 1) {
+    if (target < densest - params.porosityTolerance) {
+      const Packing& front = attempts.back().packing;
+      DensePacking dense = densify(region, params, front.pos, front.radius, (1 - target) * area);
+      if (dense.reached) {
+        Attempt a;
+        a.density = 1;
+        a.densified = true;
+        a.inserted = dense.added;
+        a.removedAtJamming = dense.removed;
+        a.steps = dense.iterations;
+        a.packing.pos = std::move(dense.pos);
+        a.packing.radius = std::move(dense.radius);
+        // Rattlers come to rest against their cages, floaters go, the holes
+        // left get a disc each, and those come to rest too.
+        auto settle = [&] {
+          return settleLooseDiscs(region, tolerance, interiorDepth,
+                                  0.5 * params.sizes.minRadius(), a.packing.pos, a.packing.radius);
+        };
+        a.settled = settle();
+        const std::size_t floaters =
+            removeFloaters(region, interiorDepth, tolerance, a.packing.pos, a.packing.radius);
+        a.holesFilled = fillHoles(region, params, a.packing.pos, a.packing.radius);
+        a.settled += settle();
+        clean(a);
+        a.removed += floaters;
+        attempts.push_back(std::move(a));
+      } else {
+        densifyNote = "the densification jammed before the nominal radii (after removing " +
+                      std::to_string(dense.removed) + " discs); the front packing is kept";
+      }
+    } else if (target > densest + good && params.maxAttempts > 1) {
       const Attempt& plain = pack(0);
       Real dA = plain.density, pA = plain.porosity;
       Real dB = 1, pB = densest;
@@ -262,19 +304,38 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
       }
     }
   }
+  for (Attempt& a : attempts) {
+    a.packing.report = measurePacking(region, params, a.packing.pos, a.packing.radius);
+  }
   const auto best =
       std::min_element(attempts.begin(), attempts.end(), [&](const Attempt& a, const Attempt& b) {
+        if (a.packing.report.ok() != b.packing.report.ok()) return a.packing.report.ok();
         return std::abs(a.porosity - target) < std::abs(b.porosity - target);
       });
   Packing out = std::move(best->packing);
-  out.report = measurePacking(region, params, out.pos, out.radius);
   out.report.floatersRemoved = best->removed;
   out.report.density = best->density;
+  out.report.densified = best->densified;
   out.report.attempts = static_cast<int>(attempts.size());
+  out.report.inserted = best->inserted;
+  out.report.removedAtJamming = best->removedAtJamming;
+  out.report.relaxationSteps = best->steps;
+  out.report.holesFilled = best->holesFilled;
+  out.report.settled = best->settled;
+  for (const Attempt& a : attempts) {
+    if (a.densified && &a != &*best) {
+      densifyNote = "the densified packing (porosity " + std::to_string(a.porosity) +
+                    ") is not kept: " +
+                    (a.packing.report.problems.empty() ? std::string("the front is closer")
+                                                       : a.packing.report.problems.front());
+    }
+  }
+  out.report.densifyNote = densifyNote;
   if (!out.report.problems.empty() && best->density == 1 && out.report.porosity > target &&
       out.report.problems.front().starts_with("porosity")) {
     out.report.problems.front() +=
-        ": the densest this method packs here, near the limit of overlap-free random packings";
+        best->densified ? ": the densest this method packs here (jammed)"
+                        : ": the densest this method packs here";
   }
   return out;
 }

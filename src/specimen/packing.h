@@ -1,26 +1,43 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Random dense packing of discs in a region (MODELS.md section 5).
+// Random dense packing of discs in a region (MODELS.md section 5), in two
+// stages.
 //
-// Method: a constructive advancing front (after Feng, Han and Owen 2003) that
-// sweeps the region from its boundary inwards: each new disc is placed tangent
-// to two existing discs, or to one disc and the boundary, at the free position
+// 1. A constructive advancing front (after Feng, Han and Owen 2003) sweeps the
+// region from its boundary inwards: each new disc is placed tangent to two
+// existing discs, or to one disc and the boundary, at the free position
 // farthest from a centre point, beside the front disc farthest from it.
-// Nothing is ever placed overlapping, so there are no locked-in overlaps and no
-// relaxation, and every disc is born with two exact contacts (gaps ~1e-15 R;
-// mean coordination about 4.3). Sweeping inwards lays the boundary row first
-// and deposits the bulk onto it; a front that ends at a wall instead (growth
-// from a seed) leaves a loose seam along it, which cost about 0.01 in porosity
-// on 2000 discs. A density knob sets how often a placement takes, instead of the
-// next drawn radius, the queued radius that best fills its pocket or the
-// largest radius in range touching a third obstacle; a histogram check keeps
-// the radii on the requested distribution, and a secant search on the knob
-// over a few complete packings hits the target porosity. The densest setting
-// gives about 0.17 for radii uniform in [1, 1.5] and 0.16 for [1, 2], close to
-// the limit of overlap-free random packings (a frictionless soft-disc packing
-// compressed to jamming in the same 2000-disc square reached 0.169), so lower
-// targets are reported as missed rather than forced with overlaps.
+// Nothing is ever placed overlapping, and every disc is born with two exact
+// contacts (mean coordination about 4.3). A density knob sets how often a
+// placement takes, instead of the next drawn radius, the queued radius that
+// best fills its pocket or the largest radius in range touching a third
+// obstacle; a histogram check keeps the radii on the requested distribution,
+// and a secant search on the knob over a few complete packings hits looser
+// targets. Its densest setting gives about 0.17 for radii uniform in [1, 1.5]
+// (0.1725 on the microbond specimen; the bulk as loose), below random close
+// packing: overlap-free constructive packings are looser than jammed ones.
+//
+// 2. Where the front misses the target by more than the tolerance, the front
+// packing is densified (densify.h) by the jamming protocol: discs drawn from
+// the same distribution are added up to the target's solid area, dropped into
+// the largest holes of the packing shrunk to packing fraction 0.78, and the
+// radii are grown back in steps of 0.1 %, the harmonic overlap energy
+// (disc-disc and disc-boundary, Region::signedDistance) minimised by FIRE
+// (Bitzek et al. 2006) after each step, under a faint body force away from
+// the boundary that consolidates the packing. Near jamming the packing is
+// agitated (a short undamped dynamics from random velocities) and, while
+// jammed, radii are swapped between neighbours where that lowers the energy
+// (the distribution is kept exactly). Where the growth jams before the nominal
+// radii, discs are removed from where it jammed (the bulk, or a narrow part or
+// corner that jams alone) and the growth goes on. The last step goes 2e-4
+// past the nominal radii; after a final pressing from the boundary the radii
+// are set to nominal, so that no overlap remains (no locked-in force) while
+// the discs that touched keep gaps below 6e-4 r_min, within the contact
+// tolerance. Rattlers are then moved against two neighbours of their cage,
+// floaters removed and any hole left that fits a disc filled. Serial and
+// deterministic. Radii [1, 1.5] um reach porosity 0.162 (microbond specimen)
+// to 0.168 (2000 discs in shapes with much boundary).
 #pragma once
 
 #include <cstdint>
@@ -90,6 +107,14 @@ struct PackingReport {
   Real bulkArea = 0;          ///< area the bulk porosity is measured on (unit: m^2)
   Real density = 0;           ///< the density knob used, in [-1, 1]
   int attempts = 0;           ///< complete packings made by the porosity search
+  bool densified = false;     ///< the front packing was densified (densify.h)
+  std::size_t inserted = 0;   ///< discs the densification inserted
+  std::size_t removedAtJamming = 0;  ///< discs it removed again where the growth jammed
+  std::size_t relaxationSteps = 0;   ///< its FIRE and dynamics steps
+  std::size_t holesFilled = 0;       ///< discs added into holes left after it
+  std::size_t settled = 0;           ///< loose discs moved against their cage
+  /// Why a densification was made but its packing not kept, empty otherwise.
+  std::string densifyNote;
   Real contactTolerance = 0;  ///< gap counted as a contact (unit: m)
   std::size_t contactCount = 0;
   Real meanCoordination = 0;      ///< 2 contacts / particles, all particles

@@ -4,6 +4,7 @@
 add_library(debond_specimen STATIC
   src/specimen/region.cpp
   src/specimen/advancing_front.cpp
+  src/specimen/densify.cpp
   src/specimen/packing.cpp
   src/specimen/lattice.cpp
   src/specimen/groups.cpp

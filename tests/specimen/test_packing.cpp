@@ -2,12 +2,15 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // Random dense packing against MODELS.md section 5, on about 2000 discs for
-// every region shape and two radius ranges: porosity, coordination, no
-// floaters, no overlaps, nothing across the boundary, the radii on the asked
-// distribution, no room left for another disc; and determinism and isotropy.
+// every region shape and two radius ranges at the PFC porosity of 0.16:
+// porosity, coordination, no floaters, no overlaps (so no locked-in contact
+// forces), nothing across the boundary, the radii on the asked distribution,
+// no room left for another disc; and determinism and isotropy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -84,6 +87,11 @@ void expectSoundPacking(const std::string& name, const Region& region, const Pac
                         const Packing& p) {
   SCOPED_TRACE(name);
   const PackingReport& r = p.report;
+  std::printf("%-22s %zu discs, porosity %.4f (bulk %.4f), coordination %.3f, min interior %u, "
+              "max overlap/R %.2g, Kolmogorov %.4f, anisotropy %.3f%s\n",
+              name.c_str(), r.particleCount, r.porosity, r.bulkPorosity, r.meanCoordination,
+              r.minInteriorContacts, r.maxOverlapRatio, r.sizeDeviation, r.anisotropy,
+              r.densified ? ", densified" : "");
   const Real rMin = params.sizes.minRadius();
   const Real rMax = params.sizes.maxRadius();
   EXPECT_GT(r.particleCount, 1500u);
@@ -104,7 +112,6 @@ void expectSoundPacking(const std::string& name, const Region& region, const Pac
   EXPECT_LE(freeSpots(region, p, rMin), 1);
 }
 
-// Radii [1, 2] um reach the PFC porosity of 0.16.
 TEST(Packing, EveryShapeMeetsTheCriteriaWithRadii1To2) {
   PackingParams params;
   params.sizes = SizeDistribution::uniform(1 * kUm, 2 * kUm);
@@ -114,27 +121,63 @@ TEST(Packing, EveryShapeMeetsTheCriteriaWithRadii1To2) {
   }
 }
 
-// Radii [1, 1.5] um (the paper's): the densest overlap-free packing here has a
-// porosity near 0.17 (random close packing plus the boundary layer), so the
-// target is 0.175; see packing.h.
+// Radii [1, 1.5] um (the paper's): the advancing front alone stays near 0.17,
+// so these packings are densified (densify.h).
 TEST(Packing, EveryShapeMeetsTheCriteriaWithRadii1To1p5) {
   PackingParams params;
   params.sizes = SizeDistribution::uniform(1 * kUm, 1.5 * kUm);
-  params.porosity = 0.175;
+  params.porosity = 0.16;
   for (const Shape& s : shapes(1.0)) {
     expectSoundPacking(s.name, s.region, params, packDiscs(s.region, params));
   }
 }
 
-TEST(Packing, DensestSettingIsNearRandomClosePacking) {
+// The default packing (radii [1, 1.5] um, porosity 0.16) of a 110 um square,
+// made once for the tests below.
+const Packing& denseSquare() {
+  static const Packing p = packDiscs(Region::rectangle({0, 0}, {110 * kUm, 110 * kUm}), {});
+  return p;
+}
+
+// Installing bonds on a packing turns every overlap into a locked-in contact
+// force kn * overlap. For epoxy kn ~ 2 E t and a bond strength sigma 2 R t
+// with E / sigma ~ 56, a force below 1 % of the strength needs
+// overlap / R < 0.01 sigma / E ~ 1.8e-4; the densified packing must stay
+// below 1e-4.
+TEST(Packing, DensifiedPackingHasNoLockedInOverlaps) {
+  const PackingParams params;
+  const Packing& p = denseSquare();
+  ASSERT_TRUE(p.report.densified);
+  EXPECT_GT(p.report.inserted, 0u);
+  EXPECT_LT(p.report.maxOverlapRatio, 1e-4);
+  EXPECT_LE(p.report.maxCrossing, 1e-9 * params.sizes.minRadius());
+  // An independent check over every overlapping pair against the 1 % bound:
+  // force / strength = 2 E t overlap / (sigma 2 R t) = (E / sigma) overlap / R.
+  const Real epoxyModulusOverStrength = 56;
+  Real worst = 0;
+  for (const ContactPair& c : findContacts(p.pos, p.radius, 0)) {
+    const Real overlap = -c.gap;
+    worst = std::max(worst, epoxyModulusOverStrength * overlap /
+                                std::min(p.radius[c.i], p.radius[c.j]));
+  }
+  EXPECT_LT(worst, 0.01);
+  RecordProperty("maxOverlapRatio", std::to_string(p.report.maxOverlapRatio));
+  std::printf("densified square: max overlap / R = %.3g, worst locked-in force / strength = %.3g\n",
+              p.report.maxOverlapRatio, worst);
+}
+
+// The advancing front alone (the density knob fixed) packs once and is not
+// densified; it is overlap-free and near, but looser than, random close packing.
+TEST(Packing, FixedDensityKnobPacksTheFrontOnly) {
   PackingParams params;
   params.density = 1;
   const Region square = Region::rectangle({0, 0}, {110 * kUm, 110 * kUm});
   const Packing p = packDiscs(square, params);
-  EXPECT_LT(p.report.porosity, 0.18);
   EXPECT_EQ(p.report.attempts, 1);
-  // The default target 0.16 is not reachable at this size: the report says so.
-  EXPECT_FALSE(p.report.ok());
+  EXPECT_FALSE(p.report.densified);
+  EXPECT_LT(p.report.porosity, 0.18);
+  EXPECT_GT(p.report.porosity, 0.16);
+  EXPECT_LT(p.report.maxOverlapRatio, 1e-9);
 }
 
 TEST(Packing, PorositySearchHitsAnIntermediateTarget) {
@@ -150,14 +193,15 @@ TEST(Packing, PorositySearchHitsAnIntermediateTarget) {
 
 TEST(Packing, SameSeedIsBitIdenticalAndOtherSeedDiffers) {
   PackingParams params;
-  params.porosity = 0.175;
-  const Region r = Region::rectangle({-40 * kUm, 0}, {40 * kUm, 60 * kUm}) |
-                   Region::halfEllipse({0, 0}, {30 * kUm, 80 * kUm}, Axis::Y, 0);
+  params.porosity = 0.16;
+  const Region r = Region::rectangle({-24 * kUm, 0}, {24 * kUm, 36 * kUm}) |
+                   Region::halfEllipse({0, 0}, {18 * kUm, 48 * kUm}, Axis::Y, 0);
   params.seed = 7;
   const Packing a = packDiscs(r, params);
   const Packing b = packDiscs(r, params);
   params.seed = 8;
   const Packing c = packDiscs(r, params);
+  EXPECT_TRUE(a.report.densified);
   ASSERT_EQ(a.pos.size(), b.pos.size());
   for (std::size_t k = 0; k < a.pos.size(); ++k) {
     ASSERT_EQ(a.pos[k].x, b.pos[k].x);
@@ -169,10 +213,8 @@ TEST(Packing, SameSeedIsBitIdenticalAndOtherSeedDiffers) {
 }
 
 TEST(Packing, ContactNormalsAreIsotropic) {
-  PackingParams params;
-  params.porosity = 0.175;
-  const Region square = Region::rectangle({0, 0}, {110 * kUm, 110 * kUm});
-  const Packing p = packDiscs(square, params);
+  const Packing& p = denseSquare();
+  EXPECT_TRUE(p.report.densified);
   EXPECT_LT(p.report.anisotropy, 0.1);
   // Also in a quarter of the square, away from the centre of the sweep.
   std::vector<std::uint8_t> mask(p.pos.size(), 0);
