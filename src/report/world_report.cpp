@@ -88,10 +88,19 @@ Real debondedLength(const World& w) {
   for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
     if (w.bondKindNames[k] == "interface") interface = static_cast<BondKindId>(k);
   if (interface == 255) return 0;
-  std::vector<std::pair<Real, bool>> xs;  // x of the bond point, broken?
+  // Each bond is placed by its fibre end where there is a "fibre" group: a
+  // broken bond's matrix end may be a fragment thrown far from the interface.
+  std::int32_t fibre = -1;
+  for (std::size_t g = 0; g < w.groupNames.size(); ++g)
+    if (w.groupNames[g] == "fibre") fibre = static_cast<std::int32_t>(g);
+  const ParticleStore& P = w.particles;
+  std::vector<std::pair<Real, bool>> xs;  // x of the bond, broken?
   forEachBond(w, [&](std::uint32_t i, std::uint32_t j, const BondState& s, BondKindId kind) {
-    if (kind == interface)
-      xs.push_back({bondPoint(w.particles, i, j).x, s.status == BondStatus::Broken});
+    if (kind != interface) return;
+    const Real x = P.group[i] == fibre   ? P.pos[i].x
+                   : P.group[j] == fibre ? P.pos[j].x
+                                         : bondPoint(P, i, j).x;
+    xs.push_back({x, s.status == BondStatus::Broken});
   });
   if (xs.size() < 2) return 0;
   std::sort(xs.begin(), xs.end());
