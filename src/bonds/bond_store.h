@@ -46,13 +46,7 @@ struct BondStore {
 
   /// Reorder every array so that new index k holds old index perm[k].
   void permute(std::span<const std::uint32_t> perm) {
-    applyPermutation(tagI, perm);
-    applyPermutation(tagJ, perm);
-    applyPermutation(i, perm);
-    applyPermutation(j, perm);
-    applyPermutation(coeffs, perm);
-    applyPermutation(state, perm);
-    applyPermutation(kind, perm);
+    applyPermutation(perm, tagI, tagJ, i, j, coeffs, state, kind);
   }
 };
 

@@ -19,4 +19,10 @@ void applyPermutation(std::vector<T>& a, std::span<const std::uint32_t> perm) {
   a.swap(out);
 }
 
+/// The same permutation applied to several parallel arrays.
+template <class... T>
+void applyPermutation(std::span<const std::uint32_t> perm, std::vector<T>&... arrays) {
+  (applyPermutation(arrays, perm), ...);
+}
+
 }  // namespace debond

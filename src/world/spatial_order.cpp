@@ -103,11 +103,7 @@ void sortAlongCurve(World& w) {
     contactKey[c] = pairKey(C.pair[c].i, C.pair[c].j);
   }
   const std::vector<std::uint32_t> contactPerm = sortingPermutation(contactKey);
-  applyPermutation(C.pair, contactPerm);
-  applyPermutation(C.shear, contactPerm);
-  applyPermutation(C.kn, contactPerm);
-  applyPermutation(C.ks, contactPerm);
-  applyPermutation(C.mu, contactPerm);
+  applyPermutation(contactPerm, C.pair, C.shear, C.kn, C.ks, C.mu);
 
   // 4. Wall contacts: renumber, sorted by (segment, particle).
   WallContactStore& W = w.wallContacts;
@@ -117,12 +113,7 @@ void sortAlongCurve(World& w) {
     wallKey[c] = pairKey(W.segment[c], W.particle[c]);
   }
   const std::vector<std::uint32_t> wallPerm = sortingPermutation(wallKey);
-  applyPermutation(W.segment, wallPerm);
-  applyPermutation(W.particle, wallPerm);
-  applyPermutation(W.shear, wallPerm);
-  applyPermutation(W.kn, wallPerm);
-  applyPermutation(W.ks, wallPerm);
-  applyPermutation(W.mu, wallPerm);
+  applyPermutation(wallPerm, W.segment, W.particle, W.shear, W.kn, W.ks, W.mu);
 }
 
 }  // namespace debond
