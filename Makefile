@@ -21,7 +21,10 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-run: build
+# The main job needs only the debond program: building the test suite and the
+# benchmarks as well would double the wait of a first `make run`.
+run: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target debond
 	@$(BUILD)/debond --threads $(RUN_THREADS) run scenarios/main.toml -o $(RUN_DIR)/main --force
 
 test: build
