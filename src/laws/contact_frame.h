@@ -15,6 +15,12 @@
 //   dUs = (v_rel . s) dt,  dUn = -(v_rel . n) dt,  dtheta = (w_j - w_i) dt
 //   normal force Fn > 0 is compressive; j receives F_j = Fn n + Fs s, i gets -F_j;
 //   M_j += (x_c - x_j) x F_j + M_b,  M_i += (x_c - x_i) x (-F_j) - M_b.
+// The contact point lies on the normal line: x_c - x_i = a_i n and
+// x_c - x_j = -a_j n with lever arms a_i = R_i - Un/2, a_j = R_j - Un/2. The
+// formulas above then reduce (exactly, in real arithmetic) to the forms the
+// code evaluates, with fewer operations in the inner loops:
+//   v_rel = (v_j - v_i) - (w_j a_j + w_i a_i) s
+//   M_j += -a_j Fs + M_b,  M_i += -a_i Fs - M_b.
 #pragma once
 
 #include "core/vec2.h"
@@ -25,6 +31,8 @@ struct ContactFrame {
   Vec2 n;            ///< unit normal from i to j
   Vec2 s;            ///< unit tangent, perp(n)
   Vec2 xc;           ///< contact point (unit: m)
+  Real armI;         ///< lever arm a_i: x_c - x_i = a_i n (unit: m)
+  Real armJ;         ///< lever arm a_j: x_c - x_j = -a_j n (unit: m)
   Real distance;     ///< centre distance L (unit: m)
   Real overlap;      ///< Un = R_i + R_j - L (unit: m), > 0 when overlapping
   Real dUn;          ///< normal displacement increment of this step (unit: m), > 0 closing
@@ -61,10 +69,12 @@ inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, CentreDistance cd, Real ri, Real
   f.n = f.distance > 0 ? cd.inverse * d : Vec2{1, 0};
   f.s = perp(f.n);
   f.overlap = ri + rj - f.distance;
-  f.xc = xi + (ri - 0.5 * f.overlap) * f.n;
-  const Vec2 vrel = (vj + cross(wj, f.xc - xj)) - (vi + cross(wi, f.xc - xi));
-  f.dUs = dot(vrel, f.s) * dt;
-  f.dUn = -dot(vrel, f.n) * dt;
+  f.armI = ri - 0.5 * f.overlap;
+  f.armJ = rj - 0.5 * f.overlap;
+  f.xc = xi + f.armI * f.n;
+  const Vec2 dv = vj - vi;
+  f.dUs = (dot(dv, f.s) - (wj * f.armJ + wi * f.armI)) * dt;
+  f.dUn = -dot(dv, f.n) * dt;
   f.dTheta = (wj - wi) * dt;
   return f;
 }
@@ -87,9 +97,11 @@ inline ContactFrame makeWallFrame(Vec2 xw, Vec2 vw, Vec2 xj, Real rj, Vec2 vj, S
   f.s = perp(f.n);
   f.overlap = rj - f.distance;
   f.xc = xw;
-  const Vec2 vrel = (vj + cross(wj, f.xc - xj)) - vw;
-  f.dUs = dot(vrel, f.s) * dt;
-  f.dUn = -dot(vrel, f.n) * dt;
+  f.armI = 0;
+  f.armJ = f.distance;
+  const Vec2 dv = vj - vw;
+  f.dUs = (dot(dv, f.s) - wj * f.armJ) * dt;
+  f.dUn = -dot(dv, f.n) * dt;
   f.dTheta = wj * dt;
   return f;
 }
@@ -99,12 +111,13 @@ inline Vec2 forceOnJ(const ContactFrame& f, const FrameForce& q) {
   return q.normal * f.n + q.shear * f.s;
 }
 
-/// Moments of one interaction on i and j (MODELS.md section 1).
-inline Spin momentOnJ(const ContactFrame& f, const FrameForce& q, Vec2 xj) {
-  return cross(f.xc - xj, forceOnJ(f, q)) + q.moment;
+/// Moments of one interaction on i and j (MODELS.md section 1): only the
+/// shear force has a lever arm about either centre.
+inline Spin momentOnJ(const ContactFrame& f, const FrameForce& q) {
+  return q.moment - f.armJ * q.shear;
 }
-inline Spin momentOnI(const ContactFrame& f, const FrameForce& q, Vec2 xi) {
-  return cross(f.xc - xi, -forceOnJ(f, q)) - q.moment;
+inline Spin momentOnI(const ContactFrame& f, const FrameForce& q) {
+  return -q.moment - f.armI * q.shear;
 }
 
 }  // namespace debond

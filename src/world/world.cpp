@@ -259,7 +259,7 @@ struct ForceTarget {
   /// the contributions to each particle in record order: the same bits.
   void deliver(std::size_t r, std::uint32_t i, std::uint32_t j, const ContactFrame& f,
                const FrameForce& q) const {
-    const ForceRecord rec{forceOnJ(f, q), momentOnI(f, q, pos[i]), momentOnJ(f, q, pos[j])};
+    const ForceRecord rec{forceOnJ(f, q), momentOnI(f, q), momentOnJ(f, q)};
     if (!scatter) {
       records[r] = rec;
       return;
@@ -405,7 +405,7 @@ Real evaluateWallContacts(World& w, std::size_t offset, bool scatter) {
     const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
     friction += r.frictionWork;
     const Vec2 fj = forceOnJ(f, r.force);
-    const Spin mj = momentOnJ(f, r.force, P.pos[p]);
+    const Spin mj = momentOnJ(f, r.force);
     if (scatter) {
       w.particles.force[p] += fj;
       w.particles.moment[p] += mj;

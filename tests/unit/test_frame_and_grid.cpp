@@ -45,8 +45,37 @@ TEST(ContactFrame, MomentsBalanceAboutAnyPoint) {
   const ContactFrame f = makeFrame(xi, xj, 1.0, 0.9, {0.2, 0.1}, {-0.1, 0.3}, 0.5, -0.2, 1e-3);
   const FrameForce q{3.0, -1.5, 0.25};
   const Vec2 fj = forceOnJ(f, q);
-  const Real total = momentOnI(f, q, xi) + cross(xi, -fj) + momentOnJ(f, q, xj) + cross(xj, fj);
+  const Real total = momentOnI(f, q) + cross(xi, -fj) + momentOnJ(f, q) + cross(xj, fj);
   EXPECT_NEAR(total, 0, 1e-12);
+}
+
+TEST(ContactFrame, LeverArmFormsEqualTheDefinitions) {
+  // MODELS.md section 1 written out with the contact point x_c: the code's
+  // lever-arm forms must give the same increments and moments.
+  const Vec2 xi{0.1, -0.3}, xj{1.7, 0.4};
+  const Real ri = 1.0, rj = 0.9, wi = 0.5, wj = -0.2, dt = 1e-3;
+  const Vec2 vi{0.2, 0.1}, vj{-0.1, 0.3};
+  const ContactFrame f = makeFrame(xi, xj, ri, rj, vi, vj, wi, wj, dt);
+  const Vec2 n = (1 / length(xj - xi)) * (xj - xi);
+  const Real un = ri + rj - length(xj - xi);
+  const Vec2 xc = xi + (ri - un / 2) * n;
+  const Vec2 vrel = (vj + cross(wj, xc - xj)) - (vi + cross(wi, xc - xi));
+  EXPECT_NEAR(f.dUs, dot(vrel, perp(n)) * dt, 1e-15);
+  EXPECT_NEAR(f.dUn, -dot(vrel, n) * dt, 1e-15);
+  const FrameForce q{3.0, -1.5, 0.25};
+  const Vec2 fj = q.normal * n + q.shear * perp(n);
+  EXPECT_NEAR(momentOnJ(f, q), cross(xc - xj, fj) + q.moment, 1e-14);
+  EXPECT_NEAR(momentOnI(f, q), cross(xc - xi, -fj) - q.moment, 1e-14);
+
+  // The wall frame: the wall point xw (moving, no spin) plays i.
+  const Vec2 xw{1.0, -0.2}, vw{0.05, -0.02};
+  const ContactFrame g = makeWallFrame(xw, vw, xj, rj, vj, wj, dt);
+  const Vec2 m = (1 / length(xj - xw)) * (xj - xw);
+  const Vec2 wrel = (vj + cross(wj, xw - xj)) - vw;
+  EXPECT_NEAR(g.dUs, dot(wrel, perp(m)) * dt, 1e-15);
+  EXPECT_NEAR(g.dUn, -dot(wrel, m) * dt, 1e-15);
+  const Vec2 gj = q.normal * m + q.shear * perp(m);
+  EXPECT_NEAR(momentOnJ(g, q), cross(xw - xj, gj) + q.moment, 1e-14);
 }
 
 TEST(ContactFrame, RigidRotationGivesNoShearDisplacement) {
