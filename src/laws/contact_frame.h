@@ -23,6 +23,10 @@
 //   M_j += -a_j Fs + M_b,  M_i += -a_i Fs - M_b.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
 #include "core/vec2.h"
 
 namespace debond {
@@ -83,6 +87,63 @@ inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, CentreDistance cd, Real ri, Real
 inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, Real ri, Real rj, Vec2 vi, Vec2 vj, Spin wi,
                               Spin wj, Real dt) {
   return makeFrame(xi, xj, centreDistance(xi, xj), ri, rj, vi, vj, wi, wj, dt);
+}
+
+/// Frames of a run of disc pairs as structure-of-arrays, filled by one
+/// vectorisable loop (makeFrames) before the laws run pair by pair. Same
+/// formulas, same operations and so the same bits as makeFrame, except that
+/// the contact point is not formed (no law needs it; frame() sets it to NaN).
+template <std::size_t N>
+struct FrameBatch {
+  static constexpr std::size_t kSize = N;
+  alignas(64) Real nx[N], ny[N], distance[N], overlap[N], armI[N], armJ[N], dUn[N], dUs[N],
+      dTheta[N];
+
+  ContactFrame frame(std::size_t k) const {
+    ContactFrame f;
+    f.n = {nx[k], ny[k]};
+    f.s = perp(f.n);
+    f.xc = {std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::quiet_NaN()};
+    f.armI = armI[k];
+    f.armJ = armJ[k];
+    f.distance = distance[k];
+    f.overlap = overlap[k];
+    f.dUn = dUn[k];
+    f.dUs = dUs[k];
+    f.dTheta = dTheta[k];
+    return f;
+  }
+};
+
+/// Fill `out` with the frames of pairs (pi[k], pj[k]), k < count <= N.
+template <std::size_t N>
+void makeFrames(FrameBatch<N>& out, std::size_t count, const std::uint32_t* pi,
+                const std::uint32_t* pj, const Vec2* pos, const Real* radius, const Vec2* vel,
+                const Spin* spin, Real dt) {
+  // Vec2 arrays read as interleaved scalars: the vectoriser gathers plain
+  // doubles, not struct members.
+  const Real* x = &pos[0].x;
+  const Real* v = &vel[0].x;
+#pragma omp simd
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t i = pi[k], j = pj[k];
+    const Vec2 d{x[2 * j] - x[2 * i], x[2 * j + 1] - x[2 * i + 1]};
+    const Real l = length(d);
+    const Real inv = l > 0 ? 1 / l : 0;
+    const Vec2 n = l > 0 ? inv * d : Vec2{1, 0};
+    const Real overlap = radius[i] + radius[j] - l;
+    const Real ai = radius[i] - 0.5 * overlap, aj = radius[j] - 0.5 * overlap;
+    const Vec2 dv{v[2 * j] - v[2 * i], v[2 * j + 1] - v[2 * i + 1]};
+    out.nx[k] = n.x;
+    out.ny[k] = n.y;
+    out.distance[k] = l;
+    out.overlap[k] = overlap;
+    out.armI[k] = ai;
+    out.armJ[k] = aj;
+    out.dUs[k] = (dot(dv, perp(n)) - (spin[j] * aj + spin[i] * ai)) * dt;
+    out.dUn[k] = -dot(dv, n) * dt;
+    out.dTheta[k] = (spin[j] - spin[i]) * dt;
+  }
 }
 
 /// Disc-wall frame: the wall plays i (a point `xw` on the wall moving with

@@ -330,26 +330,24 @@ BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset, bool scatt
     const typename M::Coeffs* coeffs = B.coeffs.data();
     BondState* state = B.state.data();
     Real dissipated = 0, events = 0;
-    // In runs of kRun bonds: the centre distances first (independent square
-    // roots and divisions), then the laws.
-    constexpr std::size_t kRun = 64;
-    CentreDistance cd[kRun];
-    for (std::size_t run = begin; run < end; run += kRun) {
-      const std::size_t runEnd = std::min(end, run + kRun);
-      for (std::size_t b = run; b < runEnd; ++b)
-        cd[b - run] = centreDistance(t.pos[bi[b]], t.pos[bj[b]]);
-      for (std::size_t b = run; b < runEnd; ++b) {
+    // In runs of bonds: the frames first, in one vectorised loop over the
+    // run (gathers, independent square roots and divisions), then the laws.
+    FrameBatch<64> frames;
+    for (std::size_t run = begin; run < end; run += frames.kSize) {
+      const std::size_t count = std::min(end - run, frames.kSize);
+      makeFrames(frames, count, bi + run, bj + run, t.pos, t.radius, t.vel, t.spin, dt);
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t b = run + k;
         BondState& s = state[b];
         if (s.status == BondStatus::Broken) {
           t.clear(offset + b);
           continue;
         }
-        const std::uint32_t i = bi[b], j = bj[b];
-        const ContactFrame f = t.frame(i, j, cd[b - run], dt);
+        const ContactFrame f = frames.frame(k);
         const BondStepResult r = M::step(coeffs[b], f, s);
         dissipated += r.dissipated;
         if (r.broke || r.yielded) events += 1;
-        t.deliver(offset + b, i, j, f, r.force);
+        t.deliver(offset + b, bi[b], bj[b], f, r.force);
       }
     }
     partialOut[2 * blk] = dissipated;

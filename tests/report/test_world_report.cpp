@@ -160,5 +160,57 @@ TEST(LoadingForce, TimesTheLoadingDisplacementIsTheWorkOfTheGrips) {
   EXPECT_NEAR(work / fixity, 1, 0.02);
 }
 
+/// Ten fibre discs along y = 0 and ten matrix discs above them, 2 um apart:
+/// ten interface bonds (fibre k - matrix k) at x = 0, 2, ..., 18 um.
+World interfaceStrip() {
+  World w;
+  const std::int32_t fibre = w.group("fibre"), matrix = w.group("matrix");
+  LinearContactParams law;
+  law.normalStiffness = 1e9;
+  w.setContactLawAll(law);
+  for (int k = 0; k < 10; ++k) w.particles.add({2e-6 * k, 0}, 1e-6, 2500, 1, fibre);
+  for (int k = 0; k < 10; ++k) w.particles.add({2e-6 * k, 2e-6}, 1e-6, 1200, 1, matrix);
+  SofteningBond::Params p;
+  p.normalStiffness = 1e9;
+  p.tensileStrength = 10;
+  p.shearStrength = 10;
+  p.maxPlasticDisp = 1e-7;
+  const BondRule rule{fibre, matrix, "interface", p};
+  installBonds(w, std::span(&rule, 1), 1e-8);
+  return w;
+}
+
+/// Breaks the interface bond of fibre disc k (the disc's index is k).
+void breakInterfaceAt(World& w, std::uint32_t k) {
+  auto& store = std::get<BondStore<SofteningBond>>(w.bonds);
+  for (std::size_t b = 0; b < store.size(); ++b)
+    if (store.i[b] == k || store.j[b] == k) store.state[b].status = BondStatus::Broken;
+}
+
+TEST(DebondedLength, EachBrokenBondStandsForTheInterfaceHalfwayToItsNeighbours) {
+  World w = interfaceStrip();
+  ASSERT_TRUE(initialize(w).empty());
+  ASSERT_EQ(std::get<BondStore<SofteningBond>>(w.bonds).size(), 10u);
+  EXPECT_EQ(debondedLength(w), 0);
+  // Bonds at 6, 8 and 10 um broken: from 5 um (halfway to the intact bond at
+  // 4) to 11 um (halfway to 12).
+  for (std::uint32_t k : {3u, 4u, 5u}) breakInterfaceAt(w, k);
+  EXPECT_NEAR(debondedLength(w), 6e-6, 1e-18);
+  // The first bond broken as well: it counts from its own x to halfway on.
+  breakInterfaceAt(w, 0);
+  EXPECT_NEAR(debondedLength(w), 7e-6, 1e-18);
+}
+
+TEST(DebondedLength, AThrownMatrixFragmentDoesNotStretchIt) {
+  World w = interfaceStrip();
+  ASSERT_TRUE(initialize(w).empty());
+  for (std::uint32_t k : {3u, 4u, 5u}) breakInterfaceAt(w, k);
+  // The matrix disc above fibre disc 4 flies off far beyond the specimen:
+  // the bond is still placed by its fibre end, so nothing changes.
+  w.particles.pos[10 + 4] = {500e-6, 300e-6};
+  w.particles.pos[10 + 5] = {-200e-6, 50e-6};
+  EXPECT_NEAR(debondedLength(w), 6e-6, 1e-18);
+}
+
 }  // namespace
 }  // namespace debond
