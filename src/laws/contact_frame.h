@@ -51,32 +51,17 @@ struct FrameForce {
   Real moment = 0;  ///< bond moment M_b on j (unit: N m); -M_b on i
 };
 
-/// Centre distance L = |x_j - x_i| and 1 / L (0 when L = 0), the square root
-/// and the division of a frame. Loops over many pairs compute these for a run
-/// of pairs first: independent square roots and divisions then overlap in
-/// the pipeline instead of heading each law's chain of dependent operations.
-struct CentreDistance {
-  Real length;
-  Real inverse;
-};
-inline CentreDistance centreDistance(Vec2 xi, Vec2 xj) {
-  const Real l = length(xj - xi);
-  return {l, l > 0 ? 1 / l : 0};
-}
-
-/// Disc-disc frame from a precomputed centre distance (same bits as below).
-inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, CentreDistance cd, Real ri, Real rj, Vec2 vi,
-                              Vec2 vj, Spin wi, Spin wj, Real dt) {
+/// The disc-disc frame from the centre offset d = x_j - x_i and the velocity
+/// difference dv = v_j - v_i: everything but the contact point. The one
+/// place the disc-disc formulas are written; makeFrame and makeFrames use it.
+inline ContactFrame discFrame(Vec2 d, Real ri, Real rj, Vec2 dv, Spin wi, Spin wj, Real dt) {
   ContactFrame f;
-  const Vec2 d = xj - xi;
-  f.distance = cd.length;
-  f.n = f.distance > 0 ? cd.inverse * d : Vec2{1, 0};
+  f.distance = length(d);
+  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec2{1, 0};
   f.s = perp(f.n);
   f.overlap = ri + rj - f.distance;
   f.armI = ri - 0.5 * f.overlap;
   f.armJ = rj - 0.5 * f.overlap;
-  f.xc = xi + f.armI * f.n;
-  const Vec2 dv = vj - vi;
   f.dUs = (dot(dv, f.s) - (wj * f.armJ + wi * f.armI)) * dt;
   f.dUn = -dot(dv, f.n) * dt;
   f.dTheta = (wj - wi) * dt;
@@ -86,11 +71,17 @@ inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, CentreDistance cd, Real ri, Real
 /// Disc-disc frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt the step.
 inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, Real ri, Real rj, Vec2 vi, Vec2 vj, Spin wi,
                               Spin wj, Real dt) {
-  return makeFrame(xi, xj, centreDistance(xi, xj), ri, rj, vi, vj, wi, wj, dt);
+  ContactFrame f = discFrame(xj - xi, ri, rj, vj - vi, wi, wj, dt);
+  f.xc = xi + f.armI * f.n;
+  return f;
 }
 
-/// Frames of a run of disc pairs as structure-of-arrays, filled by one
-/// vectorisable loop (makeFrames) before the laws run pair by pair. Same
+/// Frames of a run of disc pairs as structure-of-arrays, filled by one loop
+/// (makeFrames) before the laws run pair by pair: the independent square
+/// roots and divisions overlap instead of heading each law's chain of
+/// dependent operations. The loop is written for the vectoriser (omp simd);
+/// where the target's tuning declines gathers (GCC for AMD cores) it stays
+/// scalar. Same
 /// formulas, same operations and so the same bits as makeFrame, except that
 /// the contact point is not formed (no law needs it; frame() sets it to NaN).
 template <std::size_t N>
@@ -120,29 +111,25 @@ template <std::size_t N>
 void makeFrames(FrameBatch<N>& out, std::size_t count, const std::uint32_t* pi,
                 const std::uint32_t* pj, const Vec2* pos, const Real* radius, const Vec2* vel,
                 const Spin* spin, Real dt) {
-  // Vec2 arrays read as interleaved scalars: the vectoriser gathers plain
-  // doubles, not struct members.
+  // Vec2 arrays read as interleaved scalars: a vectoriser gathers plain
+  // doubles more readily than struct members.
   const Real* x = &pos[0].x;
   const Real* v = &vel[0].x;
 #pragma omp simd
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t i = pi[k], j = pj[k];
-    const Vec2 d{x[2 * j] - x[2 * i], x[2 * j + 1] - x[2 * i + 1]};
-    const Real l = length(d);
-    const Real inv = l > 0 ? 1 / l : 0;
-    const Vec2 n = l > 0 ? inv * d : Vec2{1, 0};
-    const Real overlap = radius[i] + radius[j] - l;
-    const Real ai = radius[i] - 0.5 * overlap, aj = radius[j] - 0.5 * overlap;
-    const Vec2 dv{v[2 * j] - v[2 * i], v[2 * j + 1] - v[2 * i + 1]};
-    out.nx[k] = n.x;
-    out.ny[k] = n.y;
-    out.distance[k] = l;
-    out.overlap[k] = overlap;
-    out.armI[k] = ai;
-    out.armJ[k] = aj;
-    out.dUs[k] = (dot(dv, perp(n)) - (spin[j] * aj + spin[i] * ai)) * dt;
-    out.dUn[k] = -dot(dv, n) * dt;
-    out.dTheta[k] = (spin[j] - spin[i]) * dt;
+    const ContactFrame f =
+        discFrame({x[2 * j] - x[2 * i], x[2 * j + 1] - x[2 * i + 1]}, radius[i], radius[j],
+                  {v[2 * j] - v[2 * i], v[2 * j + 1] - v[2 * i + 1]}, spin[i], spin[j], dt);
+    out.nx[k] = f.n.x;
+    out.ny[k] = f.n.y;
+    out.distance[k] = f.distance;
+    out.overlap[k] = f.overlap;
+    out.armI[k] = f.armI;
+    out.armJ[k] = f.armJ;
+    out.dUn[k] = f.dUn;
+    out.dUs[k] = f.dUs;
+    out.dTheta[k] = f.dTheta;
   }
 }
 

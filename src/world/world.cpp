@@ -249,10 +249,6 @@ struct ForceTarget {
   ContactFrame frame(std::uint32_t i, std::uint32_t j, Real dt) const {
     return makeFrame(pos[i], pos[j], radius[i], radius[j], vel[i], vel[j], spin[i], spin[j], dt);
   }
-  ContactFrame frame(std::uint32_t i, std::uint32_t j, CentreDistance cd, Real dt) const {
-    return makeFrame(pos[i], pos[j], cd, radius[i], radius[j], vel[i], vel[j], spin[i], spin[j],
-                     dt);
-  }
 
   /// Deliver one interaction's force: on one thread straight onto the two
   /// particles, otherwise into its record for the ordered gather. Both add
