@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 
+#include "core/parallel.h"
+
 namespace debond {
 
 void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
@@ -53,27 +55,39 @@ void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius
   m_scratch.assign(m_cellStart.begin(), m_cellStart.end() - 1);
   for (std::size_t p = 0; p < n; ++p) m_cellItems[m_scratch[m_cellOf[p]]++] = std::uint32_t(p);
 
-  std::vector<std::uint32_t>& partners = m_scratch;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    partners.clear();
-    const std::uint32_t cx = m_cellOf[i] % nx, cy = m_cellOf[i] / nx;
-    const Vec2 xi = pos[i];
-    const Real ri = radius[i] + skin;
-    for (std::uint32_t y = cy > 0 ? cy - 1 : 0; y <= std::min(cy + 1, ny - 1); ++y) {
-      for (std::uint32_t x = cx > 0 ? cx - 1 : 0; x <= std::min(cx + 1, nx - 1); ++x) {
-        const std::uint32_t c = y * nx + x;
-        for (std::uint32_t k = m_cellStart[c]; k < m_cellStart[c + 1]; ++k) {
-          const std::uint32_t j = m_cellItems[k];
-          if (j <= i) continue;
-          const Real reach = ri + radius[j];
-          if (lengthSq(pos[j] - xi) < reach * reach && !exclude.excludes(i, j))
-            partners.push_back(j);
+  // In parallel over fixed blocks of particles, each block's pairs in its own
+  // list, joined in block order: the same list, in the same order, on any
+  // number of threads.
+  constexpr std::size_t kPairBlock = 1024;
+  m_blockPairs.resize(blockCount(n, kPairBlock));
+  parallelForBlocks(n, kPairBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    std::vector<IndexPair>& found = m_blockPairs[blk];
+    found.clear();
+    std::vector<std::uint32_t> partners;
+    partners.reserve(32);
+    for (auto i = std::uint32_t(begin); i < end; ++i) {
+      partners.clear();
+      const std::uint32_t cx = m_cellOf[i] % nx, cy = m_cellOf[i] / nx;
+      const Vec2 xi = pos[i];
+      const Real ri = radius[i] + skin;
+      for (std::uint32_t y = cy > 0 ? cy - 1 : 0; y <= std::min(cy + 1, ny - 1); ++y) {
+        for (std::uint32_t x = cx > 0 ? cx - 1 : 0; x <= std::min(cx + 1, nx - 1); ++x) {
+          const std::uint32_t c = y * nx + x;
+          for (std::uint32_t k = m_cellStart[c]; k < m_cellStart[c + 1]; ++k) {
+            const std::uint32_t j = m_cellItems[k];
+            if (j <= i) continue;
+            const Real reach = ri + radius[j];
+            if (lengthSq(pos[j] - xi) < reach * reach && !exclude.excludes(i, j))
+              partners.push_back(j);
+          }
         }
       }
+      std::sort(partners.begin(), partners.end());
+      for (std::uint32_t j : partners) found.push_back({i, j});
     }
-    std::sort(partners.begin(), partners.end());
-    for (std::uint32_t j : partners) out.push_back({i, j});
-  }
+  });
+  for (const std::vector<IndexPair>& found : m_blockPairs)
+    out.insert(out.end(), found.begin(), found.end());
 }
 
 void bruteForcePairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,

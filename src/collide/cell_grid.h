@@ -48,6 +48,7 @@ class CellGrid {
   std::vector<std::uint32_t> m_cellItems;
   std::vector<std::uint32_t> m_cellOf;
   std::vector<std::uint32_t> m_scratch;
+  std::vector<std::vector<IndexPair>> m_blockPairs;  // pairs found by each block of particles
 };
 
 /// Reference O(N^2) search with the same contract (tests only).
