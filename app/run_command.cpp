@@ -304,7 +304,12 @@ int runCommand(const RunOptions& opt) {
   fmt::print("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
              built.packing.porosity, built.packing.meanCoordination);
   for (const auto& n : built.notes) fmt::print("  {}\n", n);
-  fmt::print("  time step: {:.3e} s   density scale: {}\n", w.dt, def.densityScale);
+  // The two speed-ups a user may have chosen, printed where the run starts.
+  if (w.settings.fixedTimeStep > 0)
+    fmt::print("  time step: {:.3e} s (fixed)   density scale: {}\n", w.dt, def.densityScale);
+  else
+    fmt::print("  time step: {:.3e} s ({} of the stable estimate)   density scale: {}\n", w.dt,
+               w.settings.timeStepSafety, def.densityScale);
 
   // Fresh run folder; never overwrite. An explicit -o folder that exists is
   // refused unless --force, which then takes the next free suffix.
