@@ -17,17 +17,19 @@ void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius
                          const ExclusionList& exclude, std::vector<IndexPair>& out) {
   out.clear();
   const std::size_t n = pos.size();
+  m_count = std::uint32_t(n);
+  m_nx = m_ny = 0;
+  m_rMax = 0;
+  for (std::size_t p = 0; p < n; ++p) m_rMax = std::max(m_rMax, radius[p]);
   if (n < 2) return;
   Vec2 lo = pos[0], hi = pos[0];
-  Real rMax = 0;
   for (std::size_t p = 0; p < n; ++p) {
     lo.x = std::min(lo.x, pos[p].x);
     lo.y = std::min(lo.y, pos[p].y);
     hi.x = std::max(hi.x, pos[p].x);
     hi.y = std::max(hi.y, pos[p].y);
-    rMax = std::max(rMax, radius[p]);
   }
-  Real h = 2 * rMax + skin;
+  Real h = 2 * m_rMax + skin;
   // Keep the grid at most a few cells per particle when discs fly apart.
   auto cellsFor = [&](Real size) {
     return std::array<std::int64_t, 2>{static_cast<std::int64_t>((hi.x - lo.x) / size) + 1,
@@ -41,6 +43,10 @@ void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius
   const auto nx = static_cast<std::uint32_t>(dims[0]);
   const auto ny = static_cast<std::uint32_t>(dims[1]);
   const Real invH = 1 / h;
+  m_lo = lo;
+  m_invH = invH;
+  m_nx = nx;
+  m_ny = ny;
 
   m_cellOf.resize(n);
   m_cellStart.assign(std::size_t(nx) * ny + 1, 0);
@@ -88,6 +94,29 @@ void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius
   });
   for (const std::vector<IndexPair>& found : m_blockPairs)
     out.insert(out.end(), found.begin(), found.end());
+}
+
+void CellGrid::particlesNear(Vec2 lo, Vec2 hi, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  if (m_nx == 0) {
+    for (std::uint32_t p = 0; p < m_count; ++p) out.push_back(p);
+    return;
+  }
+  // Cell range of the box, clamped to the grid (cells at the edge hold
+  // everything beyond it too).
+  const auto cell = [&](Real x, Real origin, std::uint32_t cells) {
+    const Real c = std::floor((x - origin) * m_invH);
+    return c <= 0 ? 0u : c >= Real(cells - 1) ? cells - 1 : static_cast<std::uint32_t>(c);
+  };
+  const std::uint32_t x0 = cell(lo.x, m_lo.x, m_nx), x1 = cell(hi.x, m_lo.x, m_nx);
+  const std::uint32_t y0 = cell(lo.y, m_lo.y, m_ny), y1 = cell(hi.y, m_lo.y, m_ny);
+  for (std::uint32_t y = y0; y <= y1; ++y)
+    for (std::uint32_t x = x0; x <= x1; ++x) {
+      const std::uint32_t c = y * m_nx + x;
+      out.insert(out.end(), m_cellItems.begin() + m_cellStart[c],
+                 m_cellItems.begin() + m_cellStart[c + 1]);
+    }
+  std::sort(out.begin(), out.end());
 }
 
 void bruteForcePairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,

@@ -43,7 +43,22 @@ class CellGrid {
   void findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
                  const ExclusionList& exclude, std::vector<IndexPair>& out);
 
+  /// Indices of the particles in the cells that overlap the box [lo, hi],
+  /// as of the last findPairs, sorted ascending into `out`: a superset of
+  /// the particles whose centres lie in the box (all of them before the
+  /// first findPairs or when it had fewer than two particles).
+  void particlesNear(Vec2 lo, Vec2 hi, std::vector<std::uint32_t>& out) const;
+
+  /// Largest radius of the last findPairs (unit: m).
+  Real maxRadius() const { return m_rMax; }
+
  private:
+  Vec2 m_lo{};              // lower corner of the cells
+  Real m_invH = 0;          // 1 / cell size
+  std::uint32_t m_nx = 0;   // cells along x (0: no grid)
+  std::uint32_t m_ny = 0;   // cells along y
+  std::uint32_t m_count = 0;  // particles of the last findPairs
+  Real m_rMax = 0;
   std::vector<std::uint32_t> m_cellStart;  // CSR of particles by cell
   std::vector<std::uint32_t> m_cellItems;
   std::vector<std::uint32_t> m_cellOf;

@@ -112,17 +112,24 @@ void rebuildContacts(World& w, Real skin) {
   w.contacts = std::move(next);
 }
 
+/// Disc-wall contacts; runs right after rebuildContacts, whose grid it reads.
 void rebuildWallContacts(World& w, Real skin) {
   const ParticleStore& P = w.particles;
   WallContactStore next;
   const WallContactStore& old = w.wallContacts;
   std::size_t o = 0;
   auto key = [](std::uint32_t s, std::uint32_t p) { return (std::uint64_t(s) << 32) | p; };
+  // Candidates from the cell grid the pair search just built: the particles
+  // near each segment's box grown by the largest reach.
+  std::vector<std::uint32_t> near;
+  const Real grow = w.grid.maxRadius() + skin;
   for (std::uint32_t s = 0; s < w.segments.size(); ++s) {
     const SegmentRef& seg = w.segments[s];
     const Wall& wall = w.walls[seg.wall];
     const Vec2 a = wall.vertex(seg.first), b = wall.vertex(seg.first + 1);
-    for (std::uint32_t p = 0; p < P.size(); ++p) {
+    w.grid.particlesNear({std::min(a.x, b.x) - grow, std::min(a.y, b.y) - grow},
+                         {std::max(a.x, b.x) + grow, std::max(a.y, b.y) + grow}, near);
+    for (const std::uint32_t p : near) {
       Real t;
       const Vec2 c = closestOnSegment(a, b, P.pos[p], t);
       const Real reach = P.radius[p] + skin;

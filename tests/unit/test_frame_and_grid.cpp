@@ -117,6 +117,42 @@ TEST(CellGrid, FindsExactlyTheBruteForcePairs) {
   }
 }
 
+TEST(CellGrid, ParticlesNearABoxIncludeEveryCentreInsideIt) {
+  scenes::SplitMix rng{11};
+  const std::size_t n = 5000;
+  std::vector<Vec2> pos(n);
+  std::vector<Real> radius(n, 1.0);
+  for (auto& x : pos) x = {rng.uniform() * 200, rng.uniform() * 100};
+  CellGrid grid;
+  std::vector<IndexPair> pairs;
+  std::vector<std::uint32_t> near;
+  // Before any search the grid knows no particle.
+  grid.particlesNear({0, 0}, {1, 1}, near);
+  EXPECT_TRUE(near.empty());
+  grid.findPairs(pos, radius, 0.2, {}, pairs);
+  EXPECT_EQ(grid.maxRadius(), 1.0);
+  // Boxes inside, across the edge and wholly outside the specimen.
+  const Vec2 boxes[][2] = {{{40, 30}, {55, 38}}, {{-20, -5}, {10, 120}}, {{190, 90}, {260, 140}},
+                           {{500, 500}, {510, 505}}};
+  for (const auto& box : boxes) {
+    grid.particlesNear(box[0], box[1], near);
+    EXPECT_TRUE(std::is_sorted(near.begin(), near.end()));
+    EXPECT_EQ(std::adjacent_find(near.begin(), near.end()), near.end()) << "no duplicates";
+    std::size_t inside = 0;
+    for (std::uint32_t p = 0; p < n; ++p) {
+      const bool in = pos[p].x >= box[0].x && pos[p].x <= box[1].x && pos[p].y >= box[0].y &&
+                      pos[p].y <= box[1].y;
+      if (!in) continue;
+      ++inside;
+      EXPECT_TRUE(std::binary_search(near.begin(), near.end(), p)) << "particle " << p;
+    }
+    // A superset, but a local one: far fewer than all for a small box.
+    EXPECT_GE(near.size(), inside);
+  }
+  grid.particlesNear({40, 30}, {55, 38}, near);
+  EXPECT_LT(near.size(), n / 10);
+}
+
 TEST(CellGrid, WorldKeepsEveryTouchingPairAfterMotion) {
   // Discs in free motion with random velocities: at every step the world's
   // contact list must contain every pair that overlaps.
