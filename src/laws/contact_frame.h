@@ -81,9 +81,9 @@ inline ContactFrame makeFrame(Vec2 xi, Vec2 xj, Real ri, Real rj, Vec2 vi, Vec2 
 /// roots and divisions overlap instead of heading each law's chain of
 /// dependent operations. The loop is written for the vectoriser (omp simd);
 /// where the target's tuning declines gathers (GCC for AMD cores) it stays
-/// scalar. Same
-/// formulas, same operations and so the same bits as makeFrame, except that
-/// the contact point is not formed (no law needs it; frame() sets it to NaN).
+/// scalar. Same formulas, same operations and so the same bits as
+/// makeFrame, except that the contact point is not formed (no law needs it;
+/// frame() sets it to NaN).
 template <std::size_t N>
 struct FrameBatch {
   static constexpr std::size_t kSize = N;
