@@ -383,38 +383,59 @@ bool wallContactPoint(const World& w, std::size_t c, Vec2& xw) {
   return true;
 }
 
-/// Stage: disc-wall contacts into records (serial: walls touch few discs).
+/// Stage: disc-wall contacts into records; returns the friction work. In
+/// parallel over fixed blocks of contacts like the other force stages; each
+/// block sums the forces on every wall, and the blocks' sums are added in
+/// block order.
 Real evaluateWallContacts(World& w, std::size_t offset, bool scatter) {
   const ParticleStore& P = w.particles;
   WallContactStore& C = w.wallContacts;
+  const std::size_t walls = w.walls.size();
+  const std::size_t stride = 3 * walls + 1;  // per block: force x, y, moment of each wall; friction
+  const std::size_t blocks = blockCount(C.size(), kBlock);
+  w.blockScratch.assign(stride * std::max<std::size_t>(blocks, 1), 0);
+  Real* partial = w.blockScratch.data();
+  parallelForBlocks(C.size(), kBlock, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    Real* sums = partial + stride * blk;
+    for (std::size_t c = begin; c < end; ++c) {
+      const std::size_t k = w.segments[C.segment[c]].wall;
+      const Wall& wall = w.walls[k];
+      const std::uint32_t p = C.particle[c];
+      Vec2 xw;
+      if (!wallContactPoint(w, c, xw)) {
+        C.shear[c] = 0;
+        if (!scatter) w.records[offset + c] = {};
+        continue;
+      }
+      const ContactFrame f = makeWallFrame(xw, wall.velocity, P.pos[p], P.radius[p], P.vel[p],
+                                           P.spin[p], w.dt);
+      const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
+      sums[3 * walls] += r.frictionWork;
+      const Vec2 fj = forceOnJ(f, r.force);
+      const Spin mj = momentOnJ(f, r.force);
+      if (scatter) {
+        w.particles.force[p] += fj;
+        w.particles.moment[p] += mj;
+      } else {
+        w.records[offset + c] = {fj, 0, mj};
+      }
+      sums[3 * k] -= fj.x;
+      sums[3 * k + 1] -= fj.y;
+      sums[3 * k + 2] += cross(xw - (wall.reference + wall.displacement), -fj);
+    }
+  });
   Real friction = 0;
-  for (auto& wall : w.walls) {
-    wall.force = {};
-    wall.moment = 0;
+  for (std::size_t k = 0; k < walls; ++k) {
+    w.walls[k].force = {};
+    w.walls[k].moment = 0;
   }
-  for (std::size_t c = 0; c < C.size(); ++c) {
-    Wall& wall = w.walls[w.segments[C.segment[c]].wall];
-    const std::uint32_t p = C.particle[c];
-    Vec2 xw;
-    if (!wallContactPoint(w, c, xw)) {
-      C.shear[c] = 0;
-      if (!scatter) w.records[offset + c] = {};
-      continue;
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    const Real* sums = partial + stride * blk;
+    for (std::size_t k = 0; k < walls; ++k) {
+      w.walls[k].force += Vec2{sums[3 * k], sums[3 * k + 1]};
+      w.walls[k].moment += sums[3 * k + 2];
     }
-    const ContactFrame f = makeWallFrame(xw, wall.velocity, P.pos[p], P.radius[p], P.vel[p],
-                                         P.spin[p], w.dt);
-    const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
-    friction += r.frictionWork;
-    const Vec2 fj = forceOnJ(f, r.force);
-    const Spin mj = momentOnJ(f, r.force);
-    if (scatter) {
-      w.particles.force[p] += fj;
-      w.particles.moment[p] += mj;
-    } else {
-      w.records[offset + c] = {fj, 0, mj};
-    }
-    wall.force -= fj;
-    wall.moment += cross(xw - (wall.reference + wall.displacement), -fj);
+    friction += sums[3 * walls];
   }
   return friction;
 }
