@@ -180,24 +180,9 @@ void Packer::wallPoints(std::int32_t i, Real r, F&& f) const {
   auto g = [&](Real theta) {
     return m_region.signedDistance(pos[i] + d * Vec2{std::cos(theta), std::sin(theta)}, 2 * r) + r;
   };
-  const Real step = 2 * kPi / kSamples;
-  Real t0 = 0;
-  Real g0 = g(t0);
-  for (int s = 1; s <= kSamples; ++s) {
-    const Real t1 = s * step;
-    const Real g1 = g(t1);
-    if ((g0 <= 0) != (g1 <= 0)) {
-      Real in = g0 <= 0 ? t0 : t1;
-      Real out = g0 <= 0 ? t1 : t0;
-      for (int it = 0; it < 30; ++it) {
-        const Real mid = 0.5 * (in + out);
-        (g(mid) <= 0 ? in : out) = mid;
-      }
-      f(pos[i] + d * Vec2{std::cos(in), std::sin(in)});
-    }
-    t0 = t1;
-    g0 = g1;
-  }
+  packing_detail::forEachSignChangeOnCircle(g, kSamples, 30, [&](Real theta) {
+    f(pos[i] + d * Vec2{std::cos(theta), std::sin(theta)});
+  });
 }
 
 Packer::Candidate Packer::around(std::int32_t i, Real r) const {

@@ -788,24 +788,9 @@ std::size_t settleLooseDiscs(const Region& region, Real tolerance, Real interior
         auto g = [&](Real t) {
           return region.signedDistance(pos[j] + dj * Vec2{std::cos(t), std::sin(t)}, 2 * a) + a;
         };
-        constexpr int kSamples = 64;
-        Real t0 = 0;
-        Real g0 = g(t0);
-        for (int q = 1; q <= kSamples; ++q) {
-          const Real t1 = 2 * kPi * q / kSamples;
-          const Real g1 = g(t1);
-          if ((g0 <= 0) != (g1 <= 0)) {
-            Real in = g0 <= 0 ? t0 : t1;
-            Real out = g0 <= 0 ? t1 : t0;
-            for (int it = 0; it < 40; ++it) {
-              const Real mid = 0.5 * (in + out);
-              (g(mid) <= 0 ? in : out) = mid;
-            }
-            consider(pos[j] + dj * Vec2{std::cos(in), std::sin(in)});
-          }
-          t0 = t1;
-          g0 = g1;
-        }
+        packing_detail::forEachSignChangeOnCircle(g, 64, 40, [&](Real theta) {
+          consider(pos[j] + dj * Vec2{std::cos(theta), std::sin(theta)});
+        });
       }
       if (best == x) continue;
       pos[i] = best;

@@ -101,4 +101,30 @@ class DiscGrid {
   std::vector<std::int32_t> m_next;
 };
 
+/// Calls visit(theta) for each angle where g(theta) changes sign around the
+/// circle: bracketed on `samples` equal steps of [0, 2 pi], refined by
+/// `bisections` halvings and returned on the side where g <= 0. Used to place
+/// a disc tangent to a neighbour and to the boundary (g: signed distance
+/// along the circle of possible centres).
+template <class G, class F>
+void forEachSignChangeOnCircle(G&& g, int samples, int bisections, F&& visit) {
+  Real t0 = 0;
+  Real g0 = g(t0);
+  for (int s = 1; s <= samples; ++s) {
+    const Real t1 = 2 * kPi * s / samples;
+    const Real g1 = g(t1);
+    if ((g0 <= 0) != (g1 <= 0)) {
+      Real in = g0 <= 0 ? t0 : t1;
+      Real out = g0 <= 0 ? t1 : t0;
+      for (int it = 0; it < bisections; ++it) {
+        const Real mid = 0.5 * (in + out);
+        (g(mid) <= 0 ? in : out) = mid;
+      }
+      visit(in);
+    }
+    t0 = t1;
+    g0 = g1;
+  }
+}
+
 }  // namespace debond::packing_detail
