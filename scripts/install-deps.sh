@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages debond needs, if any are missing.
 # Run as root (or with sudo). Only Debian's archive is used.
+#   scripts/install-deps.sh        what `make run` and `make test` need
+#   scripts/install-deps.sh --dev  also the checkers: clang-format, and clang-14
+#                                  with libFuzzer and its sanitizer runtimes
 set -euo pipefail
 
 packages=(
@@ -9,6 +12,9 @@ packages=(
   libtomlplusplus-dev libcli11-dev libfmt-dev libcairo2-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-vtk9
 )
+if [ "${1:-}" = "--dev" ]; then
+  packages+=(clang-format clang-14 libfuzzer-14-dev libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -5,6 +5,7 @@ add_library(debond_core STATIC
   src/particles/particle_store.cpp
   src/collide/cell_grid.cpp
   src/world/world.cpp
+  src/world/invariants.cpp
   src/world/spatial_order.cpp
   src/bonds/install.cpp
   src/world/world_file.cpp

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # One test executable per layer, so that a layer's tests build on their own.
-# Each folder lists its sources in tests.cmake.
+# Each folder lists its sources in tests.cmake; a missing one is a configure
+# error, never a suite that silently vanishes.
 function(debond_add_test_exe name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ${DEBOND_TEST_LIBS} GTest::gtest_main debond_options)
@@ -15,9 +16,9 @@ include(unit/tests.cmake)
 include(physics/tests.cmake)
 include(specimen/tests.cmake)
 include(io/tests.cmake)
-include(scenario/tests.cmake OPTIONAL)
+include(scenario/tests.cmake)
 include(microbond/tests.cmake)
 include(runs/tests.cmake)
-include(calibrate/tests.cmake OPTIONAL)
-include(dcb/tests.cmake OPTIONAL)
+include(calibrate/tests.cmake)
+include(dcb/tests.cmake)
 include(report/tests.cmake)

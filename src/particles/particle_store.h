@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "core/assert.h"
 #include "core/vec2.h"
 
 namespace debond {
@@ -73,7 +74,10 @@ struct ParticleStore {
     return t;
   }
 
-  std::uint32_t indexOf(std::uint32_t t) const { return tagToIndex[t]; }
+  std::uint32_t indexOf(std::uint32_t t) const {
+    DEBOND_ASSERT(t < tagToIndex.size(), "particle tag in range");
+    return tagToIndex[t];
+  }
 
   /// Multiply every mass and inertia by `factor` (density scaling).
   void scaleMass(Real factor) {

@@ -11,6 +11,7 @@
 // only its own records or its own block's partial sums; sums are reduced in
 // block order. The result is bitwise the same for any thread count.
 #include "world/world.h"
+#include "world/invariants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -220,6 +221,7 @@ void rebuild(World& w) {
   w.dtEstimate = estimateTimeStep(w);
   w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
                                       : w.settings.timeStepSafety * w.dtEstimate;
+  checkInvariants(w);
 }
 
 bool wallsMovedPastSkin(const World& w, Real skin) {

@@ -2,5 +2,6 @@
 # kill and resume, ParaView output.
 foreach(t check_shipped bad_input kill_resume vtu_run)
   add_test(NAME Run.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runs/${t}.sh $<TARGET_FILE:debond> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(Run.${t} PROPERTIES TIMEOUT 300)
+  # Exit code 77: the test could not run here (a missing optional tool) and says so.
+  set_tests_properties(Run.${t} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()

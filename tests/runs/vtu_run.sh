@@ -3,7 +3,8 @@
 # names loads, with one point per particle and the bond cells.
 set -u
 debond=$1; root=$2
-if ! /usr/bin/python3 -c "import vtk" 2> /dev/null; then echo "python3-vtk9 missing: skipped"; exit 0; fi
+# Exit 77 is ctest's skip (SKIP_RETURN_CODE in tests.cmake): counted as skipped, not passed.
+if ! /usr/bin/python3 -c "import vtk" 2> /dev/null; then echo "python3-vtk9 missing: skipped"; exit 77; fi
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 "$debond" --threads 1 run "$root/tests/runs/microbond-coarse.toml" -o "$tmp/run" \
   --set stop.displacement=1e-6 --set output.vtu_every=3000 > /dev/null 2>&1 || { echo "run failed"; exit 1; }
