@@ -58,7 +58,7 @@ struct RunState {
     o << step << ' ' << estimatedSteps << ' ' << recordEvery << ' ' << historyRows << ' ' << peakForce
       << ' ' << peakDisp << ' ' << matrixYieldAtFirstInterfaceYield << ' ' << nextPictureAt << ' '
       << vtuFrame << ' ' << shotFirstYield << ' ' << shotDebond << ' ' << wallSeconds << ' '
-      << loading.bladeWall << ' ' << loading.speed << '\n';
+      << loading.bladeWall << ' ' << loading.speed << ' ' << loading.wall << '\n';
     auto list = [&](const std::vector<std::uint32_t>& v) {
       o << v.size();
       for (auto x : v) o << ' ' << x;
@@ -77,7 +77,7 @@ struct RunState {
     std::istringstream in(text);
     in >> step >> estimatedSteps >> recordEvery >> historyRows >> peakForce >> peakDisp >>
         matrixYieldAtFirstInterfaceYield >> nextPictureAt >> vtuFrame >> shotFirstYield >>
-        shotDebond >> wallSeconds >> loading.bladeWall >> loading.speed;
+        shotDebond >> wallSeconds >> loading.bladeWall >> loading.speed >> loading.wall;
     auto list = [&](std::vector<std::uint32_t>& v) {
       std::size_t n = 0;
       in >> n;

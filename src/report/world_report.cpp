@@ -42,10 +42,15 @@ std::vector<std::string> historyColumns(const World& w) {
   for (const auto& kind : w.bondKindNames)
     for (const char* s : kStatusName) c.push_back(fmt::format("{}_{}", kind, s));
   c.push_back("debonded_length_m");
+  for (const Wall& wall : w.walls)
+    for (const char* q : {"fx_N", "fy_N", "disp_m"}) c.push_back(fmt::format("wall_{}_{}", wall.name, q));
   return c;
 }
 
+Real wallDisplacement(const Wall& wall) { return dot(wall.displacement, wall.direction()); }
+
 Real loadingDisplacement(const World& w, const Loading& load, const std::vector<Vec2>& start) {
+  if (load.wall >= 0) return wallDisplacement(w.walls[std::size_t(load.wall)]);
   if (load.bladeWall >= 0) return w.walls[std::size_t(load.bladeWall)].displacement.x;
   if (load.driven.empty()) return 0;
   Real sum = 0;
@@ -63,6 +68,13 @@ Vec2 loadingForce(const World& w, const Loading& load) {
   // The cutting force is what the blade exerts on the specimen: minus what
   // the specimen pushes on the blade, so pushing the droplet along +x reads
   // as a positive force.
+  if (load.wall >= 0) {
+    // A loading wall: what it exerts on the specimen along and across its
+    // direction of motion (a platen pressing in reads positive).
+    const Wall& wall = w.walls[std::size_t(load.wall)];
+    const Vec2 along = wall.direction();
+    return {-dot(wall.force, along), -dot(wall.force, perp(along))};
+  }
   if (load.bladeWall >= 0) return -w.walls[std::size_t(load.bladeWall)].force;
   // Driven particles: the reaction that keeps each at its velocity (minus the
   // force the rest of the specimen puts on it), resolved along its own
@@ -139,6 +151,11 @@ std::vector<double> historyRow(World& w, const Loading& load, const std::vector<
     for (int s = 0; s < 3; ++s)
       row.push_back(k < w.bondCounts.byKind.size() ? double(w.bondCounts.byKind[k][s]) : 0);
   row.push_back(debondedLength(w));
+  for (const Wall& wall : w.walls) {
+    row.push_back(wall.force.x);
+    row.push_back(wall.force.y);
+    row.push_back(wallDisplacement(wall));
+  }
   return row;
 }
 

@@ -18,15 +18,23 @@
 
 namespace debond {
 
-/// Columns of history.csv for this world (SI units in the names).
+/// Columns of history.csv for this world (SI units in the names). Every wall
+/// adds wall_<name>_fx_N and wall_<name>_fy_N (the force the particles push
+/// on it) and wall_<name>_disp_m (its displacement along its direction of
+/// motion, wallDisplacement).
 std::vector<std::string> historyColumns(const World& w);
 
-/// Loading displacement (unit: m): the blade's travel, else the mean
-/// displacement of the driven particles along the loading direction.
+/// A wall's displacement along its direction of motion (unit: m).
+Real wallDisplacement(const Wall& wall);
+
+/// Loading displacement (unit: m): the loading wall's displacement along
+/// its motion, else the blade's travel, else the mean displacement of the
+/// driven particles along the loading direction.
 Real loadingDisplacement(const World& w, const Loading& load, const std::vector<Vec2>& start);
 
-/// Loading force (unit: N): the force the blade exerts on the specimen (the
-/// cutting force is its x component), else the sum of the reactions that
+/// Loading force (unit: N): the force the loading wall exerts on the
+/// specimen along (x) and across (y) its motion; else the force the blade
+/// exerts on the specimen (the cutting force is its x component), else the sum of the reactions that
 /// keep the driven particles at their prescribed velocity, each resolved
 /// along (x) and across (y) its own direction of motion: the force whose
 /// product with the rate of loadingDisplacement is the power put in. One

@@ -240,6 +240,11 @@ std::string formatScenario(const ScenarioDef& s) {
   w.line("stiffness_factor", num(b.stiffnessFactor));
   w.line("friction", num(b.friction));
 
+  if (!s.loading.source.empty()) {
+    w.header("[loading]");
+    w.line("source", quote(s.loading.source));
+  }
+
   w.header("[stop]");
   w.line("time", num(s.stop.time), "s; 0 = none");
   w.line("steps", fmt::format("{}", s.stop.steps), "0 = none");

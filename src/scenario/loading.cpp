@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "scenario/sections.h"
 
@@ -112,6 +113,20 @@ void uniqueName(TableReader& q, std::vector<std::pair<std::string, const toml::n
     seen.emplace_back(name, q.table().get("name"));
 }
 
+// A wall's name becomes part of history.csv column names and of a loading
+// source: letters, digits, '_' and '-' only; "blade" is the blade's own.
+void checkWallName(TableReader& q, const std::string& name) {
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+  if (!plain)
+    q.error("name", fmt::format("wall name '{}' must be letters, digits, '_' or '-' (it names "
+                                "history.csv columns)", name));
+  else if (name == "blade")
+    q.error("name", "wall name 'blade' is reserved for the [blade]");
+}
+
 }  // namespace
 
 void readBoundaries(TableReader& r, const std::vector<std::string>& groups, ScenarioDef& s) {
@@ -132,8 +147,8 @@ void readWalls(TableReader& r, ScenarioDef& s) {
   forEachEntry(r, "wall", [&](const toml::table& t, const std::string& path) {
     TableReader q(r.sink(), t, path);
     WallDef w;
-    w.name = fmt::format("wall{}", s.walls.size());
-    q.text("name", w.name);
+    w.name = fmt::format("wall{}", s.walls.size() + 1);
+    if (q.text("name", w.name)) checkWallName(q, w.name);
     if (q.has("name")) uniqueName(q, seen, w.name, "wall");
     readPoints(q, "points", w.points);
     q.vec2("velocity", w.velocity, quantity::kVelocity);
@@ -162,6 +177,40 @@ void readBlade(TableReader& r, BladeDef& b) {
   q.real("travel", b.travel, quantity::kLength, Bounds::positive());
   q.real("stiffness_factor", b.stiffnessFactor, quantity::kNumber, Bounds::positive());
   q.real("friction", b.friction, quantity::kNumber, Bounds::range(0, 10, false, false));
+  q.finish();
+}
+
+void readLoading(TableReader& r, ScenarioDef& s) {
+  const toml::table* t = r.subtable("loading");
+  if (!t) return;
+  TableReader q(r.sink(), *t, r.keyPath("loading"));
+  std::string source;
+  if (q.text("source", source)) {
+    auto names = [](const auto& list) {
+      std::vector<std::string> out;
+      for (const auto& e : list) out.push_back(e.name);
+      return out;
+    };
+    const auto colon = source.find(':');
+    const std::string kind = source.substr(0, colon);
+    const std::string name = colon == std::string::npos ? "" : source.substr(colon + 1);
+    std::vector<std::string> defined;
+    if (source == "blade") {
+      if (!s.blade.enabled) q.error("source", "source = \"blade\" but the scenario has no [blade]");
+    } else if (colon != std::string::npos && (kind == "wall" || kind == "boundary")) {
+      defined = kind == "wall" ? names(s.walls) : names(s.boundaries);
+      if (std::find(defined.begin(), defined.end(), name) == defined.end())
+        q.error("source", fmt::format("source '{}' names unknown {} '{}'{}", source, kind, name,
+                                      defined.empty() ? fmt::format(" (the scenario has no [[{}]])",
+                                                                    kind)
+                                                      : fmt::format(" (defined: {})",
+                                                                    fmt::join(defined, ", "))));
+    } else {
+      q.error("source", fmt::format("source '{}' must be \"blade\", \"wall:<name>\" or "
+                                    "\"boundary:<name>\"", source));
+    }
+    s.loading.source = source;
+  }
   q.finish();
 }
 

@@ -293,6 +293,7 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
   readBoundaries(r, groups, s);
   readWalls(r, s);
   readBlade(r, s.blade);
+  readLoading(r, s);
   readStop(r, s.stop);
   readOutput(r, s.output);
   r.finish();

@@ -139,6 +139,15 @@ struct BladeDef {
   friend bool operator==(const BladeDef&, const BladeDef&) = default;
 };
 
+/// Which wall or boundary the run measures as its loading ([loading]).
+struct LoadingDef {
+  /// "" = the blade if any, else every driven boundary; "blade", "wall:<name>"
+  /// or "boundary:<name>".
+  std::string source;
+
+  friend bool operator==(const LoadingDef&, const LoadingDef&) = default;
+};
+
 struct StopDef {
   Real time = 0;                ///< simulated time (unit: s); 0 = none
   std::int64_t steps = 0;       ///< 0 = none
@@ -180,6 +189,7 @@ struct ScenarioDef {
   std::vector<BoundaryDef> boundaries;
   std::vector<WallDef> walls;
   BladeDef blade;
+  LoadingDef loading;
   StopDef stop;
   OutputDef output;
 

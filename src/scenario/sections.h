@@ -39,5 +39,7 @@ void readBonds(TableReader& r, const std::vector<std::string>& groups, ScenarioD
 void readBoundaries(TableReader& r, const std::vector<std::string>& groups, ScenarioDef& s);
 void readWalls(TableReader& r, ScenarioDef& s);
 void readBlade(TableReader& r, BladeDef& b);
+/// [loading]: which wall or boundary is measured (after walls, boundaries and blade).
+void readLoading(TableReader& r, ScenarioDef& s);
 
 }  // namespace debond

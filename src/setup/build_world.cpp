@@ -129,12 +129,47 @@ std::vector<std::uint32_t> select(const World& w, const SelectionDef& s) {
   return out;
 }
 
+/// [loading] source: the wall or boundary whose force and displacement the
+/// run measures. Unset leaves the blade, else every driven boundary.
+void chooseLoadingSource(const ScenarioDef& def, std::vector<std::uint32_t> sourceDriven,
+                         BuildResult& out) {
+  const std::string& source = def.loading.source;
+  if (source.rfind("wall:", 0) == 0) {
+    const std::string name = source.substr(5);
+    for (std::size_t k = 0; k < out.world.walls.size(); ++k)
+      if (out.world.walls[k].name == name) out.loading.wall = static_cast<int>(k);
+    if (out.loading.wall < 0) {
+      out.errors.push_back(fmt::format("[loading] source names unknown wall '{}'", name));
+      return;
+    }
+    const Wall& wall = out.world.walls[std::size_t(out.loading.wall)];
+    if (wall.direction() == Vec2{}) {
+      out.errors.push_back(fmt::format("[loading] source: wall '{}' does not move; the loading "
+                                       "wall needs a velocity", name));
+      return;
+    }
+    out.loading.speed = length(wall.velocity);
+    out.notes.push_back(fmt::format("loading: wall {}", name));
+  } else if (source.rfind("boundary:", 0) == 0) {
+    if (sourceDriven.empty()) {
+      out.errors.push_back(fmt::format("[loading] source: boundary '{}' prescribes no velocity; "
+                                       "the loading boundary must move", source.substr(9)));
+      return;
+    }
+    std::sort(sourceDriven.begin(), sourceDriven.end());
+    sourceDriven.erase(std::unique(sourceDriven.begin(), sourceDriven.end()), sourceDriven.end());
+    out.loading.driven = std::move(sourceDriven);
+    out.notes.push_back(fmt::format("loading: boundary {}", source.substr(9)));
+  }
+}
+
 /// Boundary conditions, density scaling, walls and the blade: everything of
 /// a scenario that acts on an existing specimen.
 void applyLoading(const ScenarioDef& def, BuildResult& out) {
   World& w = out.world;
   auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
   // Boundary conditions.
+  std::vector<std::uint32_t> sourceDriven;  // the driven particles of the loading boundary
   for (const auto& bc : def.boundaries) {
     const auto chosen = select(w, bc.select);
     if (chosen.empty()) {
@@ -148,6 +183,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
       if (bc.fixSpin) P.fixity[p] |= kFixSpin, P.fixedSpin[p] = bc.spin, P.spin[p] = bc.spin;
       const bool moving = bc.velocity.x != 0 || bc.velocity.y != 0;
       (moving ? out.loading.driven : out.loading.held).push_back(P.tag[p]);
+      if (moving && def.loading.source == "boundary:" + bc.name) sourceDriven.push_back(P.tag[p]);
     }
     out.notes.push_back(fmt::format("boundary {}: {} particles", bc.name, chosen.size()));
   }
@@ -214,6 +250,8 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
                                     def.blade.style, def.blade.faceAngle * 180 / kPi,
                                     blade.tip.x * 1e6, blade.tip.y * 1e6));
   }
+  chooseLoadingSource(def, std::move(sourceDriven), out);
+  if (!out.errors.empty()) return;
   if (!def.walls.empty() || def.blade.enabled)
     for (auto& e : initialize(w)) fail(e);
 }

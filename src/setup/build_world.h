@@ -22,6 +22,7 @@ namespace debond {
 /// What the run measures as its loading displacement and force.
 struct Loading {
   int bladeWall = -1;                 ///< index of the blade wall, or -1
+  int wall = -1;                      ///< wall named by [loading] source (takes precedence), or -1
   std::vector<std::uint32_t> driven;  ///< particles with a prescribed velocity (by tag)
   std::vector<std::uint32_t> held;    ///< particles fixed at zero velocity (by tag)
   Real speed = 0;                     ///< loading speed (unit: m/s)

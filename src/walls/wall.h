@@ -29,6 +29,13 @@ struct Wall {
   Vec2 force;                    ///< (unit: N)
   Real moment = 0;               ///< about reference + displacement (unit: N m)
 
+  /// Unit vector along which the wall moves ({0, 0} for a wall at rest): the
+  /// direction its loading displacement and force are measured in.
+  Vec2 direction() const {
+    const Real speed = length(velocity);
+    return speed > 0 ? (1 / speed) * velocity : Vec2{};
+  }
+
   std::size_t segmentCount() const { return points.size() < 2 ? 0 : points.size() - 1; }
   Vec2 vertex(std::size_t k) const { return points[k] + displacement; }
 };

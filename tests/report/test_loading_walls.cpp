@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// Walls as platens: one disc squeezed between two walls. The history row
+// carries each wall's force and displacement, and the loading force and
+// displacement come from the wall named as the loading source.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "report/world_report.h"
+
+namespace debond {
+namespace {
+
+constexpr Real kR = 1e-3;     // disc radius (m)
+constexpr Real kKn = 1e6;     // wall contact stiffness (N/m)
+constexpr Real kGap = 2e-6;   // top platen starts this far above the disc (m)
+constexpr Real kSpeed = 2e-5; // top platen speed (m/s)
+
+/// A disc of radius R at the origin resting on a bottom platen (y = -R),
+/// a top platen kGap above it moving down.
+World platens() {
+  World w;
+  w.group("disc");
+  LinearContactParams law;
+  law.normalStiffness = kKn;
+  w.setContactLawAll(law);
+  w.settings.localDamping = 0.7;
+  w.particles.add({0, 0}, kR, 1000, 1, 0);
+  for (const auto& [name, y, v] :
+       {std::tuple{"bottom", -kR, 0.0}, std::tuple{"top", kR + kGap, -kSpeed}}) {
+    Wall wall;
+    wall.name = name;
+    wall.points = {{-2 * kR, y}, {2 * kR, y}};
+    wall.velocity = {0, v};
+    wall.contact.normalStiffness = kKn;
+    wall.contact.friction = 0.3;
+    w.walls.push_back(wall);
+  }
+  return w;
+}
+
+std::size_t column(const std::vector<std::string>& cols, const std::string& name) {
+  const auto it = std::find(cols.begin(), cols.end(), name);
+  EXPECT_NE(it, cols.end()) << "no column " << name;
+  return std::size_t(it - cols.begin());
+}
+
+TEST(LoadingWall, PlatenForcesAreEqualAndOppositeAndMatchTheSeriesSpringClosedForm) {
+  World w = platens();
+  ASSERT_TRUE(initialize(w).empty());
+  const Wall& bottom = w.walls[0];
+  const Wall& top = w.walls[1];
+  Loading load;
+  load.wall = 1;
+  const std::vector<Vec2> start = {w.particles.pos[0]};
+  // Squeeze by ten times the gap; the disc follows at half the platen speed.
+  const Real travel = 11 * kGap;
+  while (top.displacement.y > -travel) {
+    const std::uint32_t s = step(w);
+    ASSERT_EQ(s & (kStepNaN | kStepEnergyBlowUp), 0u) << describeStatus(w, s);
+  }
+  // The forces were evaluated before the platen's last move of one step.
+  const Real approach = -top.displacement.y - kSpeed * w.dt - kGap;
+  ASSERT_GT(approach, 5 * kGap);
+  // Two wall springs in series: F = (kn / 2) x total approach (closed form).
+  const Real expected = 0.5 * kKn * approach;
+  EXPECT_NEAR(top.force.y / expected, 1, 1e-3);
+  EXPECT_NEAR(-bottom.force.y / expected, 1, 1e-3);
+  EXPECT_NEAR(top.force.y - bottom.force.y, kKn * approach, 1e-9 * kKn * approach);
+  EXPECT_NEAR(top.force.x + bottom.force.x, 0, 1e-9 * expected);
+
+  const Vec2 f = loadingForce(w, load);
+  EXPECT_DOUBLE_EQ(f.x, top.force.y);  // pressing down (+) is the push up on the platen
+  EXPECT_NEAR(loadingDisplacement(w, load, start), -top.displacement.y, 1e-15);
+
+  const std::vector<std::string> cols = historyColumns(w);
+  const std::vector<double> row = historyRow(w, load, start);
+  ASSERT_EQ(cols.size(), row.size());
+  EXPECT_EQ(row[column(cols, "wall_top_fx_N")], top.force.x);
+  EXPECT_EQ(row[column(cols, "wall_top_fy_N")], top.force.y);
+  EXPECT_EQ(row[column(cols, "wall_bottom_fy_N")], bottom.force.y);
+  EXPECT_NEAR(row[column(cols, "wall_top_disp_m")], -top.displacement.y, 1e-15);
+  EXPECT_EQ(row[column(cols, "wall_bottom_disp_m")], 0);  // at rest
+  EXPECT_EQ(row[column(cols, "force_x_N")], f.x);
+  EXPECT_NEAR(row[column(cols, "force_x_N")], -row[column(cols, "wall_bottom_fy_N")], 1e-3 * expected);
+  EXPECT_EQ(row[column(cols, "disp_m")], row[column(cols, "wall_top_disp_m")]);
+}
+
+}  // namespace
+}  // namespace debond
