@@ -42,6 +42,8 @@ std::vector<std::string> historyColumns(const World& w) {
   for (const auto& kind : w.bondKindNames)
     for (const char* s : kStatusName) c.push_back(fmt::format("{}_{}", kind, s));
   c.push_back("debonded_length_m");
+  c.push_back("contacts");
+  c.push_back("wall_contacts");
   for (const Wall& wall : w.walls)
     for (const char* q : {"fx_N", "fy_N", "disp_m"}) c.push_back(fmt::format("wall_{}_{}", wall.name, q));
   return c;
@@ -127,6 +129,22 @@ Real debondedLength(const World& w) {
   return length;
 }
 
+TouchingContacts touchingContacts(const World& w) {
+  TouchingContacts n;
+  const ParticleStore& P = w.particles;
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real reach = P.radius[i] + P.radius[j];
+    if (lengthSq(P.pos[j] - P.pos[i]) < reach * reach) ++n.discs;
+  }
+  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
+    const std::uint32_t p = w.wallContacts.particle[c];
+    Vec2 xw;
+    if (wallContactPoint(w, c, xw) && lengthSq(P.pos[p] - xw) < P.radius[p] * P.radius[p]) ++n.walls;
+  }
+  return n;
+}
+
 std::vector<double> historyRow(World& w, const Loading& load, const std::vector<Vec2>& start) {
   updateStrainEnergy(w);
   const EnergyLedger& e = w.energy;
@@ -151,6 +169,9 @@ std::vector<double> historyRow(World& w, const Loading& load, const std::vector<
     for (int s = 0; s < 3; ++s)
       row.push_back(k < w.bondCounts.byKind.size() ? double(w.bondCounts.byKind[k][s]) : 0);
   row.push_back(debondedLength(w));
+  const TouchingContacts touching = touchingContacts(w);
+  row.push_back(double(touching.discs));
+  row.push_back(double(touching.walls));
   for (const Wall& wall : w.walls) {
     row.push_back(wall.force.x);
     row.push_back(wall.force.y);

@@ -18,7 +18,8 @@
 
 namespace debond {
 
-/// Columns of history.csv for this world (SI units in the names). Every wall
+/// Columns of history.csv for this world (SI units in the names). `contacts`
+/// and `wall_contacts` count the touching contacts (touchingContacts). Every wall
 /// adds wall_<name>_fx_N and wall_<name>_fy_N (the force the particles push
 /// on it) and wall_<name>_disp_m (its displacement along its direction of
 /// motion, wallDisplacement).
@@ -45,6 +46,14 @@ Vec2 loadingForce(const World& w, const Loading& load);
 /// Length of the interface (bonds of kind "interface") whose bonds are
 /// broken, measured along x (unit: m).
 Real debondedLength(const World& w);
+
+/// Contacts whose surfaces overlap now: disc-disc contacts (a pair joined by
+/// an intact bond that replaces the contact is not one) and disc-wall contacts.
+struct TouchingContacts {
+  std::uint64_t discs = 0;
+  std::uint64_t walls = 0;
+};
+TouchingContacts touchingContacts(const World& w);
 
 /// One history row, matching historyColumns. Refreshes the strain energy.
 std::vector<double> historyRow(World& w, const Loading& load, const std::vector<Vec2>& start);

@@ -364,10 +364,8 @@ BondStageTotals evaluateBonds(World& w, Store& B, std::size_t offset, bool scatt
   return t;
 }
 
-/// Wall point that disc-wall contact c acts at, or false when the contact is
-/// left to the neighbouring segment: a contact at a shared polyline vertex is
-/// evaluated once, and not at all when the disc already touches the face of
-/// the neighbouring segment.
+}  // namespace
+
 bool wallContactPoint(const World& w, std::size_t c, Vec2& xw) {
   const SegmentRef& seg = w.segments[w.wallContacts.segment[c]];
   const Wall& wall = w.walls[seg.wall];
@@ -382,6 +380,8 @@ bool wallContactPoint(const World& w, std::size_t c, Vec2& xw) {
   }
   return true;
 }
+
+namespace {
 
 /// Stage: disc-wall contacts into records; returns the friction work. In
 /// parallel over fixed blocks of contacts like the other force stages; each

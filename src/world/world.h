@@ -198,6 +198,12 @@ std::string describeStatus(const World& w, std::uint32_t status);
 /// neighbour lists stay valid (the next rebuild merges as usual).
 void sortAlongCurve(World& w);
 
+/// Wall point that disc-wall contact c acts at, or false when the contact is
+/// left to the neighbouring segment: a contact at a shared polyline vertex is
+/// evaluated once, and not at all when the disc already touches the face of
+/// the neighbouring segment.
+bool wallContactPoint(const World& w, std::size_t c, Vec2& xw);
+
 /// Stability estimate of the time step for the current interactions (unit: s).
 Real estimateTimeStep(const World& w);
 

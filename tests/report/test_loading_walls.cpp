@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "report/world_report.h"
+#include "scenes/scenes.h"
 
 namespace debond {
 namespace {
@@ -87,6 +88,46 @@ TEST(LoadingWall, PlatenForcesAreEqualAndOppositeAndMatchTheSeriesSpringClosedFo
   EXPECT_EQ(row[column(cols, "force_x_N")], f.x);
   EXPECT_NEAR(row[column(cols, "force_x_N")], -row[column(cols, "wall_bottom_fy_N")], 1e-3 * expected);
   EXPECT_EQ(row[column(cols, "disp_m")], row[column(cols, "wall_top_disp_m")]);
+}
+
+// The contact counts of history.csv against a count by brute force over
+// every disc pair and every disc-segment pair of a compressed granular box
+// (a box's corners are concave: a touching disc's nearest point on each
+// segment it touches lies inside that segment).
+TEST(HistoryContacts, CountsEqualTheTouchingPairsOfTheWorld) {
+  World w = scenes::granularBox(400, 1e-6, 1.5e-6, 2500, 1e9, 0.5, 1.0, 7);
+  ASSERT_TRUE(initialize(w).empty());
+  for (int k = 0; k < 20000; ++k) ASSERT_EQ(step(w) & (kStepNaN | kStepEnergyBlowUp), 0u);
+  const ParticleStore& P = w.particles;
+  std::uint64_t discs = 0, walls = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    for (std::size_t j = i + 1; j < P.size(); ++j)
+      discs += length(P.pos[j] - P.pos[i]) < P.radius[i] + P.radius[j];
+    for (const Wall& wall : w.walls)
+      for (std::size_t k = 0; k < wall.segmentCount(); ++k) {
+        Real t;
+        const Vec2 c = closestOnSegment(wall.vertex(k), wall.vertex(k + 1), P.pos[i], t);
+        walls += t > 0 && t < 1 && length(P.pos[i] - c) < P.radius[i];
+      }
+  }
+  ASSERT_GT(discs, P.size());  // a loaded packing, not a gas
+  ASSERT_GT(walls, 20u);
+  const std::vector<std::string> cols = historyColumns(w);
+  const std::vector<double> row = historyRow(w, Loading{}, std::vector<Vec2>(P.size()));
+  ASSERT_EQ(cols.size(), row.size());
+  EXPECT_EQ(row[column(cols, "contacts")], double(discs));
+  EXPECT_EQ(row[column(cols, "wall_contacts")], double(walls));
+}
+
+TEST(HistoryContacts, ADiscBetweenTwoPlatensHasTwoWallContacts) {
+  World w = platens();
+  ASSERT_TRUE(initialize(w).empty());
+  const std::vector<std::string> cols = historyColumns(w);
+  // Resting on the bottom platen with no overlap: touching is overlapping.
+  EXPECT_EQ(historyRow(w, Loading{}, {w.particles.pos[0]})[column(cols, "wall_contacts")], 0);
+  while (w.walls[1].displacement.y > -2 * kGap) step(w);
+  EXPECT_EQ(historyRow(w, Loading{}, {w.particles.pos[0]})[column(cols, "wall_contacts")], 2);
+  EXPECT_EQ(historyRow(w, Loading{}, {w.particles.pos[0]})[column(cols, "contacts")], 0);
 }
 
 }  // namespace
