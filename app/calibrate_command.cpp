@@ -102,12 +102,16 @@ int tensionCommand(const TensionCommandOptions& opt) {
                                       "stress_Pa",      "axial_strain_middle", "lateral_strain_middle",
                                       "force_left_N",   "force_right_N", "kinetic_over_strain",
                                       "bonds_yielded",  "bonds_broken"};
+  for (const std::string& c : energyColumns()) columns.push_back(c);
   {
     CsvWriter csv = CsvWriter::create(dir / "tension.csv", columns);
-    for (const TensionSample& s : r.samples)
-      csv.writeRow({s.time, double(s.step), s.strain, s.stress, s.axialStrainMiddle,
-                    s.lateralStrain, s.forceLeft, s.forceRight, s.kineticOverStrain,
-                    double(s.yielded), double(s.broken)});
+    for (const TensionSample& s : r.samples) {
+      std::vector<double> row = {s.time, double(s.step), s.strain, s.stress, s.axialStrainMiddle,
+                                 s.lateralStrain, s.forceLeft, s.forceRight, s.kineticOverStrain,
+                                 double(s.yielded), double(s.broken)};
+      for (double e : energyValues(s.energy)) row.push_back(e);
+      csv.writeRow(row);
+    }
     csv.close();
   }
   writeWorldPicture(w, dir / "end.png", dir / "end.svg",
@@ -124,6 +128,12 @@ int tensionCommand(const TensionCommandOptions& opt) {
   summary["steps"] = r.steps;
   summary["time_step_s"] = r.timeStep;
   summary["results"] = resultJson(r);
+  // The energy ledger at the end, as `debond run` reports it.
+  updateStrainEnergy(w);
+  const std::vector<std::string> energyNames = energyColumns();
+  const std::vector<double> energy = energyValues(w.energy);
+  for (std::size_t k = 0; k < energyNames.size(); ++k)
+    summary["results"]["energy"][energyNames[k]] = energy[k];
   summary["performance"] = {
       {"wall_time_s", r.wallSeconds},
       {"particle_steps_per_s",

@@ -174,6 +174,7 @@ TensionSample measureTension(World& w, const TensionGeometry& g) {
   s.kineticOverStrain = w.energy.strain > 0 ? w.energy.kinetic / w.energy.strain : 0;
   s.yielded = w.bondCounts.total(BondStatus::Yielded);
   s.broken = w.bondCounts.total(BondStatus::Broken);
+  s.energy = w.energy;
   return s;
 }
 

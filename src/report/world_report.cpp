@@ -34,6 +34,16 @@ Vec2 bondPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
 
 }  // namespace
 
+std::vector<std::string> energyColumns() {
+  return {"kinetic_J", "strain_J",  "wall_work_J",  "fixity_work_J",       "body_work_J",
+          "damping_J", "friction_J", "softening_J", "contact_formation_J", "imbalance_J"};
+}
+
+std::vector<double> energyValues(const EnergyLedger& e) {
+  return {e.kinetic,  e.strain,   e.wallWork,  e.fixityWork,       e.bodyWork,
+          e.damping,  e.friction, e.softening, e.contactFormation, e.imbalance()};
+}
+
 std::vector<std::string> historyColumns(const World& w) {
   std::vector<std::string> c = {"time_s",        "step",          "disp_m",        "force_x_N",
                                 "force_y_N",     "kinetic_J",     "strain_J",      "wall_work_J",

@@ -18,6 +18,11 @@
 
 namespace debond {
 
+/// Names and values of the energy ledger's terms (unit: J), in the order and
+/// with the names of history.csv and of summary.json's results.energy.
+std::vector<std::string> energyColumns();
+std::vector<double> energyValues(const EnergyLedger& e);
+
 /// Columns of history.csv for this world (SI units in the names). `contacts`
 /// and `wall_contacts` count the touching contacts (touchingContacts). Every wall
 /// adds wall_<name>_fx_N and wall_<name>_fy_N (the force the particles push

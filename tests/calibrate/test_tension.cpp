@@ -124,6 +124,26 @@ TEST(TensionTest, HexagonalContactBondLatticeGivesTheLatticeModulusAndPoissonRat
   }
 }
 
+// Each sample carries the energy ledger, and it closes: the grips' work is
+// the strain energy held plus the kinetic energy and what damping took.
+TEST(TensionTest, SamplesCarryAnEnergyLedgerThatCloses) {
+  TensionOptions opt;
+  opt.targetStrain = 2e-3;
+  opt.rampStrain = 5e-4;
+  opt.samples = 20;
+  opt.stopAtFailure = false;
+  const TensionResult r = runTension(latticeStrip(6, 30, 1e9, 5e8, 0.05), opt);
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_FALSE(r.samples.empty());
+  const EnergyLedger& e = r.samples.back().energy;
+  ASSERT_GT(e.fixityWork, 0);
+  ASSERT_GT(e.strain, 0.5 * e.fixityWork);
+  EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.fixityWork)
+      << "grips " << e.fixityWork << " strain " << e.strain << " kinetic " << e.kinetic
+      << " damping " << e.damping;
+  EXPECT_GE(r.samples.back().energy.fixityWork, r.samples.front().energy.fixityWork);
+}
+
 TEST(TensionTest, GripsAreFoundOnBothSidesOfASymmetricPull) {
   const ScenarioDef def = latticeStrip(4, 30, 1e9, 5e8, 0.1);
   const BuildResult built = buildWorld(def);

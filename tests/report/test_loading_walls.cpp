@@ -130,5 +130,22 @@ TEST(HistoryContacts, ADiscBetweenTwoPlatensHasTwoWallContacts) {
   EXPECT_EQ(historyRow(w, Loading{}, {w.particles.pos[0]})[column(cols, "contacts")], 0);
 }
 
+// The ledger's columns (shared with the tension command's record) are those
+// of history.csv, with the same values.
+TEST(EnergyColumns, AreTheLedgerTermsOfTheHistoryRow) {
+  World w = platens();
+  ASSERT_TRUE(initialize(w).empty());
+  while (w.walls[1].displacement.y > -3 * kGap) step(w);
+  const std::vector<std::string> cols = historyColumns(w);
+  const std::vector<double> row = historyRow(w, Loading{}, {w.particles.pos[0]});
+  const std::vector<std::string> names = energyColumns();
+  const std::vector<double> values = energyValues(w.energy);
+  ASSERT_EQ(names.size(), values.size());
+  ASSERT_EQ(names.size(), 10u);
+  for (std::size_t k = 0; k < names.size(); ++k) EXPECT_EQ(row[column(cols, names[k])], values[k]);
+  EXPECT_GT(w.energy.strain, 0);
+  EXPECT_EQ(values[9], w.energy.imbalance());
+}
+
 }  // namespace
 }  // namespace debond
