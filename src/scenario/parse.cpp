@@ -235,10 +235,12 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   r.finish();
 }
 
-void readStop(TableReader& top, StopDef& st) {
+// `travel` is a condition of its own where the blade is the loading:
+// [stop] may then be absent or empty.
+void readStop(TableReader& top, StopDef& st, bool bladeTravelStops) {
   const toml::table* t = top.subtable("stop");
   if (!t) {
-    if (!top.has("stop"))
+    if (!top.has("stop") && !bladeTravelStops)
       top.error("stop", "missing [stop]: give at least one of time, steps, displacement or "
                         "force_drop_fraction");
     return;
@@ -253,10 +255,26 @@ void readStop(TableReader& top, StopDef& st) {
                  Bounds::range(0, 1, false, true)) ||
           !r.has("force_drop_fraction");
   if (fine && !(st.time > 0) && st.steps <= 0 && !(st.displacement > 0) &&
-      !(st.forceDropFraction > 0))
+      !(st.forceDropFraction > 0) && !bladeTravelStops)
     top.error("stop", "[stop] has no condition: give at least one of time, steps, displacement "
                       "or force_drop_fraction (> 0)");
   r.finish();
+}
+
+// The blade's travel ends the run: stop.displacement defaults to it and may
+// not exceed it (the blade would stop short of it).
+void applyBladeTravel(TableReader& top, ScenarioDef& s) {
+  if (!(s.stop.displacement > 0)) {
+    s.stop.displacement = s.blade.travel;
+    return;
+  }
+  if (s.stop.displacement <= s.blade.travel) return;
+  const toml::table* t = top.subtable("stop");
+  if (!t) return;
+  TableReader r(top.sink(), *t, "stop");
+  r.error("displacement", fmt::format("displacement {} m exceeds blade.travel {} m, the blade's "
+                                      "whole travel; raise blade.travel or lower displacement",
+                                      s.stop.displacement, s.blade.travel));
 }
 
 void readOutput(TableReader& top, OutputDef& o) {
@@ -294,7 +312,10 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
   readWalls(r, s);
   readBlade(r, s.blade);
   readLoading(r, s);
-  readStop(r, s.stop);
+  const bool bladeLoads =
+      s.blade.enabled && (s.loading.source.empty() || s.loading.source == "blade");
+  readStop(r, s.stop, bladeLoads);
+  if (bladeLoads) applyBladeTravel(r, s);
   readOutput(r, s.output);
   r.finish();
 }

@@ -55,6 +55,7 @@ const BadCase kCases[] = {
      "unknown material 'glas'; did you mean 'glass'?"},
     {"wall_one_point", 5, "wall[0].points", "needs at least 2 points"},
     {"wall_repeated_point", 4, "wall[0].points[1]", "repeats the point before it"},
+    {"blade_travel_short", 7, "stop.displacement", "exceeds blade.travel"},
     {"wall_name_space", 4, "wall[0].name", "must be letters, digits, '_' or '-'"},
     {"loading_unknown_wall", 8, "loading.source", "names unknown wall 'tpo' (defined: top)"},
     {"loading_bad_source", 4, "loading.source", "must be \"blade\", \"wall:<name>\" or"},

@@ -233,6 +233,17 @@ TEST(ScenarioOverride, CreatesMissingTables) {
   EXPECT_EQ(s.blade.travel, 1e-5);
 }
 
+// The blade's travel ends a run whose [stop] gives no displacement; one
+// within the travel is kept.
+TEST(ScenarioBlade, TravelIsTheStopDisplacementUnlessAShorterOneIsGiven) {
+  EXPECT_EQ(parseGood("dcb.toml", {"blade.enabled=true", "blade.travel=1e-5"}).stop.displacement,
+            1e-5);
+  EXPECT_EQ(parseGood("microbond.toml", {"blade.travel=60e-6"}).stop.displacement, 50e-6);
+  EXPECT_EQ(parseGood("microbond.toml", {"stop.displacement=0"}).stop.displacement, 50e-6);
+  // No blade, no travel: [stop] alone decides.
+  EXPECT_EQ(parseGood("dcb.toml", {"blade.enabled=false", "blade.travel=1e-5"}).stop.displacement, 0);
+}
+
 TEST(ScenarioOverride, BadOverridesAreReportedAgainstTheCommandLine) {
   const ParseResult r = parseScenario(
       kGoodDir + "microbond.toml",
