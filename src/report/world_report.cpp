@@ -32,6 +32,22 @@ Vec2 bondPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
   return P.pos[i] + (P.radius[i] - 0.5 * overlap) * (L > 0 ? (1 / L) * d : Vec2{});
 }
 
+/// Direction of motion of a driven particle: the fastest point of its
+/// boundary's velocity table (the direction stays put while the table ramps
+/// or pauses), else its prescribed velocity. False when it does not move.
+bool drivenDirection(const World& w, std::uint32_t tag, Vec2& along) {
+  for (const BoundaryMotion& m : w.boundaryMotions)
+    if (std::binary_search(m.tags.begin(), m.tags.end(), tag)) {
+      along = tableDirection(m.table);
+      return along != Vec2{};
+    }
+  const Vec2 v = w.particles.fixedVel[w.particles.indexOf(tag)];
+  const Real speed = length(v);
+  if (!(speed > 0)) return false;
+  along = (1 / speed) * v;
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::string> energyColumns() {
@@ -69,9 +85,8 @@ Real loadingDisplacement(const World& w, const Loading& load, const std::vector<
   const ParticleStore& P = w.particles;
   for (std::uint32_t tag : load.driven) {
     const std::uint32_t p = P.indexOf(tag);
-    const Vec2 v = P.fixedVel[p];
-    const Real speed = length(v);
-    if (speed > 0) sum += dot(P.pos[p] - start[tag], (1 / speed) * v);
+    Vec2 along;
+    if (drivenDirection(w, tag, along)) sum += dot(P.pos[p] - start[tag], along);
   }
   return sum / Real(load.driven.size());
 }
@@ -97,10 +112,8 @@ Vec2 loadingForce(const World& w, const Loading& load) {
   const ParticleStore& P = w.particles;
   for (std::uint32_t tag : load.driven) {
     const std::uint32_t p = P.indexOf(tag);
-    const Vec2 v = P.fixedVel[p];
-    const Real speed = length(v);
-    if (!(speed > 0)) continue;
-    const Vec2 along = (1 / speed) * v;
+    Vec2 along;
+    if (!drivenDirection(w, tag, along)) continue;
     f.x -= dot(P.force[p], along);
     f.y -= dot(P.force[p], perp(along));
   }

@@ -155,6 +155,19 @@ void writeSpecimen(Writer& w, const SpecimenDef& sp) {
   }
 }
 
+void writeVelocity(Writer& w, Vec2 velocity, const std::vector<VelocityPoint>& table, Real ramp) {
+  if (table.empty()) {
+    w.line("velocity", vec(velocity), "m/s");
+    if (ramp > 0) w.line("ramp_time", num(ramp), "s");
+    return;
+  }
+  std::string rows = "[";
+  for (std::size_t i = 0; i < table.size(); ++i)
+    rows += fmt::format("{}[{}, {}, {}]", i ? ", " : "", num(table[i].t), num(table[i].v.x),
+                        num(table[i].v.y));
+  w.line("velocity_table", rows + "]", "[s, m/s, m/s]");
+}
+
 }  // namespace
 
 std::string formatScenario(const ScenarioDef& s) {
@@ -210,7 +223,7 @@ std::string formatScenario(const ScenarioDef& s) {
     if (b.fixVy) fix.push_back("vy");
     if (b.fixSpin) fix.push_back("spin");
     w.line("fix", stringArray(fix));
-    w.line("velocity", vec(b.velocity), "m/s");
+    writeVelocity(w, b.velocity, b.velocityTable, b.rampTime);
     w.line("spin", num(b.spin), "rad/s");
   }
   for (const WallDef& wall : s.walls) {
@@ -219,7 +232,16 @@ std::string formatScenario(const ScenarioDef& s) {
     std::string points = "[";
     for (std::size_t i = 0; i < wall.points.size(); ++i) points += (i ? ", " : "") + vec(wall.points[i]);
     w.line("points", points + "]", "m");
-    w.line("velocity", vec(wall.velocity), "m/s");
+    if (wall.servo.enabled) {
+      const ServoDef& sv = wall.servo;
+      w.line("servo", fmt::format("{{ {} = {}, direction = {}, gain = {}, max_speed = {} }}",
+                                  sv.stress > 0 ? "stress" : "force",
+                                  num(sv.stress > 0 ? sv.stress : sv.force), vec(sv.direction),
+                                  num(sv.gain), num(sv.maxSpeed)),
+             "N or Pa, m/(N s), m/s");
+    } else {
+      writeVelocity(w, wall.velocity, wall.velocityTable, wall.rampTime);
+    }
     w.line("stiffness", num(wall.stiffness), "N/m; 0 = stiffness_factor x stiffest contact");
     w.line("stiffness_factor", num(wall.stiffnessFactor));
     w.line("stiffness_ratio", num(wall.stiffnessRatio));

@@ -16,6 +16,9 @@ namespace debond {
 
 namespace {
 
+void readVelocity(TableReader& r, Vec2& velocity, std::vector<VelocityPoint>& table,
+                  Real& rampTime);
+
 void readSelection(TableReader& r, const std::vector<std::string>& groups, SelectionDef& sel) {
   const toml::table* t = r.subtable("select", Need::Required);
   if (!t) return;
@@ -49,18 +52,103 @@ void readBoundary(TableReader& r, const std::vector<std::string>& groups, Bounda
     b.fixVx = std::find(fix.begin(), fix.end(), "vx") != fix.end();
     b.fixVy = std::find(fix.begin(), fix.end(), "vy") != fix.end();
     b.fixSpin = std::find(fix.begin(), fix.end(), "spin") != fix.end();
-    if (r.vec2("velocity", b.velocity, quantity::kVelocity)) {
-      if ((b.velocity.x != 0 && !b.fixVx) || (b.velocity.y != 0 && !b.fixVy))
-        r.error("velocity", fmt::format("velocity [{}, {}] prescribes a component that is not "
-                                        "fixed; add it to 'fix' or set it to 0",
-                                        b.velocity.x, b.velocity.y));
-    }
+    readVelocity(r, b.velocity, b.velocityTable, b.rampTime);
+    if ((b.velocity.x != 0 && !b.fixVx) || (b.velocity.y != 0 && !b.fixVy))
+      r.error("velocity", fmt::format("velocity [{}, {}] prescribes a component that is not "
+                                      "fixed; add it to 'fix' or set it to 0",
+                                      b.velocity.x, b.velocity.y));
+    for (const VelocityPoint& p : b.velocityTable)
+      if ((p.v.x != 0 && !b.fixVx) || (p.v.y != 0 && !b.fixVy)) {
+        r.error("velocity_table", fmt::format("velocity_table prescribes [{}, {}] at t = {} s, a "
+                                              "component that is not fixed; add it to 'fix'",
+                                              p.v.x, p.v.y, p.t));
+        break;
+      }
     if (r.real("spin", b.spin, quantity::kAngularVelocity) && b.spin != 0 && !b.fixSpin)
       r.error("spin", "spin is prescribed but not fixed; add \"spin\" to 'fix'");
   } else {
-    r.node("velocity");
-    r.node("spin");
+    for (const char* key : {"velocity", "spin", "velocity_table", "ramp_time"}) r.node(key);
   }
+}
+
+// velocity_table: an array of [t, vx, vy] (time, velocities), times >= 0 and
+// increasing.
+bool readVelocityTable(TableReader& r, std::vector<VelocityPoint>& out) {
+  const toml::array* a = r.array("velocity_table");
+  if (!a) return false;
+  std::vector<VelocityPoint> table;
+  bool ok = true;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& p = *a->get(i);
+    const std::string path = indexPath(r.keyPath("velocity_table"), i);
+    const auto* row = p.as_array();
+    if (!row || row->size() != 3) {
+      r.sink().add(p.source(), path, fmt::format("expected a point [t, vx, vy], got {}",
+                                                 row ? fmt::format("{} elements", row->size())
+                                                     : typeName(p)));
+      ok = false;
+      continue;
+    }
+    VelocityPoint v;
+    std::string message;
+    if (!toReal(*row->get(0), quantity::kTime, v.t, message) ||
+        !toReal(*row->get(1), quantity::kVelocity, v.v.x, message) ||
+        !toReal(*row->get(2), quantity::kVelocity, v.v.y, message)) {
+      r.sink().add(p.source(), path, message);
+      ok = false;
+      continue;
+    }
+    if (v.t < 0 || (!table.empty() && !(v.t > table.back().t))) {
+      r.sink().add(p.source(), path,
+                   v.t < 0 ? fmt::format("time {} s is negative", v.t)
+                           : fmt::format("time {} s does not follow the time before it ({} s)", v.t,
+                                         table.back().t));
+      ok = false;
+    }
+    table.push_back(v);
+  }
+  if (ok && table.empty()) {
+    r.error("velocity_table", "velocity_table is empty: give at least one [t, vx, vy]");
+    ok = false;
+  }
+  if (ok) out = std::move(table);
+  return ok;
+}
+
+// velocity, velocity_table and ramp_time of a boundary or a wall: a table
+// replaces the constant velocity, a ramp reaches it from rest.
+void readVelocity(TableReader& r, Vec2& velocity, std::vector<VelocityPoint>& table,
+                  Real& rampTime) {
+  const bool constant = r.vec2("velocity", velocity, quantity::kVelocity);
+  if (readVelocityTable(r, table) && constant)
+    r.error("velocity_table", "give either velocity or velocity_table, not both");
+  if (r.real("ramp_time", rampTime, quantity::kTime, Bounds::positive()) && !table.empty())
+    r.error("ramp_time", "ramp_time ramps up the constant velocity; a velocity_table sets its "
+                         "own start (begin it at [0, 0, 0])");
+}
+
+// servo = { force | stress, direction, gain, max_speed }.
+void readServo(TableReader& r, WallDef& w) {
+  const toml::table* t = r.subtable("servo");
+  if (!t) return;
+  TableReader q(r.sink(), *t, r.keyPath("servo"));
+  ServoDef& s = w.servo;
+  s.enabled = true;
+  const bool force = q.real("force", s.force, quantity::kForce, Bounds::positive());
+  const bool stress = q.real("stress", s.stress, quantity::kPressure, Bounds::positive());
+  if (force && stress) q.error("stress", "give the servo's target as force or stress, not both");
+  if (!q.has("force") && !q.has("stress"))
+    r.error("servo", "the servo needs a target: force (N) or stress (Pa)");
+  if (q.vec2("direction", s.direction, quantity::kNumber, Need::Required)) {
+    const Real n = length(s.direction);
+    if (n > 0) s.direction = (1 / n) * s.direction;
+    else q.error("direction", "direction [0, 0] has no direction");
+  }
+  q.real("gain", s.gain, quantity::kNumber, Bounds::positive(), Need::Required);
+  q.real("max_speed", s.maxSpeed, quantity::kVelocity, Bounds::positive(), Need::Required);
+  q.finish();
+  if (w.velocity != Vec2{} || !w.velocityTable.empty() || w.rampTime > 0)
+    r.error("servo", "a servo wall moves by its force: drop velocity, velocity_table and ramp_time");
 }
 
 // A polyline: an array of [x, y] points (lengths), at least two, no repeats in a row.
@@ -151,7 +239,8 @@ void readWalls(TableReader& r, ScenarioDef& s) {
     if (q.text("name", w.name)) checkWallName(q, w.name);
     if (q.has("name")) uniqueName(q, seen, w.name, "wall");
     readPoints(q, "points", w.points);
-    q.vec2("velocity", w.velocity, quantity::kVelocity);
+    readVelocity(q, w.velocity, w.velocityTable, w.rampTime);
+    readServo(q, w);
     q.real("stiffness", w.stiffness, quantity::kStiffness, Bounds::nonNegative());
     q.real("stiffness_factor", w.stiffnessFactor, quantity::kNumber, Bounds::positive());
     q.real("stiffness_ratio", w.stiffnessRatio, quantity::kNumber, Bounds::positive());

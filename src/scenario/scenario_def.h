@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/vec2.h"
+#include "walls/motion.h"
 
 namespace debond {
 
@@ -106,8 +107,22 @@ struct BoundaryDef {
   bool fixVx = false, fixVy = false, fixSpin = false;
   Vec2 velocity;                ///< prescribed value of fixed components (unit: m/s)
   Real spin = 0;                ///< (unit: rad/s)
+  std::vector<VelocityPoint> velocityTable;  ///< non-empty: velocity in time instead of `velocity`
+  Real rampTime = 0;            ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
 
   friend bool operator==(const BoundaryDef&, const BoundaryDef&) = default;
+};
+
+/// A servo-controlled wall: speed gain x (target - force) along `direction`.
+struct ServoDef {
+  bool enabled = false;
+  Vec2 direction;               ///< the wall presses harder moving along this (normalised)
+  Real force = 0;               ///< target force (unit: N); or
+  Real stress = 0;              ///< target stress over the wall's length x thickness (unit: Pa)
+  Real gain = 0;                ///< (unit: m/(N s))
+  Real maxSpeed = 0;            ///< (unit: m/s)
+
+  friend bool operator==(const ServoDef&, const ServoDef&) = default;
 };
 
 struct WallDef {
@@ -118,6 +133,9 @@ struct WallDef {
   Real stiffnessFactor = 10;
   Real stiffnessRatio = 1;
   Real friction = 0.2;
+  std::vector<VelocityPoint> velocityTable;  ///< non-empty: velocity in time instead of `velocity`
+  Real rampTime = 0;            ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
+  ServoDef servo;
 
   friend bool operator==(const WallDef&, const WallDef&) = default;
 };

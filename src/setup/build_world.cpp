@@ -129,6 +129,15 @@ std::vector<std::uint32_t> select(const World& w, const SelectionDef& s) {
   return out;
 }
 
+/// The velocity table of a boundary or wall: the given one, a ramp from rest
+/// to `velocity` over `ramp`, or none (constant velocity).
+std::vector<VelocityPoint> velocityTableOf(Vec2 velocity, const std::vector<VelocityPoint>& table,
+                                           Real ramp) {
+  if (!table.empty()) return table;
+  if (ramp > 0) return {{0, {}}, {ramp, velocity}};
+  return {};
+}
+
 /// [loading] source: the wall or boundary whose force and displacement the
 /// run measures. Unset leaves the blade, else every driven boundary.
 void chooseLoadingSource(const ScenarioDef& def, std::vector<std::uint32_t> sourceDriven,
@@ -145,10 +154,13 @@ void chooseLoadingSource(const ScenarioDef& def, std::vector<std::uint32_t> sour
     const Wall& wall = out.world.walls[std::size_t(out.loading.wall)];
     if (wall.direction() == Vec2{}) {
       out.errors.push_back(fmt::format("[loading] source: wall '{}' does not move; the loading "
-                                       "wall needs a velocity", name));
+                                       "wall needs a velocity, a velocity_table or a servo",
+                                       name));
       return;
     }
-    out.loading.speed = length(wall.velocity);
+    out.loading.speed = wall.servo.enabled          ? wall.servo.maxSpeed
+                        : !wall.velocityTable.empty() ? tableMaxSpeed(wall.velocityTable)
+                                                      : length(wall.velocity);
     out.notes.push_back(fmt::format("loading: wall {}", name));
   } else if (source.rfind("boundary:", 0) == 0) {
     if (sourceDriven.empty()) {
@@ -177,11 +189,24 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
       continue;
     }
     ParticleStore& P = w.particles;
+    // A table (or a ramp) starts at its value at t = 0 and is followed by the step.
+    const std::vector<VelocityPoint> table =
+        velocityTableOf(bc.velocity, bc.velocityTable, bc.rampTime);
+    const Vec2 v0 = table.empty() ? bc.velocity : tableVelocity(table, 0);
+    if (!table.empty()) {
+      BoundaryMotion m;
+      for (std::uint32_t p : chosen) m.tags.push_back(P.tag[p]);
+      std::sort(m.tags.begin(), m.tags.end());
+      m.table = table;
+      m.fixVx = bc.fixVx;
+      m.fixVy = bc.fixVy;
+      w.boundaryMotions.push_back(std::move(m));
+    }
     for (std::uint32_t p : chosen) {
-      if (bc.fixVx) P.fixity[p] |= kFixVx, P.fixedVel[p].x = bc.velocity.x, P.vel[p].x = bc.velocity.x;
-      if (bc.fixVy) P.fixity[p] |= kFixVy, P.fixedVel[p].y = bc.velocity.y, P.vel[p].y = bc.velocity.y;
+      if (bc.fixVx) P.fixity[p] |= kFixVx, P.fixedVel[p].x = v0.x, P.vel[p].x = v0.x;
+      if (bc.fixVy) P.fixity[p] |= kFixVy, P.fixedVel[p].y = v0.y, P.vel[p].y = v0.y;
       if (bc.fixSpin) P.fixity[p] |= kFixSpin, P.fixedSpin[p] = bc.spin, P.spin[p] = bc.spin;
-      const bool moving = bc.velocity.x != 0 || bc.velocity.y != 0;
+      const bool moving = bc.velocity.x != 0 || bc.velocity.y != 0 || tableMaxSpeed(table) > 0;
       (moving ? out.loading.driven : out.loading.held).push_back(P.tag[p]);
       if (moving && def.loading.source == "boundary:" + bc.name) sourceDriven.push_back(P.tag[p]);
     }
@@ -206,7 +231,19 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     Wall wall;
     wall.name = wd.name;
     wall.points = wd.points;
-    wall.velocity = wd.velocity;
+    wall.velocityTable = velocityTableOf(wd.velocity, wd.velocityTable, wd.rampTime);
+    wall.velocity = wall.velocityTable.empty() ? wd.velocity : tableVelocity(wall.velocityTable, 0);
+    if (wd.servo.enabled) {
+      Real length = 0;
+      for (std::size_t k = 0; k + 1 < wd.points.size(); ++k)
+        length += debond::length(wd.points[k + 1] - wd.points[k]);
+      wall.servo.enabled = true;
+      wall.servo.direction = wd.servo.direction;
+      wall.servo.target = wd.servo.stress > 0 ? wd.servo.stress * length * w.settings.thickness
+                                              : wd.servo.force;
+      wall.servo.gain = wd.servo.gain;
+      wall.servo.maxSpeed = wd.servo.maxSpeed;
+    }
     wall.contact.normalStiffness = wd.stiffness > 0 ? wd.stiffness : wd.stiffnessFactor * kRef;
     wall.contact.stiffnessRatio = wd.stiffnessRatio;
     wall.contact.friction = wd.friction;

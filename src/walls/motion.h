@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "core/vec2.h"
@@ -20,6 +21,8 @@ namespace debond {
 struct VelocityPoint {
   Real t = 0;  ///< (unit: s)
   Vec2 v;      ///< (unit: m/s)
+
+  friend bool operator==(const VelocityPoint&, const VelocityPoint&) = default;
 };
 
 /// Velocity of the table at time t (table non-empty, times increasing).
@@ -79,6 +82,15 @@ struct WallServo {
   Real target = 0;     ///< target force (unit: N)
   Real gain = 0;       ///< (unit: m/(N s))
   Real maxSpeed = 0;   ///< (unit: m/s)
+};
+
+/// Particles of a boundary whose prescribed velocity follows a table: every
+/// step sets their fixed components to the table's mean velocity over the
+/// step, so that they move by its integral.
+struct BoundaryMotion {
+  std::vector<std::uint32_t> tags;  ///< particles, by tag, sorted
+  std::vector<VelocityPoint> table;
+  bool fixVx = false, fixVy = false;
 };
 
 }  // namespace debond

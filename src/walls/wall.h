@@ -2,7 +2,8 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // Rigid walls: polylines of line segments that translate with a prescribed
-// velocity (MODELS.md section 3). A wall is infinitely stiff geometry; the
+// velocity (MODELS.md section 3), constant, from a table in time, or from a
+// servo on the wall's force. A wall is infinitely stiff geometry; the
 // contact springs come from its LinearContactParams. The engine records the
 // total force and moment each wall receives every step (the vise's cutting
 // force is the x component of its wall force).
@@ -14,6 +15,7 @@
 
 #include "core/vec2.h"
 #include "laws/linear_slip.h"
+#include "walls/motion.h"
 
 namespace debond {
 
@@ -21,7 +23,9 @@ struct Wall {
   std::string name;
   std::vector<Vec2> points;      ///< polyline vertices at the start (unit: m), >= 2
   Vec2 displacement;             ///< translation since the start (unit: m)
-  Vec2 velocity;                 ///< prescribed velocity (unit: m/s)
+  Vec2 velocity;                 ///< (unit: m/s) prescribed; of the last step for a table or servo
+  std::vector<VelocityPoint> velocityTable;  ///< non-empty: the velocity in time (motion.h)
+  WallServo servo;               ///< enabled: the velocity follows the force (motion.h)
   LinearContactParams contact;   ///< springs and friction of disc-wall contacts
   Vec2 reference;                ///< point about which the moment is recorded (unit: m)
 
@@ -32,6 +36,8 @@ struct Wall {
   /// Unit vector along which the wall moves ({0, 0} for a wall at rest): the
   /// direction its loading displacement and force are measured in.
   Vec2 direction() const {
+    if (servo.enabled) return servo.direction;
+    if (!velocityTable.empty()) return tableDirection(velocityTable);
     const Real speed = length(velocity);
     return speed > 0 ? (1 / speed) * velocity : Vec2{};
   }

@@ -440,6 +440,29 @@ Real evaluateWallContacts(World& w, std::size_t offset, bool scatter) {
   return friction;
 }
 
+/// A table-driven or servo wall's move over the step [t, t + dt] (unit: m).
+Vec2 wallMove(const Wall& wall, Real t, Real dt) {
+  if (!wall.servo.enabled) return tableDisplacement(wall.velocityTable, t, t + dt);
+  const WallServo& s = wall.servo;
+  const Real pressing = -dot(wall.force, s.direction);  // what the wall exerts along its direction
+  const Real speed = std::clamp(s.gain * (s.target - pressing), -s.maxSpeed, s.maxSpeed);
+  return (speed * dt) * s.direction;
+}
+
+/// Prescribed velocities that follow a table: the mean over the coming step,
+/// so that the particles move by the table's integral.
+void applyBoundaryMotions(World& w) {
+  ParticleStore& P = w.particles;
+  for (const BoundaryMotion& m : w.boundaryMotions) {
+    const Vec2 v = (1 / w.dt) * tableDisplacement(m.table, w.time, w.time + w.dt);
+    for (const std::uint32_t tag : m.tags) {
+      const std::uint32_t p = P.indexOf(tag);
+      if (m.fixVx) P.fixedVel[p].x = v.x;
+      if (m.fixVy) P.fixedVel[p].y = v.y;
+    }
+  }
+}
+
 struct ParticleStageTotals {
   Real kinetic = 0, damping = 0, fixity = 0, body = 0, maxDispSq = 0;
   bool finite = true;
@@ -749,14 +772,24 @@ std::uint32_t step(World& w) {
   friction += evaluateWallContacts(w, L.walls, scatter);
   clock.lap(Stage::Walls);
 
+  applyBoundaryMotions(w);
   const ParticleStageTotals pt = integrateParticles(w, scatter);
   clock.lap(Stage::Integrate);
 
   // Walls: work done on the particles over this step, then move.
   Real wallWork = 0;
   for (Wall& wall : w.walls) {
-    wallWork -= dot(wall.force, wall.velocity) * w.dt;
-    wall.displacement += w.dt * wall.velocity;
+    if (wall.velocityTable.empty() && !wall.servo.enabled) {
+      wallWork -= dot(wall.force, wall.velocity) * w.dt;
+      wall.displacement += w.dt * wall.velocity;
+      continue;
+    }
+    // A table or a servo: the move of this step, and the work of the force
+    // the wall felt over exactly that move.
+    const Vec2 move = wallMove(wall, w.time, w.dt);
+    wallWork -= dot(wall.force, move);
+    wall.displacement += move;
+    wall.velocity = (1 / w.dt) * move;
   }
 
   EnergyLedger& E = w.energy;

@@ -127,6 +127,7 @@ struct World {
   std::vector<std::string> groupNames;      ///< group id -> name
   std::vector<LinearContactParams> contactLaw;  ///< [groupA * groupCount + groupB]
   std::vector<Wall> walls;
+  std::vector<BoundaryMotion> boundaryMotions;  ///< boundaries driven by a velocity table
   BondStores bonds;
   std::vector<std::string> bondKindNames;   ///< kind label -> name (e.g. "interface")
   ContactStore contacts;

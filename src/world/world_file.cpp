@@ -149,6 +149,18 @@ void fields(IO& io, W& w) {
     io.pod(wall.reference);
     io.pod(wall.force);
     io.pod(wall.moment);
+    io.array(wall.velocityTable);
+    io.pod(wall.servo);
+  }
+  std::uint64_t motions = w.boundaryMotions.size();
+  io.pod(motions);
+  if constexpr (!std::is_const_v<W>)
+    w.boundaryMotions.resize(std::min<std::uint64_t>(motions, 1u << 16));
+  for (auto& m : w.boundaryMotions) {
+    io.array(m.tags);
+    io.array(m.table);
+    io.pod(m.fixVx);
+    io.pod(m.fixVy);
   }
   forEachStore(w.bonds, [&](auto& store) {
     io.array(store.tagI);
@@ -188,7 +200,8 @@ void fields(IO& io, W& w) {
 /// Record sizes that must match between the writing and the reading build.
 std::vector<std::uint32_t> layoutSizes() {
   std::vector<std::uint32_t> sizes = {sizeof(WorldSettings), sizeof(LinearContactParams),
-                                      sizeof(EnergyLedger), sizeof(BondState)};
+                                      sizeof(EnergyLedger), sizeof(BondState),
+                                      sizeof(VelocityPoint), sizeof(WallServo)};
   forEachBondModel([&](auto tag) { sizes.push_back(sizeof(typename decltype(tag)::Model::Coeffs)); });
   return sizes;
 }
@@ -248,6 +261,8 @@ std::string decodeWorld(const std::string& bytes, const std::string& source, Wor
   });
   for (const auto& pr : loaded.contacts.pair) indicesOk = indicesOk && pr.i < n && pr.j < n;
   for (std::uint32_t p : loaded.wallContacts.particle) indicesOk = indicesOk && p < n;
+  for (const auto& m : loaded.boundaryMotions)
+    for (std::uint32_t t : m.tags) indicesOk = indicesOk && t < n;
   if (!indicesOk) return bad("an interaction refers to a particle that does not exist");
   w = std::move(loaded);
   if (extra) *extra = std::move(extraText);

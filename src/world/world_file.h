@@ -19,7 +19,7 @@
 namespace debond {
 
 /// Format version written by this build; files of any other version are refused.
-inline constexpr std::uint32_t kWorldFileVersion = 2;
+inline constexpr std::uint32_t kWorldFileVersion = 3;
 
 /// Opaque extra state of a caller (e.g. the run driver's counters), stored
 /// verbatim after the world.

@@ -29,3 +29,22 @@ assert peak > 0 and peak >= 0.99 * force, f"peak force {peak} N, last force {for
 assert res["displacement_at_peak_m"] > 0
 print(f"stopped at {disp * 1e6:.3f} um, peak {peak:.4g} N, platens {top:.4g} / {bottom:.4g} N")
 PY
+[ $? -eq 0 ] || exit 1
+
+# The same squeeze with the platen's speed ramped up over 2 us: its travel
+# follows v t^2 / (2 T) during the ramp and v (t - T / 2) after it.
+"$debond" --threads 1 run "$root/tests/runs/platen-disc.toml" -o "$tmp/ramp" \
+  --set "wall[1].ramp_time=2e-6" > "$tmp/log" 2>&1 || { cat "$tmp/log"; echo "ramp run failed"; exit 1; }
+/usr/bin/python3 - "$tmp/ramp" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(f"{sys.argv[1]}/history.csv")))
+v, T = 0.05, 2e-6
+worst = 0
+for r in rows:
+    t, d = float(r["time_s"]), float(r["wall_top_disp_m"])
+    exact = v * t * t / (2 * T) if t <= T else v * (t - T / 2)
+    worst = max(worst, abs(d - exact))
+assert worst < 1e-15, f"ramped platen off its closed-form travel by {worst} m"
+assert float(rows[-1]["disp_m"]) >= 0.3e-6
+print(f"ramped platen within {worst:.1e} m of v t^2 / 2T, stopped at {float(rows[-1]['disp_m']) * 1e6:.3f} um")
+PY

@@ -337,6 +337,26 @@ TEST(ScenarioRoundTrip, AwkwardValuesSurvive) {
   expectRoundTrip(s);
 }
 
+TEST(ScenarioRoundTrip, WallMotionsAndTheLoadingSourceSurvive) {
+  ScenarioDef s = parseGood("microbond.toml");
+  WallDef ramp, table, servo;
+  ramp.name = "ramp";
+  ramp.points = {{0, 0}, {1e-4, 0}};
+  ramp.velocity = {0, -0.1};
+  ramp.rampTime = 1e-3;
+  table.name = "table";
+  table.points = {{0, 1e-4}, {1e-4, 1e-4}};
+  table.velocityTable = {{0, {0, 0}}, {1e-3, {0.05, -0.1}}, {3e-3, {0, 0}}};
+  servo.name = "servo";
+  servo.points = {{0, 2e-4}, {1e-4, 2e-4}};
+  servo.servo = {true, {0, -1}, 0, 2e6, 1e-4, 0.01};
+  s.walls = {ramp, table, servo};
+  ASSERT_TRUE(s.boundaries[0].fixVx);
+  s.boundaries[0].velocityTable = {{0, {0, 0}}, {1e-3, {0.1, 0}}};
+  s.loading.source = "wall:servo";
+  expectRoundTrip(s);
+}
+
 TEST(ScenarioParse, SpecimenFileIsResolvedNextToTheScenario) {
   ScratchFile specimen("0 0 1e-6\n");
   const std::string dir = fs::path(specimen.path()).parent_path().string();

@@ -54,5 +54,18 @@ TEST(NoAllocation, GranularBoxStepAllocatesNothing) {
   expectNoAllocation(scenes::granularBox(3000, 1e-6, 1.5e-6, 2500, 1e9, 0.5, 0.2, 2), 1);
 }
 
+TEST(NoAllocation, TableServoAndTableBoundaryStepAllocatesNothing) {
+  World w = scenes::granularBox(3000, 1e-6, 1.5e-6, 2500, 1e9, 0.5, 0.2, 2);
+  for (std::size_t k = 1; k < w.walls.size(); ++k) {
+    w.walls[k].velocityTable = {{0, {}}, {1e-8, w.walls[k].velocity}, {1, {}}};
+    w.walls[k].velocity = {};
+  }
+  w.walls[0].servo = {true, {0, 1}, 1e-3, 1e-4, 0.2};
+  w.walls[0].velocity = {};
+  w.particles.fixity[0] = kFixVx | kFixVy;
+  w.boundaryMotions.push_back({{w.particles.tag[0]}, {{0, {}}, {1e-8, {0.1, 0}}}, true, true});
+  expectNoAllocation(std::move(w), 1);
+}
+
 }  // namespace
 }  // namespace debond

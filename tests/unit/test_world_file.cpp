@@ -61,6 +61,36 @@ TEST(WorldFile, LoadedWorldContinuesExactlyAsTheOriginal) {
   EXPECT_EQ(g.walls[0].force, gResumed.walls[0].force);
 }
 
+// Velocity tables, a servo and a table-driven boundary are part of the saved
+// state: a resumed run moves them on exactly as the original.
+TEST(WorldFile, WallAndBoundaryMotionsContinueExactly) {
+  World g = scenes::granularBox(400, 1e-6, 1.5e-6, 2500, 1e9, 0.5, 2.0, 3);
+  const Real dt = 1e-9;
+  for (std::size_t k = 1; k < g.walls.size(); ++k) {
+    g.walls[k].velocityTable = {{0, {}}, {1000 * dt, g.walls[k].velocity}, {1, {}}};
+    g.walls[k].velocity = {};
+  }
+  g.walls[0].servo = {true, {0, 1}, 1e-2, 1e-3, 2.0};
+  g.walls[0].velocity = {};
+  g.particles.fixity[0] = kFixVx | kFixVy;
+  g.boundaryMotions.push_back(
+      {{g.particles.tag[0]}, {{0, {}}, {1000 * dt, {0.5, 0}}}, true, true});
+  ASSERT_TRUE(initialize(g).empty());
+  World gHalf = g;
+  run(g, 3000);
+  run(gHalf, 1500);
+  World gResumed;
+  ASSERT_EQ(decodeWorld(encodeWorld(gHalf), "mem", gResumed), "");
+  restoreDerived(gResumed);
+  ASSERT_EQ(gResumed.boundaryMotions.size(), 1u);
+  EXPECT_EQ(gResumed.walls[2].velocityTable, gHalf.walls[2].velocityTable);
+  run(gResumed, 1500);
+  EXPECT_TRUE(sameState(g, gResumed));
+  for (std::size_t k = 0; k < g.walls.size(); ++k)
+    EXPECT_EQ(
+        std::memcmp(&g.walls[k].displacement, &gResumed.walls[k].displacement, sizeof(Vec2)), 0);
+}
+
 TEST(WorldFile, TruncatedCorruptAndForeignFilesAreRefused) {
   World w = bondedScene();
   const std::string bytes = encodeWorld(w);
