@@ -32,7 +32,33 @@ Vec2 bondPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
   return P.pos[i] + (P.radius[i] - 0.5 * overlap) * (L > 0 ? (1 / L) * d : Vec2{});
 }
 
+/// Direction of motion of a driven particle: the fastest point of its
+/// boundary's velocity table (the direction stays put while the table ramps
+/// or pauses), else its prescribed velocity. False when it does not move.
+bool drivenDirection(const World& w, std::uint32_t tag, Vec2& along) {
+  for (const BoundaryMotion& m : w.boundaryMotions)
+    if (std::binary_search(m.tags.begin(), m.tags.end(), tag)) {
+      along = tableDirection(m.table);
+      return along != Vec2{};
+    }
+  const Vec2 v = w.particles.fixedVel[w.particles.indexOf(tag)];
+  const Real speed = length(v);
+  if (!(speed > 0)) return false;
+  along = (1 / speed) * v;
+  return true;
+}
+
 }  // namespace
+
+std::vector<std::string> energyColumns() {
+  return {"kinetic_J", "strain_J",  "wall_work_J",  "fixity_work_J",       "body_work_J",
+          "damping_J", "friction_J", "softening_J", "contact_formation_J", "imbalance_J"};
+}
+
+std::vector<double> energyValues(const EnergyLedger& e) {
+  return {e.kinetic,  e.strain,   e.wallWork,  e.fixityWork,       e.bodyWork,
+          e.damping,  e.friction, e.softening, e.contactFormation, e.imbalance()};
+}
 
 std::vector<std::string> historyColumns(const World& w) {
   std::vector<std::string> c = {"time_s",        "step",          "disp_m",        "force_x_N",
@@ -42,19 +68,25 @@ std::vector<std::string> historyColumns(const World& w) {
   for (const auto& kind : w.bondKindNames)
     for (const char* s : kStatusName) c.push_back(fmt::format("{}_{}", kind, s));
   c.push_back("debonded_length_m");
+  c.push_back("contacts");
+  c.push_back("wall_contacts");
+  for (const Wall& wall : w.walls)
+    for (const char* q : {"fx_N", "fy_N", "disp_m"}) c.push_back(fmt::format("wall_{}_{}", wall.name, q));
   return c;
 }
 
+Real wallDisplacement(const Wall& wall) { return dot(wall.displacement, wall.direction()); }
+
 Real loadingDisplacement(const World& w, const Loading& load, const std::vector<Vec2>& start) {
+  if (load.wall >= 0) return wallDisplacement(w.walls[std::size_t(load.wall)]);
   if (load.bladeWall >= 0) return w.walls[std::size_t(load.bladeWall)].displacement.x;
   if (load.driven.empty()) return 0;
   Real sum = 0;
   const ParticleStore& P = w.particles;
   for (std::uint32_t tag : load.driven) {
     const std::uint32_t p = P.indexOf(tag);
-    const Vec2 v = P.fixedVel[p];
-    const Real speed = length(v);
-    if (speed > 0) sum += dot(P.pos[p] - start[tag], (1 / speed) * v);
+    Vec2 along;
+    if (drivenDirection(w, tag, along)) sum += dot(P.pos[p] - start[tag], along);
   }
   return sum / Real(load.driven.size());
 }
@@ -63,6 +95,13 @@ Vec2 loadingForce(const World& w, const Loading& load) {
   // The cutting force is what the blade exerts on the specimen: minus what
   // the specimen pushes on the blade, so pushing the droplet along +x reads
   // as a positive force.
+  if (load.wall >= 0) {
+    // A loading wall: what it exerts on the specimen along and across its
+    // direction of motion (a platen pressing in reads positive).
+    const Wall& wall = w.walls[std::size_t(load.wall)];
+    const Vec2 along = wall.direction();
+    return {-dot(wall.force, along), -dot(wall.force, perp(along))};
+  }
   if (load.bladeWall >= 0) return -w.walls[std::size_t(load.bladeWall)].force;
   // Driven particles: the reaction that keeps each at its velocity (minus the
   // force the rest of the specimen puts on it), resolved along its own
@@ -73,10 +112,8 @@ Vec2 loadingForce(const World& w, const Loading& load) {
   const ParticleStore& P = w.particles;
   for (std::uint32_t tag : load.driven) {
     const std::uint32_t p = P.indexOf(tag);
-    const Vec2 v = P.fixedVel[p];
-    const Real speed = length(v);
-    if (!(speed > 0)) continue;
-    const Vec2 along = (1 / speed) * v;
+    Vec2 along;
+    if (!drivenDirection(w, tag, along)) continue;
     f.x -= dot(P.force[p], along);
     f.y -= dot(P.force[p], perp(along));
   }
@@ -115,6 +152,22 @@ Real debondedLength(const World& w) {
   return length;
 }
 
+TouchingContacts touchingContacts(const World& w) {
+  TouchingContacts n;
+  const ParticleStore& P = w.particles;
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real reach = P.radius[i] + P.radius[j];
+    if (lengthSq(P.pos[j] - P.pos[i]) < reach * reach) ++n.discs;
+  }
+  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
+    const std::uint32_t p = w.wallContacts.particle[c];
+    Vec2 xw;
+    if (wallContactPoint(w, c, xw) && lengthSq(P.pos[p] - xw) < P.radius[p] * P.radius[p]) ++n.walls;
+  }
+  return n;
+}
+
 std::vector<double> historyRow(World& w, const Loading& load, const std::vector<Vec2>& start) {
   updateStrainEnergy(w);
   const EnergyLedger& e = w.energy;
@@ -139,6 +192,14 @@ std::vector<double> historyRow(World& w, const Loading& load, const std::vector<
     for (int s = 0; s < 3; ++s)
       row.push_back(k < w.bondCounts.byKind.size() ? double(w.bondCounts.byKind[k][s]) : 0);
   row.push_back(debondedLength(w));
+  const TouchingContacts touching = touchingContacts(w);
+  row.push_back(double(touching.discs));
+  row.push_back(double(touching.walls));
+  for (const Wall& wall : w.walls) {
+    row.push_back(wall.force.x);
+    row.push_back(wall.force.y);
+    row.push_back(wallDisplacement(wall));
+  }
   return row;
 }
 

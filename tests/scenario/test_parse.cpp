@@ -233,6 +233,17 @@ TEST(ScenarioOverride, CreatesMissingTables) {
   EXPECT_EQ(s.blade.travel, 1e-5);
 }
 
+// The blade's travel ends a run whose [stop] gives no displacement; one
+// within the travel is kept.
+TEST(ScenarioBlade, TravelIsTheStopDisplacementUnlessAShorterOneIsGiven) {
+  EXPECT_EQ(parseGood("dcb.toml", {"blade.enabled=true", "blade.travel=1e-5"}).stop.displacement,
+            1e-5);
+  EXPECT_EQ(parseGood("microbond.toml", {"blade.travel=60e-6"}).stop.displacement, 50e-6);
+  EXPECT_EQ(parseGood("microbond.toml", {"stop.displacement=0"}).stop.displacement, 50e-6);
+  // No blade, no travel: [stop] alone decides.
+  EXPECT_EQ(parseGood("dcb.toml", {"blade.enabled=false", "blade.travel=1e-5"}).stop.displacement, 0);
+}
+
 TEST(ScenarioOverride, BadOverridesAreReportedAgainstTheCommandLine) {
   const ParseResult r = parseScenario(
       kGoodDir + "microbond.toml",
@@ -323,6 +334,26 @@ TEST(ScenarioRoundTrip, AwkwardValuesSurvive) {
   s.bonds[0].kind = "quote\"and\\back\tslash";
   s.blade.wedgeAngle = 0.123456789012345;  // radians with no short degree form
   s.materials[0].density = 1.0 / 3.0;
+  expectRoundTrip(s);
+}
+
+TEST(ScenarioRoundTrip, WallMotionsAndTheLoadingSourceSurvive) {
+  ScenarioDef s = parseGood("microbond.toml");
+  WallDef ramp, table, servo;
+  ramp.name = "ramp";
+  ramp.points = {{0, 0}, {1e-4, 0}};
+  ramp.velocity = {0, -0.1};
+  ramp.rampTime = 1e-3;
+  table.name = "table";
+  table.points = {{0, 1e-4}, {1e-4, 1e-4}};
+  table.velocityTable = {{0, {0, 0}}, {1e-3, {0.05, -0.1}}, {3e-3, {0, 0}}};
+  servo.name = "servo";
+  servo.points = {{0, 2e-4}, {1e-4, 2e-4}};
+  servo.servo = {true, {0, -1}, 0, 2e6, 1e-4, 0.01};
+  s.walls = {ramp, table, servo};
+  ASSERT_TRUE(s.boundaries[0].fixVx);
+  s.boundaries[0].velocityTable = {{0, {0, 0}}, {1e-3, {0.1, 0}}};
+  s.loading.source = "wall:servo";
   expectRoundTrip(s);
 }
 
