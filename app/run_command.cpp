@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -73,27 +74,70 @@ struct RunState {
     return o.str();
   }
 
-  bool decode(const std::string& text) {
+  /// Parse the text of encode(); an empty string on success, else what is
+  /// wrong. Every count is checked against what the rest of the text could
+  /// hold, every tag against the world's `particles` and the blade against
+  /// its `walls`, before anything is sized by it.
+  std::string decode(const std::string& text, std::size_t particles, std::size_t walls) {
     std::istringstream in(text);
     in >> step >> estimatedSteps >> recordEvery >> historyRows >> peakForce >> peakDisp >>
         matrixYieldAtFirstInterfaceYield >> nextPictureAt >> vtuFrame >> shotFirstYield >>
         shotDebond >> wallSeconds >> loading.bladeWall >> loading.speed;
-    auto list = [&](std::vector<std::uint32_t>& v) {
-      std::size_t n = 0;
-      in >> n;
-      v.resize(n);
-      for (auto& x : v) in >> x;
+    if (!in) return "the counters on its first line are unreadable";
+    if (step < 0 || estimatedSteps < 0 || recordEvery < 1 || historyRows < 0 || nextPictureAt < 0 ||
+        vtuFrame < 0)
+      return "a negative step, row or picture count (or a record interval below 1)";
+    for (Real x : {peakForce, peakDisp, matrixYieldAtFirstInterfaceYield, loading.speed})
+      if (!std::isfinite(x)) return "a peak force, displacement or speed that is not finite";
+    if (!std::isfinite(wallSeconds) || wallSeconds < 0) return "a wall time that is negative or not finite";
+    if (loading.bladeWall < -1 || loading.bladeWall >= int(walls))
+      return fmt::format("blade wall {} of a world with {} walls", loading.bladeWall, walls);
+    // Each entry takes at least two characters (a separator and a digit).
+    auto count = [&](std::size_t& n, const char* what) -> std::string {
+      long long v = -1;
+      in >> v;
+      if (!in) return fmt::format("the {} count is unreadable", what);
+      const auto left = in.eof() ? 0 : std::streamoff(text.size()) - std::streamoff(in.tellg());
+      if ( v < 0 || (v > 0 && std::streamoff(v) > left / 2))
+        return fmt::format("the {} count is unreadable or larger than the rest of the text holds", what);
+      n = std::size_t(v);
+      return {};
     };
-    list(loading.driven);
-    list(loading.held);
+    auto list = [&](std::vector<std::uint32_t>& v, const char* what) -> std::string {
+      std::size_t n = 0;
+      if (std::string e = count(n, what); !e.empty()) return e;
+      v.resize(n);
+      for (auto& x : v) {
+        long long t = -1;
+        in >> t;
+        if (!in || t < 0 || std::uint64_t(t) >= particles)
+          return fmt::format("a {} tag is unreadable or not one of the {} particles", what, particles);
+        x = std::uint32_t(t);
+      }
+      return {};
+    };
+    if (std::string e = list(loading.driven, "driven"); !e.empty()) return e;
+    if (std::string e = list(loading.held, "held"); !e.empty()) return e;
     std::size_t n = 0;
-    in >> n;
+    if (std::string e = count(n, "start position"); !e.empty()) return e;
+    if (n != particles)
+      return fmt::format("{} start positions for {} particles", n, particles);
     start.resize(n);
-    for (auto& x : start) in >> x.x >> x.y;
-    in >> n;
+    for (auto& x : start) {
+      in >> x.x >> x.y;
+      if (!in || !std::isfinite(x.x) || !std::isfinite(x.y))
+        return "a start position is unreadable or not finite";
+    }
+    if (std::string e = count(n, "picture"); !e.empty()) return e;
     pictures.resize(n);
-    for (auto& p : pictures) in >> p;
-    return bool(in);
+    for (auto& p : pictures) {
+      in >> p;
+      if (!in || p.find('/') != std::string::npos || p == "." || p == "..")
+        return "a picture name is unreadable or not a plain file name";
+    }
+    std::string rest;
+    if (in >> rest) return "unexpected text after the last picture";
+    return {};
   }
 };
 
@@ -372,8 +416,9 @@ int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool 
   }
   restoreDerived(w);
   RunState st;
-  if (!st.decode(extra)) {
-    fmt::print(stderr, "debond: {}: the checkpoint's run state is unreadable\n", runDir);
+  if (const std::string why = st.decode(extra, w.particles.size(), w.walls.size()); !why.empty()) {
+    fmt::print(stderr, "debond: {}: the run state of the checkpoint is unusable: {}\n",
+               (dir / "checkpoint.dbw").string(), why);
     return 2;
   }
   fmt::print("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name, st.step,

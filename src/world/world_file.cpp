@@ -8,10 +8,14 @@
 // different layout refuses the file instead of misreading it).
 #include "world/world_file.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -21,6 +25,9 @@ namespace debond {
 namespace {
 
 constexpr char kMagic[8] = {'D', 'E', 'B', 'O', 'N', 'D', 'W', 'F'};
+constexpr std::uint64_t kMaxGroups = 1u << 16;
+constexpr std::uint64_t kMaxWalls = 1u << 16;
+constexpr std::uint64_t kMaxBondKinds = 256;  // BondKindId is one byte
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
@@ -44,6 +51,7 @@ class Writer {
     pod<std::uint64_t>(s.size());
     m_out += s;
   }
+  void count(std::uint64_t& n, std::uint64_t, std::size_t, const char*) { pod(n); }
   std::string& bytes() { return m_out; }
 
  private:
@@ -82,6 +90,17 @@ class Reader {
     }
     s.assign(m_in.data() + m_pos, n);
     m_pos += n;
+  }
+  /// An element count: refused when above `limit` or when the rest of the
+  /// file could not hold `n` elements of at least `minBytes` each.
+  void count(std::uint64_t& n, std::uint64_t limit, std::size_t minBytes, const char* what) {
+    pod(n);
+    if (!m_error.empty()) return;
+    if (n > limit || n > (m_end - m_pos) / std::max<std::size_t>(minBytes, 1)) {
+      m_error = fmt::format("the {} count {} is impossible (at most {}, and the file holds at most "
+                            "{} more bytes)", what, n, limit, m_end - m_pos);
+      n = 0;
+    }
   }
   const std::string& error() const { return m_error; }
   bool atEnd() const { return m_pos == m_end; }
@@ -132,14 +151,15 @@ void fields(IO& io, W& w) {
   io.array(P.group);
   io.array(P.tag);
   io.array(P.tagToIndex);
+  // A string is at least its 8-byte length; a wall at least four strings or arrays.
   std::uint64_t groups = w.groupNames.size();
-  io.pod(groups);
-  if constexpr (!std::is_const_v<W>) w.groupNames.resize(std::min<std::uint64_t>(groups, 1u << 16));
+  io.count(groups, kMaxGroups, 8, "group");
+  if constexpr (!std::is_const_v<W>) w.groupNames.resize(groups);
   for (auto& g : w.groupNames) io.text(g);
   io.array(w.contactLaw);
   std::uint64_t walls = w.walls.size();
-  io.pod(walls);
-  if constexpr (!std::is_const_v<W>) w.walls.resize(std::min<std::uint64_t>(walls, 1u << 16));
+  io.count(walls, kMaxWalls, 16, "wall");
+  if constexpr (!std::is_const_v<W>) w.walls.resize(walls);
   for (auto& wall : w.walls) {
     io.text(wall.name);
     io.array(wall.points);
@@ -160,8 +180,8 @@ void fields(IO& io, W& w) {
     io.array(store.kind);
   });
   std::uint64_t kinds = w.bondKindNames.size();
-  io.pod(kinds);
-  if constexpr (!std::is_const_v<W>) w.bondKindNames.resize(std::min<std::uint64_t>(kinds, 256));
+  io.count(kinds, kMaxBondKinds, 8, "bond kind");
+  if constexpr (!std::is_const_v<W>) w.bondKindNames.resize(kinds);
   for (auto& k : w.bondKindNames) io.text(k);
   io.array(w.contacts.pair);
   io.array(w.contacts.shear);
@@ -191,6 +211,134 @@ std::vector<std::uint32_t> layoutSizes() {
                                       sizeof(EnergyLedger), sizeof(BondState)};
   forEachBondModel([&](auto tag) { sizes.push_back(sizeof(typename decltype(tag)::Model::Coeffs)); });
   return sizes;
+}
+
+bool finite(Real x) { return std::isfinite(x); }
+bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+template <class T>
+bool allFinite(const std::vector<T>& a) {
+  return std::all_of(a.begin(), a.end(), [](const T& x) { return finite(x); });
+}
+
+/// What makes a parsed world unusable (every index, count and permutation is
+/// checked, so that a file with a valid checksum but inconsistent content
+/// cannot crash the step), or an empty string.
+std::string inconsistency(const World& w) {
+  const ParticleStore& P = w.particles;
+  const std::size_t n = P.pos.size();
+  if (n >= std::numeric_limits<std::uint32_t>::max())
+    return fmt::format("{} particles, more than a 32-bit index can address", n);
+  const std::pair<const char*, std::size_t> sizes[] = {
+      {"velocity", P.vel.size()},          {"spin", P.spin.size()},
+      {"angle", P.angle.size()},           {"force", P.force.size()},
+      {"moment", P.moment.size()},         {"radius", P.radius.size()},
+      {"mass", P.mass.size()},             {"inertia", P.inertia.size()},
+      {"inverse mass", P.invMass.size()},  {"inverse inertia", P.invInertia.size()},
+      {"fixity", P.fixity.size()},         {"prescribed velocity", P.fixedVel.size()},
+      {"prescribed spin", P.fixedSpin.size()}, {"applied force", P.appliedForce.size()},
+      {"applied moment", P.appliedMoment.size()}, {"group", P.group.size()},
+      {"tag", P.tag.size()},               {"tag-to-index", P.tagToIndex.size()}};
+  for (const auto& [name, size] : sizes)
+    if (size != n)
+      return fmt::format("particle arrays of different lengths ({} positions, {} {} entries)", n,
+                         size, name);
+  for (std::size_t p = 0; p < n; ++p) {
+    if (P.tag[p] >= n)
+      return fmt::format("particle {} has tag {}, outside the tag-to-index map of {} entries", p,
+                         P.tag[p], n);
+    if (P.tagToIndex[P.tag[p]] != p)
+      return fmt::format("the tags are not a permutation: tag {} of particle {} maps to index {}",
+                         P.tag[p], p, P.tagToIndex[P.tag[p]]);
+    if (P.group[p] < 0 || std::size_t(P.group[p]) >= w.groupNames.size())
+      return fmt::format("particle {} has group {}, but the file names {} groups", p, P.group[p],
+                         w.groupNames.size());
+    if (!(P.radius[p] > 0) || !finite(P.radius[p]) || !(P.mass[p] > 0) || !finite(P.mass[p]) ||
+        !(P.inertia[p] > 0) || !finite(P.inertia[p]))
+      return fmt::format("particle {} has a radius, mass or inertia that is not finite and > 0", p);
+    if (P.fixity[p] > (kFixVx | kFixVy | kFixSpin))
+      return fmt::format("particle {} has unknown fixity bits {}", p, int(P.fixity[p]));
+  }
+  if (!allFinite(P.pos) || !allFinite(P.vel) || !allFinite(P.spin) || !allFinite(P.angle) ||
+      !allFinite(P.invMass) || !allFinite(P.invInertia) || !allFinite(P.fixedVel) ||
+      !allFinite(P.fixedSpin) || !allFinite(P.appliedForce) || !allFinite(P.appliedMoment))
+    return "a particle's state is not finite";
+  const std::size_t groups = w.groupNames.size();
+  if (w.contactLaw.size() != groups * groups)
+    return fmt::format("{} contact laws for {} groups (expected {})", w.contactLaw.size(), groups,
+                       groups * groups);
+  std::size_t segments = 0;
+  for (const Wall& wall : w.walls) {
+    if (wall.points.size() < 2) return fmt::format("wall '{}' has fewer than 2 points", wall.name);
+    if (!allFinite(wall.points) || !finite(wall.displacement) || !finite(wall.velocity))
+      return fmt::format("wall '{}' has a coordinate that is not finite", wall.name);
+    segments += wall.segmentCount();
+  }
+  std::string why;
+  std::size_t model = 0;
+  forEachStore(w.bonds, [&](const auto& store) {
+    const std::size_t m = store.i.size();
+    if (!why.empty()) return;
+    if (store.j.size() != m || store.tagI.size() != m || store.tagJ.size() != m ||
+        store.coeffs.size() != m || store.state.size() != m || store.kind.size() != m) {
+      why = fmt::format("the arrays of bond model {} differ in length", model);
+      return;
+    }
+    for (std::size_t b = 0; b < m && why.empty(); ++b) {
+      if (store.i[b] >= n || store.j[b] >= n || store.i[b] == store.j[b])
+        why = fmt::format("bond {} of model {} joins particles {} and {} (of {})", b, model,
+                          store.i[b], store.j[b], n);
+      else if (store.tagI[b] >= n || store.tagJ[b] >= n ||
+               P.tagToIndex[store.tagI[b]] != store.i[b] ||
+               P.tagToIndex[store.tagJ[b]] != store.j[b])
+        why = fmt::format("bond {} of model {}: its tags {} and {} do not match its particles", b,
+                          model, store.tagI[b], store.tagJ[b]);
+      else if (store.kind[b] >= w.bondKindNames.size())
+        why = fmt::format("bond {} of model {} has kind {}, but the file names {} kinds", b, model,
+                          int(store.kind[b]), w.bondKindNames.size());
+      else if (static_cast<int>(store.state[b].status) > static_cast<int>(BondStatus::Broken))
+        why = fmt::format("bond {} of model {} has an unknown status", b, model);
+    }
+    ++model;
+  });
+  if (!why.empty()) return why;
+  const ContactStore& C = w.contacts;
+  const std::size_t nc = C.pair.size();
+  if (C.shear.size() != nc || C.kn.size() != nc || C.ks.size() != nc || C.mu.size() != nc)
+    return "the contact arrays differ in length";
+  for (std::size_t c = 0; c < nc; ++c)
+    if (C.pair[c].i >= n || C.pair[c].j >= n || C.pair[c].i >= C.pair[c].j)
+      return fmt::format("contact {} joins particles {} and {} (of {})", c, C.pair[c].i,
+                         C.pair[c].j, n);
+    else if (c > 0 && std::tie(C.pair[c - 1].i, C.pair[c - 1].j) >= std::tie(C.pair[c].i, C.pair[c].j))
+      return fmt::format("the contacts are not sorted by particle pair (contact {})", c);
+  const WallContactStore& WC = w.wallContacts;
+  const std::size_t nw = WC.particle.size();
+  if (WC.segment.size() != nw || WC.shear.size() != nw || WC.kn.size() != nw ||
+      WC.ks.size() != nw || WC.mu.size() != nw)
+    return "the wall-contact arrays differ in length";
+  for (std::size_t c = 0; c < nw; ++c)
+    if (WC.particle[c] >= n || WC.segment[c] >= segments)
+      return fmt::format("wall contact {} names particle {} (of {}) and segment {} (of {})", c,
+                         WC.particle[c], n, WC.segment[c], segments);
+    else if (c > 0 && std::tie(WC.segment[c - 1], WC.particle[c - 1]) >=
+                          std::tie(WC.segment[c], WC.particle[c]))
+      return fmt::format("the wall contacts are not sorted by segment and particle (contact {})", c);
+  if (w.stepCount < 0) return fmt::format("a negative step count {}", w.stepCount);
+  if (w.rebuildCount < 0) return fmt::format("a negative rebuild count {}", w.rebuildCount);
+  if (!finite(w.time) || w.time < 0) return "the time is negative or not finite";
+  if (!finite(w.dt) || w.dt < 0 || !finite(w.dtEstimate) || w.dtEstimate < 0)
+    return "the time step or its estimate is negative or not finite";
+  if (!finite(w.maxDispSq) || w.maxDispSq < 0) return "the displacement since the last rebuild is not finite";
+  if (w.posAtRebuild.size() != n)
+    return fmt::format("{} positions at the last rebuild for {} particles", w.posAtRebuild.size(), n);
+  if (w.wallDispAtRebuild.size() != w.walls.size())
+    return fmt::format("{} wall displacements at the last rebuild for {} walls",
+                       w.wallDispAtRebuild.size(), w.walls.size());
+  const WorldSettings& s = w.settings;
+  if (!(s.thickness > 0) || !finite(s.thickness) || !(s.timeStepSafety > 0 && s.timeStepSafety <= 1) ||
+      !(s.fixedTimeStep >= 0) || !finite(s.fixedTimeStep) || s.sortInterval < 0)
+    return "the world settings are out of range (thickness, time step, sort interval)";
+  return {};
 }
 
 }  // namespace
@@ -235,20 +383,13 @@ std::string decodeWorld(const std::string& bytes, const std::string& source, Wor
   in.text(extraText);
   if (in.error().empty() && !in.atEnd()) in.fail("unexpected bytes after the last section");
   if (!in.error().empty()) return bad(in.error());
-  // Consistency: every array of the particle store has one entry per particle.
-  const std::size_t n = loaded.particles.pos.size();
-  const ParticleStore& P = loaded.particles;
-  for (std::size_t size : {P.vel.size(), P.radius.size(), P.mass.size(), P.group.size(), P.tag.size(),
-                           P.tagToIndex.size(), P.fixity.size(), P.appliedForce.size()})
-    if (size != n) return bad("particle arrays of different lengths");
-  bool indicesOk = true;
-  forEachStore(loaded.bonds, [&](const auto& store) {
-    for (std::size_t b = 0; b < store.size(); ++b)
-      indicesOk = indicesOk && store.i[b] < n && store.j[b] < n;
-  });
-  for (const auto& pr : loaded.contacts.pair) indicesOk = indicesOk && pr.i < n && pr.j < n;
-  for (std::uint32_t p : loaded.wallContacts.particle) indicesOk = indicesOk && p < n;
-  if (!indicesOk) return bad("an interaction refers to a particle that does not exist");
+  // A world saved before its first neighbour list has no rebuild positions;
+  // the current ones stand for them (the next rebuild replaces them).
+  if (loaded.posAtRebuild.empty() && loaded.wallDispAtRebuild.empty()) {
+    loaded.posAtRebuild = loaded.particles.pos;
+    for (const Wall& wall : loaded.walls) loaded.wallDispAtRebuild.push_back(wall.displacement);
+  }
+  if (const std::string why = inconsistency(loaded); !why.empty()) return bad(why);
   w = std::move(loaded);
   if (extra) *extra = std::move(extraText);
   return {};
