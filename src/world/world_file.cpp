@@ -35,17 +35,81 @@ std::uint64_t fnv1a(const char* data, std::size_t n) {
   return h;
 }
 
+// The bytes a record has in the file: the object's layout with every
+// padding byte zero. Writing an object's own bytes would copy whatever its
+// padding happened to hold, so that two identical runs wrote different
+// files. A type without padding (a number, Vec2, IndexPair) is its bytes;
+// a struct with padding, or one that may gain it, lists its members here, and
+// a struct written without such a list does not compile.
+template <class T>
+constexpr bool kPlainRecord = std::is_arithmetic_v<T> || std::is_enum_v<T> ||
+                              std::is_same_v<T, Vec2> || std::is_same_v<T, IndexPair>;
+static_assert(sizeof(Vec2) == 2 * sizeof(Real) && sizeof(IndexPair) == 2 * sizeof(std::uint32_t));
+
+template <class T, class... M>
+void imageOf(const T& v, char* out, M T::*... members) {
+  // Every member listed: what is left over must be padding, less than one alignment.
+  static_assert((sizeof(M) + ...) <= sizeof(T) && sizeof(T) - (sizeof(M) + ...) < alignof(T),
+                "a member of this record is missing from its list");
+  std::memset(out, 0, sizeof(T));
+  const char* base = reinterpret_cast<const char*>(&v);
+  ((std::memcpy(out + (reinterpret_cast<const char*>(&(v.*members)) - base), &(v.*members),
+                sizeof(v.*members))),
+   ...);
+}
+void image(const WorldSettings& v, char* out) {
+  using S = WorldSettings;
+  imageOf(v, out, &S::thickness, &S::gravity, &S::localDamping, &S::viscousDamping,
+          &S::timeStepSafety, &S::fixedTimeStep, &S::skin, &S::blowUpRatio, &S::sortInterval);
+}
+void image(const LinearContactParams& v, char* out) {
+  using L = LinearContactParams;
+  imageOf(v, out, &L::normalStiffness, &L::modulus, &L::stiffnessRatio, &L::friction);
+}
+void image(const EnergyLedger& v, char* out) {
+  using E = EnergyLedger;
+  imageOf(v, out, &E::kinetic, &E::strain, &E::wallWork, &E::fixityWork, &E::bodyWork,
+          &E::damping, &E::friction, &E::softening, &E::initial, &E::contactFormation);
+}
+void image(const BondState& v, char* out) {
+  using B = BondState;
+  imageOf(v, out, &B::normal, &B::shear, &B::moment, &B::plasticDisp, &B::dissipated, &B::status);
+}
+void image(const ContactBond::Coeffs& v, char* out) {
+  using C = ContactBond::Coeffs;
+  imageOf(v, out, &C::kn, &C::ks, &C::fnc, &C::fsc);
+}
+void image(const ParallelBond::Coeffs& v, char* out) {
+  using C = ParallelBond::Coeffs;
+  imageOf(v, out, &C::kn, &C::ks, &C::kRot, &C::tensileForce, &C::momentArm, &C::shearForce,
+          &C::shearSlope);
+}
+void image(const SofteningBond::Coeffs& v, char* out) {
+  using C = SofteningBond::Coeffs;
+  imageOf(v, out, &C::kn, &C::ks, &C::fnc, &C::fsc, &C::upMax, &C::area);
+}
+
 class Writer {
  public:
   template <class T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    m_out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    if constexpr (kPlainRecord<T>) {
+      m_out.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    } else {
+      char bytes[sizeof(T)];
+      image(v, bytes);
+      m_out.append(bytes, sizeof(T));
+    }
   }
   template <class T>
   void array(const std::vector<T>& a) {
     pod<std::uint64_t>(a.size());
-    if (!a.empty()) m_out.append(reinterpret_cast<const char*>(a.data()), a.size() * sizeof(T));
+    if constexpr (kPlainRecord<T>) {
+      if (!a.empty()) m_out.append(reinterpret_cast<const char*>(a.data()), a.size() * sizeof(T));
+    } else {
+      for (const T& v : a) pod(v);
+    }
   }
   void text(const std::string& s) {
     pod<std::uint64_t>(s.size());
