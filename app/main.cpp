@@ -4,7 +4,9 @@
 // The `debond` command line: run, check, info, calibrate, tension.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <omp.h>
 
 #include "app/calibrate_command.h"
@@ -72,15 +74,22 @@ int main(int argc, char** argv) {
   // a parallel step costs more than it gains on a 2-core machine (DESIGN.md).
   if (threads > 0) omp_set_num_threads(threads);
   else if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
-  if (*runCmd) return debond::runCommand(run);
-  if (*resumeCmd) return debond::resumeCommand(resumeDir, run.sourceDir, run.profile);
-  if (*checkCmd) return debond::checkCommand(checkFile, checkSet);
-  if (*infoCmd) return debond::infoCommand(infoDir);
-  if (*calibrateCmd) {
-    calibrate.commandLine = "debond";  // the program's name, not the path it was started by
-    for (int k = 1; k < argc; ++k) calibrate.commandLine += " " + std::string(argv[k]);
-    return debond::calibrateCommand(calibrate);
+  // Whatever a command could not do (a full disk, a folder that vanished)
+  // ends it with a message and exit code 1, never with a signal.
+  try {
+    if (*runCmd) return debond::runCommand(run);
+    if (*resumeCmd) return debond::resumeCommand(resumeDir, run.sourceDir, run.profile);
+    if (*checkCmd) return debond::checkCommand(checkFile, checkSet);
+    if (*infoCmd) return debond::infoCommand(infoDir);
+    if (*calibrateCmd) {
+      calibrate.commandLine = "debond";  // the program's name, not the path it was started by
+      for (int k = 1; k < argc; ++k) calibrate.commandLine += " " + std::string(argv[k]);
+      return debond::calibrateCommand(calibrate);
+    }
+    if (*tensionCmd) return debond::tensionCommand(tension);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "debond: error: %s\n", e.what());
+    return 1;
   }
-  if (*tensionCmd) return debond::tensionCommand(tension);
   return 2;
 }

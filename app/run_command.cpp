@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -421,10 +422,30 @@ int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool 
                (dir / "checkpoint.dbw").string(), why);
     return 2;
   }
+  // The history and the ParaView index the checkpoint continues: missing,
+  // shortened or foreign ones are bad input, refused before anything is written.
+  if (!fs::is_regular_file(dir / "history.csv")) {
+    fmt::print(stderr, "debond: {} is missing: the checkpoint cannot be resumed\n",
+               (dir / "history.csv").string());
+    return 2;
+  }
+  std::optional<CsvWriter> history;
+  try {
+    if (def.output.vtuEvery > 0 && fs::exists(dir / "particles.pvd"))
+      (void)PvdIndex::read(dir / "particles.pvd");
+    if (CsvWriter::countRows(dir / "history.csv") < st.historyRows)
+      throw std::runtime_error(fmt::format("{} has {} complete rows, the checkpoint saw {}",
+                                           (dir / "history.csv").string(),
+                                           CsvWriter::countRows(dir / "history.csv"),
+                                           st.historyRows));
+    history.emplace(CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "debond: {}: cannot resume: {}\n", runDir, e.what());
+    return 2;
+  }
   fmt::print("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name, st.step,
              st.estimatedSteps);
-  CsvWriter history = CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows);
-  return drive(dir, def, (dir / "scenario.toml").string(), w, st, history, sourceDir, profile);
+  return drive(dir, def, (dir / "scenario.toml").string(), w, st, *history, sourceDir, profile);
 }
 
 }  // namespace debond

@@ -41,9 +41,17 @@ bool claimFolder(const std::filesystem::path& dir) {
   fail("cannot create run folder", dir, errno);
 }
 
+// A path with a NUL byte would be cut short at it by every system call.
+void refuseNul(const std::filesystem::path& path) {
+  if (path.native().find('\0') != std::string::npos)
+    throw std::invalid_argument("the path '" + std::string(path.native().c_str()) +
+                                "...' contains a NUL byte");
+}
+
 }  // namespace
 
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content) {
+  refuseNul(path);
   std::filesystem::path tmp = path;
   tmp += ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -78,6 +86,7 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
 std::filesystem::path makeRunDirectory(const std::filesystem::path& base, ExistingRunDir ifExists) {
   namespace fs = std::filesystem;
   if (base.empty()) throw std::runtime_error("makeRunDirectory: empty path");
+  refuseNul(base);
   // A trailing slash would make "runs/x/" + "-2" a child of x; drop it.
   fs::path clean = base;
   if (!clean.has_filename()) clean = clean.parent_path();
@@ -102,6 +111,7 @@ std::filesystem::path makeRunDirectory(const std::filesystem::path& base, Existi
 }
 
 std::string readFile(const std::filesystem::path& path) {
+  refuseNul(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open '" + path.string() + "'");
   std::ostringstream ss;

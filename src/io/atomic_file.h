@@ -18,8 +18,9 @@ namespace debond {
 
 /// Write `content` to `path` atomically: `path.tmp` in the same folder, fsync,
 /// rename over `path`, fsync of the folder. The parent folder must exist.
-/// Throws std::runtime_error (with the path and errno text) on failure; no
-/// `.tmp` file is left behind in either case.
+/// Throws std::runtime_error (with the path and errno text) on failure, and
+/// std::invalid_argument for a path containing a NUL byte; no `.tmp` file is
+/// left behind in either case.
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content);
 
 /// What makeRunDirectory does when `base` already exists.
@@ -32,7 +33,8 @@ enum class ExistingRunDir {
 /// `base` are created as needed. An existing folder (or file) is never
 /// reused or touched: with ExistingRunDir::AddSuffix the first free name of
 /// `base-2`, `base-3`, ... is taken (creation is race-free: each candidate is
-/// claimed with one mkdir). Throws std::runtime_error on refusal or failure.
+/// claimed with one mkdir). Throws std::runtime_error on refusal or failure,
+/// std::invalid_argument for a path containing a NUL byte (nothing created).
 std::filesystem::path makeRunDirectory(const std::filesystem::path& base,
                                        ExistingRunDir ifExists = ExistingRunDir::AddSuffix);
 

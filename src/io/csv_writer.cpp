@@ -50,6 +50,8 @@ void appendNumber(std::string& out, double value) {
 CsvWriter CsvWriter::create(const std::filesystem::path& path, std::vector<std::string> columns,
                             int flushEveryRows) {
   const std::string header = joinHeader(columns);
+  if (path.native().find('\0') != std::string::npos)
+    throw std::invalid_argument("CSV path contains a NUL byte");
   CsvWriter w;
   w.m_path = path;
   w.m_columns = std::move(columns);

@@ -460,12 +460,19 @@ std::string decodeWorld(const std::string& bytes, const std::string& source, Wor
 }
 
 void saveWorld(const std::filesystem::path& path, const World& w, const WorldFileExtra& extra) {
+  if (path.native().find('\0') != std::string::npos)
+    throw std::invalid_argument("a world file path contains a NUL byte");
   const std::string bytes = encodeWorld(w, extra);
   const std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), std::streamsize(bytes.size()));
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+    out.close();  // a full disk shows at the last flush, here, not in the destructor
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+    }
   }
   std::filesystem::rename(tmp, path);
 }

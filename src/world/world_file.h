@@ -33,7 +33,8 @@ std::string encodeWorld(const World& w, const WorldFileExtra& extra = {});
 std::string decodeWorld(const std::string& bytes, const std::string& source, World& w,
                         WorldFileExtra* extra = nullptr);
 
-/// Write atomically (temporary file, then rename).
+/// Write atomically (temporary file, then rename). Throws a std::exception
+/// naming the file when it cannot be written (a full disk included).
 void saveWorld(const std::filesystem::path& path, const World& w, const WorldFileExtra& extra = {});
 
 /// Read a world file; an empty string on success, else the error message.

@@ -31,6 +31,18 @@ TEST(IoAtomicFile, FailureThrowsAndLeavesNoTmp) {
   EXPECT_THROW(writeFileAtomic(dir / "missing" / "a.txt", "x"), std::runtime_error);
 }
 
+TEST(IoAtomicFile, PathsWithANulByteAreRefusedAndNothingIsCreated) {
+  const test::ScratchDir dir;
+  // Cut at the NUL, the name would be "out": a silent write elsewhere.
+  const std::filesystem::path bad = dir / std::string("out\0side", 8);
+  EXPECT_THROW(makeRunDirectory(bad, ExistingRunDir::Refuse), std::invalid_argument);
+  EXPECT_THROW(makeRunDirectory(bad, ExistingRunDir::AddSuffix), std::invalid_argument);
+  EXPECT_THROW(writeFileAtomic(bad, "x"), std::invalid_argument);
+  EXPECT_THROW(readFile(bad), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.tmp"));
+}
+
 TEST(IoRunDirectory, NewFolderIsCreatedWithParents) {
   const test::ScratchDir dir;
   const auto made = makeRunDirectory(dir / "runs" / "dcb");
