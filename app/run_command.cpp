@@ -221,6 +221,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   };
 
   auto lastCheckpoint = std::chrono::steady_clock::now();
+  std::int64_t lastRowStep = -1;  ///< world step of the last history row written here
   std::uint32_t failure = 0;
   // Stop on the first condition met: steps, loading displacement or time
   // (the step is re-estimated as contacts change, so the step count of a
@@ -250,7 +251,10 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       st.peakForce = force;
       st.peakDisp = disp;
     }
-    if ((st.step + 1) % st.recordEvery == 0) history.writeRow(historyRow(w, load, st.start));
+    if ((st.step + 1) % st.recordEvery == 0) {
+      history.writeRow(historyRow(w, load, st.start));
+      lastRowStep = w.stepCount;
+    }
     if (def.output.vtuEvery > 0 && (st.step + 1) % def.output.vtuEvery == 0)
       writeWorldVtu(w, dir, st.vtuFrame++, pvd);
     if (!st.shotFirstYield && interfaceKind >= 0 && countOf(w, interfaceKind, BondStatus::Yielded) > 0) {
@@ -275,7 +279,8 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   progress.update(fraction(loadingDisplacement(w, load, st.start)), st.step, loadingForce(w, load).x,
                   true);
   progress.finish();
-  history.writeRow(historyRow(w, load, st.start));
+  // The final state, unless the last step was a record step and wrote it.
+  if (w.stepCount != lastRowStep) history.writeRow(historyRow(w, load, st.start));
   history.close();
   stage("stage3-end", "end");
   if (def.output.contactNetwork && load.bladeWall >= 0) {
@@ -332,12 +337,50 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   return 0;
 }
 
+/// Why a run could not write to `base`, or an empty string: a name with a
+/// NUL byte, an existing folder (unless `suffix`: the next free name is then
+/// taken), or a file standing where a folder must be. The --force hint is
+/// given only where --force would help: the folder exists and its parent is
+/// a writable folder.
+std::string outputFolderProblem(const fs::path& base, bool suffix) {
+  if (base.native().find('\0') != std::string::npos)
+    return "the output folder name contains a NUL byte";
+  std::error_code ec;
+  if (!suffix && fs::exists(base, ec)) {
+    const fs::path parent = base.parent_path().empty() ? fs::path(".") : base.parent_path();
+    const bool forceHelps = fs::is_directory(parent, ec) && ::access(parent.c_str(), W_OK) == 0;
+    return fmt::format("run folder '{}' already exists; choose another name or remove it{}",
+                       base.string(),
+                       forceHelps ? " (or use --force to write to the next free name)" : "");
+  }
+  // The nearest existing ancestor must be a folder.
+  for (fs::path p = base.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        return fmt::format("cannot make run folder '{}': '{}' is not a folder", base.string(),
+                           p.string());
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
+  return {};
+}
+
 }  // namespace
 
 int runCommand(const RunOptions& opt) {
   const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
   if (!parsed.scenario) return reportScenarioErrors(parsed);
   const ScenarioDef& def = *parsed.scenario;
+  const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
+  // The output folder is checked before the specimen is packed (which may
+  // take minutes) and made only after it is built, so that a run refused
+  // for either reason leaves nothing behind.
+  if (const std::string why = outputFolderProblem(base, opt.outDir.empty() || opt.force);
+      !why.empty()) {
+    fmt::print(stderr, "debond: {}\n", why);
+    return 2;
+  }
   fmt::print("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
   BuildResult built = buildWorld(def);
   if (!built.errors.empty()) {
@@ -360,12 +403,14 @@ int runCommand(const RunOptions& opt) {
   // refused unless --force, which then takes the next free suffix.
   fs::path dir;
   try {
-    const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
     if (!base.parent_path().empty()) fs::create_directories(base.parent_path());
     const bool suffix = opt.outDir.empty() || opt.force;
     dir = makeRunDirectory(base, suffix ? ExistingRunDir::AddSuffix : ExistingRunDir::Refuse);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "debond: {} (use --force to write to the next free name)\n", e.what());
+    // Taken since the check above: --force would take the next free name.
+    const bool taken = !opt.force && fs::exists(base);
+    fmt::print(stderr, "debond: {}{}\n", e.what(),
+               taken ? " (or use --force to write to the next free name)" : "");
     return 2;
   }
   writeFileAtomic(dir / "scenario.toml", formatScenario(def));
