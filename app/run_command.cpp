@@ -223,6 +223,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   auto lastCheckpoint = std::chrono::steady_clock::now();
   std::int64_t lastRowStep = -1;  ///< world step of the last history row written here
   std::uint32_t failure = 0;
+  bool warnedDt = false;  // the fixed step above the estimate, said once
   // Stop on the first condition met: steps, loading displacement or time
   // (the step is re-estimated as contacts change, so the step count of a
   // displacement is not known in advance).
@@ -241,9 +242,16 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       lastCheckpoint = std::chrono::steady_clock::now();
     }
     const std::uint32_t s = debond::step(w);
-    if (s & (kStepNaN | kStepEnergyBlowUp)) {
+    if (s & kStepFailure) {
       failure = s;
       break;
+    }
+    if ((s & kStepDtAboveEstimate) && !warnedDt) {
+      warnedDt = true;
+      fmt::print(stderr,
+                 "debond: warning: world.time_step.fixed = {:.3e} s exceeds the stability "
+                 "estimate {:.3e} s at step {} (the run fails above {:.3e} s)\n",
+                 w.settings.fixedTimeStep, w.dtEstimate, w.stepCount, 2 * w.dtEstimate);
     }
     const Real force = loadingForce(w, load).x;
     const Real disp = loadingDisplacement(w, load, st.start);

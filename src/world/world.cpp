@@ -635,7 +635,11 @@ BondKindId World::bondKind(const std::string& name) {
   return static_cast<BondKindId>(bondKindNames.size() - 1);
 }
 
-Real estimateTimeStep(const World& w) {
+namespace {
+
+/// min sqrt(m/k) (and sqrt(I/k_rot)) over the particles for the current
+/// interactions; infinite when nothing interacts.
+Real stiffestRootMassOverStiffness(const World& w) {
   const ParticleStore& P = w.particles;
   const std::size_t n = P.size();
   std::vector<Real> k(n, 0), kRot(n, 0);
@@ -671,6 +675,15 @@ Real estimateTimeStep(const World& w) {
     if (k[p] > 0) dt = std::min(dt, std::sqrt(P.mass[p] / k[p]));
     if (kRot[p] > 0) dt = std::min(dt, std::sqrt(P.inertia[p] / kRot[p]));
   }
+  return dt;
+}
+
+}  // namespace
+
+Real criticalTimeStep(const World& w) { return 2 * stiffestRootMassOverStiffness(w); }
+
+Real estimateTimeStep(const World& w) {
+  Real dt = stiffestRootMassOverStiffness(w);
   if (!std::isfinite(dt)) {
     // No interaction yet: a free flight. Bound the step by the time to cross
     // a tenth of the smallest radius under gravity from rest for 1 s.
@@ -717,6 +730,13 @@ std::vector<std::string> initialize(World& w) {
   if (!problems.empty()) return problems;
   w.needsRebuild = true;
   rebuild(w);
+  // Above the critical step of the leapfrog the stiffest particle's
+  // oscillation grows without bound: refused, not run.
+  if (const Real limit = criticalTimeStep(w); s.fixedTimeStep > limit)
+    problems.push_back(fmt::format(
+        "world.time_step.fixed = {:.3e} s is above the stability limit {:.3e} s of the leapfrog "
+        "(2 sqrt(m/k) of the stiffest particle); the stable estimate is {:.3e} s",
+        s.fixedTimeStep, limit, w.dtEstimate));
   countBonds(w);
   resetEnergy(w);
   return problems;
@@ -727,8 +747,12 @@ std::uint32_t step(World& w) {
   StageClock clock(w.profile);
   if (w.needsRebuild || wallsMovedPastSkin(w, skinOf(w))) rebuild(w);
   clock.lap(Stage::Rebuild);
-  if (w.settings.fixedTimeStep > 0 && w.settings.fixedTimeStep > w.dtEstimate)
+  if (w.settings.fixedTimeStep > 0 && w.settings.fixedTimeStep > w.dtEstimate) {
     status |= kStepDtAboveEstimate;
+    // dtEstimate is min sqrt(m/k) after a rebuild with interactions (else the
+    // step itself): twice it is the critical step.
+    if (w.settings.fixedTimeStep > 2 * w.dtEstimate) status |= kStepDtUnstable;
+  }
 
   const RecordLayout L = layoutOf(w);
   const bool scatter = omp_get_max_threads() == 1;
@@ -791,7 +815,7 @@ std::uint32_t run(World& w, std::int64_t n) {
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t s = step(w);
     all |= s;
-    if (s & (kStepNaN | kStepEnergyBlowUp)) break;
+    if (s & kStepFailure) break;
   }
   return all;
 }
@@ -866,7 +890,12 @@ std::string describeStatus(const World& w, std::uint32_t status) {
     msg += fmt::format("kinetic energy {:.3e} J exceeds {} x the work put in ({:.3e} J); ",
                        w.energy.kinetic, w.settings.blowUpRatio,
                        std::abs(w.energy.input()) + std::abs(w.energy.initial));
-  if (status & kStepDtAboveEstimate)
+  if (status & kStepDtUnstable)
+    msg += fmt::format("the interactions stiffened: world.time_step.fixed = {:.3e} s is now above "
+                       "the stability limit {:.3e} s of the leapfrog at step {} (t = {:.6e} s); "
+                       "lower it or leave the step to the estimate",
+                       w.settings.fixedTimeStep, 2 * w.dtEstimate, w.stepCount, w.time);
+  else if (status & kStepDtAboveEstimate)
     msg += fmt::format("the fixed time step {:.3e} s exceeds the stability estimate {:.3e} s; ",
                        w.settings.fixedTimeStep, w.dtEstimate);
   if (status & (kStepNaN | kStepEnergyBlowUp))

@@ -30,7 +30,7 @@ struct WorldSettings {
   Real localDamping = 0;      ///< PFC local damping alpha, in [0, 1)
   Real viscousDamping = 0;    ///< mass-proportional rate c: F = -c m v (unit: 1/s), >= 0
   Real timeStepSafety = 0.5;  ///< dt = safety * min sqrt(m/k), in (0, 1]
-  Real fixedTimeStep = 0;     ///< > 0: use this dt (unit: s); warns when above the estimate
+  Real fixedTimeStep = 0;     ///< > 0: use this dt (unit: s); warns above the estimate, fails above 2x it
   Real skin = 0;              ///< Verlet skin (unit: m); 0 = 0.4 R_min
   Real blowUpRatio = 10;      ///< kinetic energy above ratio * (energy put in) is a blow-up
   /// Re-sort the particles along a Hilbert curve (and the bonds and contacts
@@ -45,7 +45,11 @@ enum StepStatus : std::uint32_t {
   kStepNaN = 1u << 0,           ///< a position or velocity is not finite
   kStepEnergyBlowUp = 1u << 1,  ///< kinetic energy grows far beyond the work put in
   kStepDtAboveEstimate = 1u << 2,  ///< fixed dt exceeds the stability estimate (warning)
+  kStepDtUnstable = 1u << 3,  ///< fixed dt exceeds the critical step 2 sqrt(m/k) (failure)
 };
+
+/// The bits that end a run.
+inline constexpr std::uint32_t kStepFailure = kStepNaN | kStepEnergyBlowUp | kStepDtUnstable;
 
 /// Force that one interaction applies: fj on j, -fj on i; moments on each.
 struct ForceRecord {
@@ -198,7 +202,12 @@ std::string describeStatus(const World& w, std::uint32_t status);
 /// neighbour lists stay valid (the next rebuild merges as usual).
 void sortAlongCurve(World& w);
 
-/// Stability estimate of the time step for the current interactions (unit: s).
+/// Stability estimate of the time step for the current interactions (unit: s):
+/// min sqrt(m/k) over the particles (translation and rotation).
 Real estimateTimeStep(const World& w);
+
+/// Critical step of the leapfrog for the current interactions, 2 min sqrt(m/k)
+/// (unit: s); infinite when nothing interacts.
+Real criticalTimeStep(const World& w);
 
 }  // namespace debond
