@@ -13,7 +13,7 @@
 
 namespace debond {
 
-void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
+bool CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
                          const ExclusionList& exclude, std::vector<IndexPair>& out) {
   out.clear();
   const std::size_t n = pos.size();
@@ -21,25 +21,36 @@ void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius
   m_nx = m_ny = 0;
   m_rMax = 0;
   for (std::size_t p = 0; p < n; ++p) m_rMax = std::max(m_rMax, radius[p]);
-  if (n < 2) return;
+  if (n < 2) return true;
   Vec2 lo = pos[0], hi = pos[0];
+  bool finite = true;
   for (std::size_t p = 0; p < n; ++p) {
+    finite = finite && std::isfinite(pos[p].x) && std::isfinite(pos[p].y);
     lo.x = std::min(lo.x, pos[p].x);
     lo.y = std::min(lo.y, pos[p].y);
     hi.x = std::max(hi.x, pos[p].x);
     hi.y = std::max(hi.y, pos[p].y);
   }
-  Real h = 2 * m_rMax + skin;
-  // Keep the grid at most a few cells per particle when discs fly apart.
+  // No grid over coordinates that are not finite, or whose extent is not
+  // (1e308 - -1e308): no pairs, and the caller's finiteness checks report it.
+  const Real width = hi.x - lo.x, height = hi.y - lo.y;
+  if (!finite || !std::isfinite(width) || !std::isfinite(height) || !(2 * m_rMax + skin > 0))
+    return false;
+  // Keep the grid at most a few cells per particle when discs fly apart. The
+  // cell counts are computed in floating point and bounded before any cast,
+  // so an extent of 1e300 m clamps the cells instead of overflowing them.
+  const Real maxCells = Real(4 * n + 16);
+  Real h = std::max(2 * m_rMax + skin, std::max(width, height) / maxCells);
   auto cellsFor = [&](Real size) {
-    return std::array<std::int64_t, 2>{static_cast<std::int64_t>((hi.x - lo.x) / size) + 1,
-                                       static_cast<std::int64_t>((hi.y - lo.y) / size) + 1};
+    return std::array<Real, 2>{std::floor(width / size) + 1, std::floor(height / size) + 1};
   };
-  auto dims = cellsFor(h);
-  while (dims[0] * dims[1] > static_cast<std::int64_t>(4 * n + 16)) {
+  auto dimsD = cellsFor(h);
+  while (dimsD[0] * dimsD[1] > maxCells) {
     h *= 1.5;
-    dims = cellsFor(h);
+    dimsD = cellsFor(h);
   }
+  const std::array<std::int64_t, 2> dims = {static_cast<std::int64_t>(dimsD[0]),
+                                            static_cast<std::int64_t>(dimsD[1])};
   const auto nx = static_cast<std::uint32_t>(dims[0]);
   const auto ny = static_cast<std::uint32_t>(dims[1]);
   const Real invH = 1 / h;
@@ -51,8 +62,8 @@ void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius
   m_cellOf.resize(n);
   m_cellStart.assign(std::size_t(nx) * ny + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
-    const auto cx = std::min(nx - 1, static_cast<std::uint32_t>((pos[p].x - lo.x) * invH));
-    const auto cy = std::min(ny - 1, static_cast<std::uint32_t>((pos[p].y - lo.y) * invH));
+    const auto cx = static_cast<std::uint32_t>(std::min(Real(nx - 1), (pos[p].x - lo.x) * invH));
+    const auto cy = static_cast<std::uint32_t>(std::min(Real(ny - 1), (pos[p].y - lo.y) * invH));
     m_cellOf[p] = cy * nx + cx;
     ++m_cellStart[m_cellOf[p] + 1];
   }
@@ -94,6 +105,7 @@ void CellGrid::findPairs(std::span<const Vec2> pos, std::span<const Real> radius
   });
   for (const std::vector<IndexPair>& found : m_blockPairs)
     out.insert(out.end(), found.begin(), found.end());
+  return true;
 }
 
 void CellGrid::particlesNear(Vec2 lo, Vec2 hi, std::vector<std::uint32_t>& out) const {

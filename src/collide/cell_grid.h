@@ -39,8 +39,11 @@ struct ExclusionList {
 class CellGrid {
  public:
   /// All pairs with a gap below `skin`: |x_j - x_i| < R_i + R_j + skin.
-  /// `out` is cleared and filled sorted by (i, j).
-  void findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
+  /// `out` is cleared and filled sorted by (i, j). Returns false, with no
+  /// pairs and no grid, when a position or the extent is not finite; an
+  /// extent that is finite but absurd (a blow-up) gets larger cells, never
+  /// more than about 4 per particle.
+  bool findPairs(std::span<const Vec2> pos, std::span<const Real> radius, Real skin,
                  const ExclusionList& exclude, std::vector<IndexPair>& out);
 
   /// Indices of the particles in the cells that overlap the box [lo, hi],

@@ -43,11 +43,55 @@ void setColor(cairo_t* cr, Rgb c, double alpha = 1) {
 
 bool sameColor(Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
 
+// Coordinates beyond this (unit: m) are a blow-up, not a specimen: they are
+// left out of the automatic view, and nothing is handed to Cairo outside the
+// picture (Cairo's fixed-point coordinates overflow and its rasteriser can
+// spend minutes on a path a light year long).
+constexpr Real kAbsurdMetres = 1e30;
+
+bool drawable(Vec2 p) { return std::abs(p.x) < kAbsurdMetres && std::abs(p.y) < kAbsurdMetres; }
+
+// The part of segment [a, b] (pixels) inside the box [lo, hi] (Liang-Barsky);
+// false when none of it is, or a coordinate is not finite.
+bool clipSegment(Vec2& a, Vec2& b, Vec2 lo, Vec2 hi) {
+  if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
+    return false;
+  double t0 = 0, t1 = 1;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.x - lo.x, hi.x - a.x, a.y - lo.y, hi.y - a.y};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return false;
+  }
+  const Vec2 a0 = a;
+  a = {a0.x + t0 * dx, a0.y + t0 * dy};
+  b = {a0.x + t1 * dx, a0.y + t1 * dy};
+  return true;
+}
+
+// The pixel box that strokes are clipped to: the picture and a margin wider
+// than any line width.
+struct PixelBox {
+  Vec2 lo, hi;
+};
+PixelBox strokeBox(const PictureFrame& f) {
+  const double m = 64;
+  return {{-m, -m}, {f.widthPx + m, f.heightPx + m}};
+}
+
 // The box of everything in the scene, or nothing if the scene is empty.
 std::optional<PictureBox> contentBox(const PictureScene& scene) {
   constexpr Real kInf = std::numeric_limits<Real>::infinity();
   PictureBox b{{kInf, kInf}, {-kInf, -kInf}};
   auto grow = [&b](Vec2 p, Real r) {
+    if (!drawable(p) || !(std::abs(r) < kAbsurdMetres)) return;
     b.lo.x = std::min(b.lo.x, p.x - r);
     b.lo.y = std::min(b.lo.y, p.y - r);
     b.hi.x = std::max(b.hi.x, p.x + r);
@@ -134,7 +178,10 @@ void drawDiscs(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt
       const std::size_t k = order[end];
       const Vec2 p = scene.pos[k];
       const Real r = scene.radius[k];
-      if (p.x + r < v.lo.x || p.x - r > v.hi.x || p.y + r < v.lo.y || p.y - r > v.hi.y) continue;
+      // Written so that NaN coordinates fail it too: only discs that overlap the view.
+      if (!(p.x + r >= v.lo.x && p.x - r <= v.hi.x && p.y + r >= v.lo.y && p.y - r <= v.hi.y))
+        continue;
+      if (!(r * f.pxPerMetre < 4.0 * kMaxPixels)) continue;  // a disc larger than any picture
       const Vec2 c = f.toPixel(p);
       cairo_new_sub_path(cr);
       cairo_arc(cr, c.x, c.y, r * f.pxPerMetre, 0, kTwoPi);
@@ -154,6 +201,7 @@ void drawDiscs(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt
 // Lines in runs of equal colour and width, one stroke per run.
 void drawLines(cairo_t* cr, const std::vector<PictureLine>& lines, const PictureFrame& f) {
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  const PixelBox box = strokeBox(f);
   for (std::size_t begin = 0; begin < lines.size();) {
     const PictureLine& first = lines[begin];
     std::size_t end = begin;
@@ -161,8 +209,9 @@ void drawLines(cairo_t* cr, const std::vector<PictureLine>& lines, const Picture
     for (; end < lines.size() && sameColor(lines[end].color, first.color) &&
            lines[end].widthPx == first.widthPx;
          ++end) {
-      const Vec2 a = f.toPixel(lines[end].a);
-      const Vec2 b = f.toPixel(lines[end].b);
+      Vec2 a = f.toPixel(lines[end].a);
+      Vec2 b = f.toPixel(lines[end].b);
+      if (!clipSegment(a, b, box.lo, box.hi)) continue;
       cairo_move_to(cr, a.x, a.y);
       cairo_line_to(cr, b.x, b.y);
     }
@@ -179,11 +228,28 @@ void drawPolylines(cairo_t* cr, const std::vector<PicturePolyline>& polylines,
   for (const PicturePolyline& pl : polylines) {
     if (pl.points.empty()) continue;
     cairo_new_path(cr);
-    for (const Vec2 q : pl.points) {
+    const PixelBox box = strokeBox(f);
+    const bool inside = std::all_of(pl.points.begin(), pl.points.end(), [&](Vec2 q) {
       const Vec2 p = f.toPixel(q);
-      cairo_line_to(cr, p.x, p.y);
+      return p.x >= box.lo.x && p.x <= box.hi.x && p.y >= box.lo.y && p.y <= box.hi.y;
+    });
+    if (inside) {
+      for (const Vec2 q : pl.points) {
+        const Vec2 p = f.toPixel(q);
+        cairo_line_to(cr, p.x, p.y);
+      }
+      if (pl.isClosed) cairo_close_path(cr);
+    } else {
+      // Segment by segment, each clipped to the picture.
+      const std::size_t segments = pl.points.size() - (pl.isClosed ? 0 : 1);
+      for (std::size_t k = 0; k < segments; ++k) {
+        Vec2 a = f.toPixel(pl.points[k]);
+        Vec2 b = f.toPixel(pl.points[(k + 1) % pl.points.size()]);
+        if (!clipSegment(a, b, box.lo, box.hi)) continue;
+        cairo_move_to(cr, a.x, a.y);
+        cairo_line_to(cr, b.x, b.y);
+      }
     }
-    if (pl.isClosed) cairo_close_path(cr);
     setColor(cr, pl.color);
     cairo_set_line_width(cr, pl.widthPx);
     cairo_stroke(cr);
@@ -195,8 +261,10 @@ void drawMarkers(cairo_t* cr, const std::vector<PictureMarker>& markers, double 
   for (std::size_t begin = 0; begin < markers.size();) {
     std::size_t end = begin;
     cairo_new_path(cr);
+    const PixelBox box = strokeBox(f);
     for (; end < markers.size() && sameColor(markers[end].color, markers[begin].color); ++end) {
       const Vec2 c = f.toPixel(markers[end].at);
+      if (!(c.x >= box.lo.x && c.x <= box.hi.x && c.y >= box.lo.y && c.y <= box.hi.y)) continue;
       cairo_new_sub_path(cr);
       cairo_arc(cr, c.x, c.y, radiusPx, 0, kTwoPi);
     }

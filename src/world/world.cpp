@@ -742,8 +742,47 @@ std::vector<std::string> initialize(World& w) {
   return problems;
 }
 
+namespace {
+
+/// The box of the particles now, and its size (at least a disc diameter).
+void setHome(World& w) {
+  const ParticleStore& P = w.particles;
+  World::HomeBox& h = w.home;
+  h.set = true;
+  if (P.size() == 0) return;
+  h.lo = h.hi = P.pos[0];
+  Real rMax = 0;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    if (!std::isfinite(P.pos[p].x) || !std::isfinite(P.pos[p].y)) continue;
+    h.lo = {std::min(h.lo.x, P.pos[p].x), std::min(h.lo.y, P.pos[p].y)};
+    h.hi = {std::max(h.hi.x, P.pos[p].x), std::max(h.hi.y, P.pos[p].y)};
+    rMax = std::max(rMax, P.radius[p]);
+  }
+  h.size = std::max({h.hi.x - h.lo.x, h.hi.y - h.lo.y, 2 * rMax});
+}
+
+/// Distance of x outside the home box (0 inside).
+Real outsideHome(const World::HomeBox& h, Vec2 x) {
+  const Real dx = std::max({h.lo.x - x.x, x.x - h.hi.x, Real(0)});
+  const Real dy = std::max({h.lo.y - x.y, x.y - h.hi.y, Real(0)});
+  return std::max(dx, dy);
+}
+
+/// The particle farthest outside the home box, and how far.
+std::pair<std::size_t, Real> farthestFromHome(const World& w) {
+  std::pair<std::size_t, Real> far{0, -1};
+  for (std::size_t p = 0; p < w.particles.size(); ++p) {
+    const Real d = outsideHome(w.home, w.particles.pos[p]);
+    if (!(d <= far.second)) far = {p, d};  // a NaN distance wins
+  }
+  return far;
+}
+
+}  // namespace
+
 std::uint32_t step(World& w) {
   std::uint32_t status = kStepOk;
+  if (!w.home.set) setHome(w);
   StageClock clock(w.profile);
   if (w.needsRebuild || wallsMovedPastSkin(w, skinOf(w))) rebuild(w);
   clock.lap(Stage::Rebuild);
@@ -803,6 +842,12 @@ std::uint32_t step(World& w) {
   w.time += w.dt;
   ++w.stepCount;
   if (!pt.finite) status |= kStepNaN;
+  // A particle gone absurdly far (before the cell grid and the pictures see
+  // it). Every particle is within skin/2 of where it was at the last check,
+  // which ran whenever one had moved farther, as the next rebuild will.
+  else if (2 * std::sqrt(w.maxDispSq) > skinOf(w) &&
+           !(farthestFromHome(w).second <= kRunawayFactor * w.home.size))
+    status |= kStepRunaway;
   const Real budget = std::abs(E.input()) + std::abs(E.initial);
   if (E.kinetic > w.settings.blowUpRatio * budget && E.kinetic > 0 && budget >= 0 &&
       w.stepCount > 1 && E.kinetic > 1e-300)
@@ -884,8 +929,14 @@ std::string describeStatus(const World& w, std::uint32_t status) {
       worst = p;
     }
   }
+  if ((status & kStepRunaway) && w.home.set) worst = farthestFromHome(w).first;
   std::string msg;
   if (status & kStepNaN) msg += "a position or velocity became NaN or infinite; ";
+  if ((status & kStepRunaway) && w.home.set && worst < P.size())
+    msg += fmt::format("particle tag {} is {:.3g} m outside the specimen's starting box, more "
+                       "than {:g} times its size {:.3g} m; ",
+                       P.tag[worst], outsideHome(w.home, P.pos[worst]), kRunawayFactor,
+                       w.home.size);
   if (status & kStepEnergyBlowUp)
     msg += fmt::format("kinetic energy {:.3e} J exceeds {} x the work put in ({:.3e} J); ",
                        w.energy.kinetic, w.settings.blowUpRatio,
@@ -898,7 +949,7 @@ std::string describeStatus(const World& w, std::uint32_t status) {
   else if (status & kStepDtAboveEstimate)
     msg += fmt::format("the fixed time step {:.3e} s exceeds the stability estimate {:.3e} s; ",
                        w.settings.fixedTimeStep, w.dtEstimate);
-  if (status & (kStepNaN | kStepEnergyBlowUp))
+  if (status & (kStepNaN | kStepEnergyBlowUp | kStepRunaway))
     msg += fmt::format("the system blew up at step {} (t = {:.6e} s), worst particle tag {} at "
                        "({:.4e}, {:.4e}) m. Reduce the time step (time_step.safety or "
                        "time_step.fixed) or check stiffnesses and masses.",

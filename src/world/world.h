@@ -46,10 +46,16 @@ enum StepStatus : std::uint32_t {
   kStepEnergyBlowUp = 1u << 1,  ///< kinetic energy grows far beyond the work put in
   kStepDtAboveEstimate = 1u << 2,  ///< fixed dt exceeds the stability estimate (warning)
   kStepDtUnstable = 1u << 3,  ///< fixed dt exceeds the critical step 2 sqrt(m/k) (failure)
+  kStepRunaway = 1u << 4,     ///< a particle is absurdly far from the specimen (blow-up)
 };
 
 /// The bits that end a run.
-inline constexpr std::uint32_t kStepFailure = kStepNaN | kStepEnergyBlowUp | kStepDtUnstable;
+inline constexpr std::uint32_t kStepFailure =
+    kStepNaN | kStepEnergyBlowUp | kStepDtUnstable | kStepRunaway;
+
+/// A particle farther than this many times the specimen's size from the box
+/// the particles filled at the first step is a blow-up (kStepRunaway).
+inline constexpr Real kRunawayFactor = 1e6;
 
 /// Force that one interaction applies: fj on j, -fj on i; moments on each.
 struct ForceRecord {
@@ -157,6 +163,13 @@ struct World {
   std::vector<std::uint32_t> incidence;      ///< (record << 1) | isJ
   std::vector<Real> blockScratch;
   Real maxDispSq = 0;
+  /// Box of the particles at the first step of this process (derived, not
+  /// saved): the reference of the runaway check.
+  struct HomeBox {
+    Vec2 lo, hi;
+    Real size = 0;
+    bool set = false;
+  } home;
 
   std::int32_t groupCount() const { return static_cast<std::int32_t>(groupNames.size()); }
   /// Find or add a group by name; returns its id.

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "io/atomic_file.h"
@@ -223,6 +224,42 @@ TEST(IoPicture, ContactNetworkWidthIsProportionalToForce) {
   EXPECT_EQ(lines[2].color.r, style.compression.r);
   EXPECT_EQ(lines[2].a, pos[2]);
   EXPECT_THROW(contactNetworkLines(pos, i, {j.data(), 3}, fn), std::invalid_argument);
+}
+
+// A blown-up specimen: discs, lines, walls and markers at NaN, infinity and
+// 1e300 m beside ordinary ones. The picture shows the ordinary part, quickly,
+// and nothing is drawn outside the picture.
+TEST(IoPicture, AbsurdCoordinatesAreLeftOutAndDrawnPromptly) {
+  const test::ScratchDir dir;
+  Lattice lat;
+  const Real inf = std::numeric_limits<Real>::infinity();
+  const Real nan = std::numeric_limits<Real>::quiet_NaN();
+  for (const Vec2 far : {Vec2{1e300, -1e300}, Vec2{inf, 0}, Vec2{nan, 1e-5}, Vec2{-1e308, 1e308}}) {
+    lat.pos.push_back(far);
+    lat.radius.push_back(10e-6);
+    lat.group.push_back(0);
+  }
+  for (const bool closeUp : {false, true}) {
+    PictureScene scene = lat.scene();
+    scene.lines.push_back({{0, 0}, {1e300, 1e300}, kColorBlack, 2});
+    scene.lines.push_back({{0, 0}, {nan, 0}, kColorBlack, 2});
+    scene.polylines.push_back({{{-1e-5, 7e-5}, {1e300, 7e-5}, {1e-4, 1e290}}});
+    scene.markers.push_back({{inf, inf}, kColorRed});
+    scene.markers.push_back({{1e300, 0}, kColorRed});
+    if (closeUp) scene.view = PictureBox{{-2e-5, -2e-5}, {1.2e-4, 9e-5}};
+    const auto started = std::chrono::steady_clock::now();
+    const auto png = dir / (closeUp ? "close.png" : "auto.png");
+    ASSERT_NO_THROW(writePicture(scene, {}, png.string(), (dir / "p.svg").string()));
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_LT(seconds, 5.0);
+    // The view is the ordinary discs' box, not one stretched to 1e300 m:
+    // the second disc's centre (off every line) is coloured.
+    const PictureFrame f = pictureFrame(scene, {});
+    EXPECT_LT(f.view.hi.x - f.view.lo.x, 1e-3);
+    const PngImage image(png);
+    EXPECT_TRUE(isNear(image.at(f.toPixel(lat.pos[1])), kColorFibre)) << closeUp;
+  }
 }
 
 }  // namespace
