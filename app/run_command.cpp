@@ -50,6 +50,7 @@ struct RunState {
   int vtuFrame = 0;
   bool shotFirstYield = false, shotDebond = false;
   double wallSeconds = 0;  ///< wall time of the earlier parts of a resumed run
+  double steppingSeconds = 0;  ///< time inside the step itself, all parts of the run
   Loading loading;
   std::vector<Vec2> start;  ///< particle positions at the start, by tag
   std::vector<std::string> pictures;
@@ -72,6 +73,7 @@ struct RunState {
     for (auto x : start) o << ' ' << x.x << ' ' << x.y;
     o << '\n' << pictures.size() << '\n';
     for (const auto& p : pictures) o << p << '\n';
+    o << "stepping_s " << steppingSeconds << '\n';
     return o.str();
   }
 
@@ -136,8 +138,14 @@ struct RunState {
       if (!in || p.find('/') != std::string::npos || p == "." || p == "..")
         return "a picture name is unreadable or not a plain file name";
     }
+    // Optional (absent from older checkpoints): the stepping time so far.
     std::string rest;
-    if (in >> rest) return "unexpected text after the last picture";
+    if (in >> rest) {
+      if (rest != "stepping_s" || !(in >> steppingSeconds) || !std::isfinite(steppingSeconds) ||
+          steppingSeconds < 0)
+        return "unexpected text after the last picture";
+      if (in >> rest) return "unexpected text after the stepping time";
+    }
     return {};
   }
 };
@@ -188,9 +196,14 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
                  {"contact_formation_J", e.contactFormation},
                  {"imbalance_J", e.imbalance()}};
   r["kinetic_over_strain_end"] = e.strain > 0 ? e.kinetic / e.strain : 0;
+  // The rate from the time in the step alone, not the pictures, checkpoints
+  // and files around it.
+  const double stepping = st.steppingSeconds;
   summary["performance"] = {
       {"wall_time_s", wall},
-      {"particle_steps_per_s", wall > 0 ? double(w.particles.size()) * double(st.step) / wall : 0}};
+      {"stepping_time_s", stepping},
+      {"particle_steps_per_s",
+       stepping > 0 ? double(w.particles.size()) * double(st.step) / stepping : 0}};
   summary["status"] = failure ? describeStatus(w, failure) : "completed";
   writeJsonFile(dir / "summary.json", summary);
 }
@@ -206,8 +219,8 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   const int matrixKind = kindIndex(w, "matrix");
   auto stage = [&](const std::string& file, const std::string& title) {
     writeWorldPicture(w, dir / (file + ".png"), dir / (file + ".svg"),
-                      fmt::format("{}: {} (d = {:.2f} um)", def.name, title,
-                                  loadingDisplacement(w, load, st.start) * 1e6));
+                      fmt::format("{}: {} (d = {})", def.name, title,
+                                  formatLength(loadingDisplacement(w, load, st.start))));
     st.pictures.push_back(file + ".png");
   };
   Progress progress(load.bladeWall >= 0 ? "cutting force [N]" : "force [N]");
@@ -241,7 +254,10 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       checkpoint();
       lastCheckpoint = std::chrono::steady_clock::now();
     }
+    const auto stepStart = std::chrono::steady_clock::now();
     const std::uint32_t s = debond::step(w);
+    st.steppingSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
     if (s & kStepFailure) {
       failure = s;
       break;
@@ -282,10 +298,10 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     if (def.stop.forceDropFraction > 0 && std::abs(st.peakForce) > 0 &&
         std::abs(force) < def.stop.forceDropFraction * std::abs(st.peakForce) && disp > 1.5 * st.peakDisp)
       break;
-    progress.update(fraction(disp), st.step + 1, force);
+    progress.update(fraction(disp), st.step + 1, force, false, disp);
   }
   progress.update(fraction(loadingDisplacement(w, load, st.start)), st.step, loadingForce(w, load).x,
-                  true);
+                  true, loadingDisplacement(w, load, st.start));
   progress.finish();
   // The final state, unless the last step was a record step and wrote it.
   if (w.stepCount != lastRowStep) history.writeRow(historyRow(w, load, st.start));
@@ -321,14 +337,19 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   if (profile) {
     double total = 0;
     for (double t : w.profile.seconds) total += t;
+    const double particleSteps = double(st.step) * double(w.particles.size());
     fmt::print("  profile ({} steps, {:.1f} ns per particle-step in the step):\n", st.step,
-               st.step > 0 ? 1e9 * total / (double(st.step) * double(w.particles.size())) : 0.0);
-    for (int k = 0; k < static_cast<int>(Stage::Count); ++k)
-      fmt::print("    {:<24} {:8.2f} s  {:5.1f} %\n", kStageNames[k], w.profile.seconds[std::size_t(k)],
-                 total > 0 ? 100 * w.profile.seconds[std::size_t(k)] / total : 0.0);
+               particleSteps > 0 ? 1e9 * total / particleSteps : 0.0);
+    for (int k = 0; k < static_cast<int>(Stage::Count); ++k) {
+      const double t = w.profile.seconds[std::size_t(k)];
+      fmt::print("    {:<24} {:10.1f} ms  {:5.1f} %  {:7.2f} ns per particle-step\n", kStageNames[k],
+                 1e3 * t, total > 0 ? 100 * t / total : 0.0,
+                 particleSteps > 0 ? 1e9 * t / particleSteps : 0.0);
+    }
   }
-  fmt::print("  steps: {}   wall time: {}   peak force: {:.4g} N at {:.3g} um\n", st.step,
-             Progress::formatSeconds(wall), st.peakForce, st.peakDisp * 1e6);
+  fmt::print("  steps: {}   wall time: {} (stepping {})   peak force: {:.4g} N at {}\n", st.step,
+             Progress::formatSeconds(wall), Progress::formatSeconds(st.steppingSeconds),
+             st.peakForce, formatLength(st.peakDisp));
   updateStrainEnergy(w);
   fmt::print("  quasi-static check: kinetic / strain energy at the end = {:.3g}\n",
              w.energy.strain > 0 ? w.energy.kinetic / w.energy.strain : 0.0);

@@ -2,7 +2,8 @@
 # `debond run -o`: an existing folder is refused before the specimen is
 # built (the --force hint given because --force would help); a path under a
 # file is refused without that hint; and history.csv never holds the same
-# step twice, also when the last step is a record step.
+# step twice, also when the last step is a record step; summary.json gives the
+# stepping time apart from the wall time.
 set -u
 debond=$1; root=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -35,5 +36,15 @@ if [ -n "$dups" ]; then
 fi
 rows=$(($(wc -l < "$tmp/steps/history.csv") - 1))
 [ "$rows" -eq 7 ] || { echo "history.csv has $rows rows, expected 7 (step 0, then every 100 to 600)"; fail=1; }
-[ "$fail" -eq 0 ] && echo "-o refusals and the last history row are right"
+# summary.json: the stepping time apart from the wall time, and the rate from it.
+/usr/bin/python3 - "$tmp/steps/summary.json" <<'PY' || fail=1
+import json, sys
+s = json.load(open(sys.argv[1]))
+p = s["performance"]
+step, wall = p.get("stepping_time_s", -1), p["wall_time_s"]
+rate = s["particles"] * s["steps"] / step if step > 0 else 0
+if not (0 < step <= wall) or abs(p["particle_steps_per_s"] - rate) > 1e-6 * rate:
+    sys.exit(f"performance: {p} (expected 0 < stepping <= wall, rate from stepping)")
+PY
+[ "$fail" -eq 0 ] && echo "-o refusals, the last history row and the timings are right"
 exit "$fail"
