@@ -199,11 +199,17 @@ TEST(EnergyLedger, DampedGranularCompressionBalances) {
 TEST(BlowUp, AbsurdFixedTimeStepStopsWithAMessage) {
   World w = collision(0.01, 0.01, 0.3, -0.3, 1e5);
   w.particles.pos[1] = {0.019, 0};  // overlapping from the start
-  w.settings.fixedTimeStep = 1.0;   // far above sqrt(m/k) ~ 1e-3 s
+  w.settings.fixedTimeStep = 1.0;   // far above the critical step 2 sqrt(m/k) ~ 2e-3 s
+  const std::vector<std::string> problems = initialize(w);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("world.time_step.fixed"), std::string::npos) << problems[0];
+  // Forced past the check (the step itself set to 1 s): the blow-up is
+  // detected and described.
+  w.settings.fixedTimeStep = 0;
   ASSERT_TRUE(initialize(w).empty());
+  w.dt = 1.0;
   const std::uint32_t s = run(w, 10000);
-  EXPECT_TRUE(s & (kStepNaN | kStepEnergyBlowUp));
-  EXPECT_TRUE(s & kStepDtAboveEstimate);
+  EXPECT_TRUE(s & kStepFailure);
   EXPECT_LT(w.stepCount, 10000);
   const std::string msg = describeStatus(w, s);
   EXPECT_NE(msg.find("blew up at step"), std::string::npos) << msg;
