@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # I/O failures end a command with a message and an exit code, never a
 # signal: a checkpoint or a picture that cannot be written midway (exit 1),
-# and a history.csv removed or cut short before `debond resume` (exit 2).
+# a history.csv removed or cut short before `debond resume`, and a run
+# folder name with a NUL byte (exit 2).
 # The writes are made to fail by a folder standing where the temporary file
 # goes, which works for every user (root ignores read-only permissions).
 set -u
-debond=$1; root=$2
+debond=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); root=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 scenario="$root/tests/runs/microbond-coarse.toml"
 fail=0
@@ -45,5 +46,11 @@ head -c 200 "$tmp/history.csv" > "$tmp/killed/history.csv"
 "$debond" --threads 1 resume "$tmp/killed" > /dev/null 2> "$tmp/err"; rc=$?
 expect "history.csv cut short" "$rc" 2 "$tmp/err" "history.csv"
 [ -f "$tmp/killed/summary.json" ] && { echo "a refused resume wrote summary.json"; fail=1; }
+# A scenario name with a NUL byte (TOML "\u0000"): the run folder runs/<name>
+# would be cut short at it by mkdir; refused before anything is made.
+printf 'name = "bad\\u0000name"\ninclude = ["%s"]\n' "$scenario" > "$tmp/nul.toml"
+(cd "$tmp" && "$debond" --threads 1 run nul.toml > /dev/null 2> "$tmp/err"); rc=$?
+expect "run folder name with a NUL byte" "$rc" 2 "$tmp/err" "NUL"
+[ -e "$tmp/runs/bad" ] && { echo "a folder cut at the NUL byte was made"; fail=1; }
 [ "$fail" -eq 0 ] && echo "every I/O failure ended with a message and its exit code"
 exit "$fail"
