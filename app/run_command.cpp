@@ -12,9 +12,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -48,6 +50,7 @@ struct RunState {
   int vtuFrame = 0;
   bool shotFirstYield = false, shotDebond = false;
   double wallSeconds = 0;  ///< wall time of the earlier parts of a resumed run
+  double steppingSeconds = 0;  ///< time inside the step itself, all parts of the run
   Loading loading;
   std::vector<Vec2> start;  ///< particle positions at the start, by tag
   std::vector<std::string> pictures;
@@ -70,30 +73,82 @@ struct RunState {
     for (auto x : start) o << ' ' << x.x << ' ' << x.y;
     o << '\n' << pictures.size() << '\n';
     for (const auto& p : pictures) o << p << '\n';
+    o << "stepping_s " << steppingSeconds << '\n';
     return o.str();
   }
 
-  bool decode(const std::string& text) {
+  /// Parse the text of encode(); an empty string on success, else what is
+  /// wrong. Every count is checked against what the rest of the text could
+  /// hold, every tag against the world's `particles` and the blade against
+  /// its `walls`, before anything is sized by it.
+  std::string decode(const std::string& text, std::size_t particles, std::size_t walls) {
     std::istringstream in(text);
     in >> step >> estimatedSteps >> recordEvery >> historyRows >> peakForce >> peakDisp >>
         matrixYieldAtFirstInterfaceYield >> nextPictureAt >> vtuFrame >> shotFirstYield >>
         shotDebond >> wallSeconds >> loading.bladeWall >> loading.speed >> loading.wall;
-    auto list = [&](std::vector<std::uint32_t>& v) {
-      std::size_t n = 0;
-      in >> n;
-      v.resize(n);
-      for (auto& x : v) in >> x;
+    if (!in) return "the counters on its first line are unreadable";
+    if (step < 0 || estimatedSteps < 0 || recordEvery < 1 || historyRows < 0 || nextPictureAt < 0 ||
+        vtuFrame < 0)
+      return "a negative step, row or picture count (or a record interval below 1)";
+    for (Real x : {peakForce, peakDisp, matrixYieldAtFirstInterfaceYield, loading.speed})
+      if (!std::isfinite(x)) return "a peak force, displacement or speed that is not finite";
+    if (!std::isfinite(wallSeconds) || wallSeconds < 0) return "a wall time that is negative or not finite";
+    if (loading.bladeWall < -1 || loading.bladeWall >= int(walls))
+      return fmt::format("blade wall {} of a world with {} walls", loading.bladeWall, walls);
+    if (loading.wall < -1 || loading.wall >= int(walls))
+      return fmt::format("loading wall {} of a world with {} walls", loading.wall, walls);
+    // Each entry takes at least two characters (a separator and a digit).
+    auto count = [&](std::size_t& n, const char* what) -> std::string {
+      long long v = -1;
+      in >> v;
+      if (!in) return fmt::format("the {} count is unreadable", what);
+      const auto left = in.eof() ? 0 : std::streamoff(text.size()) - std::streamoff(in.tellg());
+      if ( v < 0 || (v > 0 && std::streamoff(v) > left / 2))
+        return fmt::format("the {} count is unreadable or larger than the rest of the text holds", what);
+      n = std::size_t(v);
+      return {};
     };
-    list(loading.driven);
-    list(loading.held);
+    auto list = [&](std::vector<std::uint32_t>& v, const char* what) -> std::string {
+      std::size_t n = 0;
+      if (std::string e = count(n, what); !e.empty()) return e;
+      v.resize(n);
+      for (auto& x : v) {
+        long long t = -1;
+        in >> t;
+        if (!in || t < 0 || std::uint64_t(t) >= particles)
+          return fmt::format("a {} tag is unreadable or not one of the {} particles", what, particles);
+        x = std::uint32_t(t);
+      }
+      return {};
+    };
+    if (std::string e = list(loading.driven, "driven"); !e.empty()) return e;
+    if (std::string e = list(loading.held, "held"); !e.empty()) return e;
     std::size_t n = 0;
-    in >> n;
+    if (std::string e = count(n, "start position"); !e.empty()) return e;
+    if (n != particles)
+      return fmt::format("{} start positions for {} particles", n, particles);
     start.resize(n);
-    for (auto& x : start) in >> x.x >> x.y;
-    in >> n;
+    for (auto& x : start) {
+      in >> x.x >> x.y;
+      if (!in || !std::isfinite(x.x) || !std::isfinite(x.y))
+        return "a start position is unreadable or not finite";
+    }
+    if (std::string e = count(n, "picture"); !e.empty()) return e;
     pictures.resize(n);
-    for (auto& p : pictures) in >> p;
-    return bool(in);
+    for (auto& p : pictures) {
+      in >> p;
+      if (!in || p.find('/') != std::string::npos || p == "." || p == "..")
+        return "a picture name is unreadable or not a plain file name";
+    }
+    // Optional (absent from older checkpoints): the stepping time so far.
+    std::string rest;
+    if (in >> rest) {
+      if (rest != "stepping_s" || !(in >> steppingSeconds) || !std::isfinite(steppingSeconds) ||
+          steppingSeconds < 0)
+        return "unexpected text after the last picture";
+      if (in >> rest) return "unexpected text after the stepping time";
+    }
+    return {};
   }
 };
 
@@ -143,9 +198,14 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
                  {"contact_formation_J", e.contactFormation},
                  {"imbalance_J", e.imbalance()}};
   r["kinetic_over_strain_end"] = e.strain > 0 ? e.kinetic / e.strain : 0;
+  // The rate from the time in the step alone, not the pictures, checkpoints
+  // and files around it.
+  const double stepping = st.steppingSeconds;
   summary["performance"] = {
       {"wall_time_s", wall},
-      {"particle_steps_per_s", wall > 0 ? double(w.particles.size()) * double(st.step) / wall : 0}};
+      {"stepping_time_s", stepping},
+      {"particle_steps_per_s",
+       stepping > 0 ? double(w.particles.size()) * double(st.step) / stepping : 0}};
   summary["status"] = failure ? describeStatus(w, failure) : "completed";
   writeJsonFile(dir / "summary.json", summary);
 }
@@ -161,8 +221,8 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   const int matrixKind = kindIndex(w, "matrix");
   auto stage = [&](const std::string& file, const std::string& title) {
     writeWorldPicture(w, dir / (file + ".png"), dir / (file + ".svg"),
-                      fmt::format("{}: {} (d = {:.2f} um)", def.name, title,
-                                  loadingDisplacement(w, load, st.start) * 1e6));
+                      fmt::format("{}: {} (d = {})", def.name, title,
+                                  formatLength(loadingDisplacement(w, load, st.start))));
     st.pictures.push_back(file + ".png");
   };
   Progress progress(load.bladeWall >= 0 ? "cutting force [N]" : "force [N]");
@@ -176,7 +236,9 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   };
 
   auto lastCheckpoint = std::chrono::steady_clock::now();
+  std::int64_t lastRowStep = -1;  ///< world step of the last history row written here
   std::uint32_t failure = 0;
+  bool warnedDt = false;  // the fixed step above the estimate, said once
   // Stop on the first condition met: steps, loading displacement or time
   // (the step is re-estimated as contacts change, so the step count of a
   // displacement is not known in advance).
@@ -194,10 +256,20 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       checkpoint();
       lastCheckpoint = std::chrono::steady_clock::now();
     }
+    const auto stepStart = std::chrono::steady_clock::now();
     const std::uint32_t s = debond::step(w);
-    if (s & (kStepNaN | kStepEnergyBlowUp)) {
+    st.steppingSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
+    if (s & kStepFailure) {
       failure = s;
       break;
+    }
+    if ((s & kStepDtAboveEstimate) && !warnedDt) {
+      warnedDt = true;
+      fmt::print(stderr,
+                 "debond: warning: world.time_step.fixed = {:.3e} s exceeds the stability "
+                 "estimate {:.3e} s at step {} (the run fails above {:.3e} s)\n",
+                 w.settings.fixedTimeStep, w.dtEstimate, w.stepCount, 2 * w.dtEstimate);
     }
     const Real force = loadingForce(w, load).x;
     const Real disp = loadingDisplacement(w, load, st.start);
@@ -205,7 +277,10 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       st.peakForce = force;
       st.peakDisp = disp;
     }
-    if ((st.step + 1) % st.recordEvery == 0) history.writeRow(historyRow(w, load, st.start));
+    if ((st.step + 1) % st.recordEvery == 0) {
+      history.writeRow(historyRow(w, load, st.start));
+      lastRowStep = w.stepCount;
+    }
     if (def.output.vtuEvery > 0 && (st.step + 1) % def.output.vtuEvery == 0)
       writeWorldVtu(w, dir, st.vtuFrame++, pvd);
     if (!st.shotFirstYield && interfaceKind >= 0 && countOf(w, interfaceKind, BondStatus::Yielded) > 0) {
@@ -225,12 +300,13 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     if (def.stop.forceDropFraction > 0 && std::abs(st.peakForce) > 0 &&
         std::abs(force) < def.stop.forceDropFraction * std::abs(st.peakForce) && disp > 1.5 * st.peakDisp)
       break;
-    progress.update(fraction(disp), st.step + 1, force);
+    progress.update(fraction(disp), st.step + 1, force, false, disp);
   }
   progress.update(fraction(loadingDisplacement(w, load, st.start)), st.step, loadingForce(w, load).x,
-                  true);
+                  true, loadingDisplacement(w, load, st.start));
   progress.finish();
-  history.writeRow(historyRow(w, load, st.start));
+  // The final state, unless the last step was a record step and wrote it.
+  if (w.stepCount != lastRowStep) history.writeRow(historyRow(w, load, st.start));
   history.close();
   stage("stage3-end", "end");
   if (def.output.contactNetwork && load.bladeWall >= 0) {
@@ -263,14 +339,19 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   if (profile) {
     double total = 0;
     for (double t : w.profile.seconds) total += t;
+    const double particleSteps = double(st.step) * double(w.particles.size());
     fmt::print("  profile ({} steps, {:.1f} ns per particle-step in the step):\n", st.step,
-               st.step > 0 ? 1e9 * total / (double(st.step) * double(w.particles.size())) : 0.0);
-    for (int k = 0; k < static_cast<int>(Stage::Count); ++k)
-      fmt::print("    {:<24} {:8.2f} s  {:5.1f} %\n", kStageNames[k], w.profile.seconds[std::size_t(k)],
-                 total > 0 ? 100 * w.profile.seconds[std::size_t(k)] / total : 0.0);
+               particleSteps > 0 ? 1e9 * total / particleSteps : 0.0);
+    for (int k = 0; k < static_cast<int>(Stage::Count); ++k) {
+      const double t = w.profile.seconds[std::size_t(k)];
+      fmt::print("    {:<24} {:10.1f} ms  {:5.1f} %  {:7.2f} ns per particle-step\n", kStageNames[k],
+                 1e3 * t, total > 0 ? 100 * t / total : 0.0,
+                 particleSteps > 0 ? 1e9 * t / particleSteps : 0.0);
+    }
   }
-  fmt::print("  steps: {}   wall time: {}   peak force: {:.4g} N at {:.3g} um\n", st.step,
-             Progress::formatSeconds(wall), st.peakForce, st.peakDisp * 1e6);
+  fmt::print("  steps: {}   wall time: {} (stepping {})   peak force: {:.4g} N at {}\n", st.step,
+             Progress::formatSeconds(wall), Progress::formatSeconds(st.steppingSeconds),
+             st.peakForce, formatLength(st.peakDisp));
   updateStrainEnergy(w);
   fmt::print("  quasi-static check: kinetic / strain energy at the end = {:.3g}\n",
              w.energy.strain > 0 ? w.energy.kinetic / w.energy.strain : 0.0);
@@ -287,12 +368,50 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   return 0;
 }
 
+/// Why a run could not write to `base`, or an empty string: a name with a
+/// NUL byte, an existing folder (unless `suffix`: the next free name is then
+/// taken), or a file standing where a folder must be. The --force hint is
+/// given only where --force would help: the folder exists and its parent is
+/// a writable folder.
+std::string outputFolderProblem(const fs::path& base, bool suffix) {
+  if (base.native().find('\0') != std::string::npos)
+    return "the output folder name contains a NUL byte";
+  std::error_code ec;
+  if (!suffix && fs::exists(base, ec)) {
+    const fs::path parent = base.parent_path().empty() ? fs::path(".") : base.parent_path();
+    const bool forceHelps = fs::is_directory(parent, ec) && ::access(parent.c_str(), W_OK) == 0;
+    return fmt::format("run folder '{}' already exists; choose another name or remove it{}",
+                       base.string(),
+                       forceHelps ? " (or use --force to write to the next free name)" : "");
+  }
+  // The nearest existing ancestor must be a folder.
+  for (fs::path p = base.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        return fmt::format("cannot make run folder '{}': '{}' is not a folder", base.string(),
+                           p.string());
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
+  return {};
+}
+
 }  // namespace
 
 int runCommand(const RunOptions& opt) {
   const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
   if (!parsed.scenario) return reportScenarioErrors(parsed);
   const ScenarioDef& def = *parsed.scenario;
+  const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
+  // The output folder is checked before the specimen is packed (which may
+  // take minutes) and made only after it is built, so that a run refused
+  // for either reason leaves nothing behind.
+  if (const std::string why = outputFolderProblem(base, opt.outDir.empty() || opt.force);
+      !why.empty()) {
+    fmt::print(stderr, "debond: {}\n", why);
+    return 2;
+  }
   fmt::print("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
   BuildResult built = buildWorld(def);
   if (!built.errors.empty()) {
@@ -315,12 +434,14 @@ int runCommand(const RunOptions& opt) {
   // refused unless --force, which then takes the next free suffix.
   fs::path dir;
   try {
-    const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
     if (!base.parent_path().empty()) fs::create_directories(base.parent_path());
     const bool suffix = opt.outDir.empty() || opt.force;
     dir = makeRunDirectory(base, suffix ? ExistingRunDir::AddSuffix : ExistingRunDir::Refuse);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "debond: {} (use --force to write to the next free name)\n", e.what());
+    // Taken since the check above: --force would take the next free name.
+    const bool taken = !opt.force && fs::exists(base);
+    fmt::print(stderr, "debond: {}{}\n", e.what(),
+               taken ? " (or use --force to write to the next free name)" : "");
     return 2;
   }
   writeFileAtomic(dir / "scenario.toml", formatScenario(def));
@@ -372,14 +493,35 @@ int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool 
   }
   restoreDerived(w);
   RunState st;
-  if (!st.decode(extra)) {
-    fmt::print(stderr, "debond: {}: the checkpoint's run state is unreadable\n", runDir);
+  if (const std::string why = st.decode(extra, w.particles.size(), w.walls.size()); !why.empty()) {
+    fmt::print(stderr, "debond: {}: the run state of the checkpoint is unusable: {}\n",
+               (dir / "checkpoint.dbw").string(), why);
+    return 2;
+  }
+  // The history and the ParaView index the checkpoint continues: missing,
+  // shortened or foreign ones are bad input, refused before anything is written.
+  if (!fs::is_regular_file(dir / "history.csv")) {
+    fmt::print(stderr, "debond: {} is missing: the checkpoint cannot be resumed\n",
+               (dir / "history.csv").string());
+    return 2;
+  }
+  std::optional<CsvWriter> history;
+  try {
+    if (def.output.vtuEvery > 0 && fs::exists(dir / "particles.pvd"))
+      (void)PvdIndex::read(dir / "particles.pvd");
+    if (CsvWriter::countRows(dir / "history.csv") < st.historyRows)
+      throw std::runtime_error(fmt::format("{} has {} complete rows, the checkpoint saw {}",
+                                           (dir / "history.csv").string(),
+                                           CsvWriter::countRows(dir / "history.csv"),
+                                           st.historyRows));
+    history.emplace(CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "debond: {}: cannot resume: {}\n", runDir, e.what());
     return 2;
   }
   fmt::print("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name, st.step,
              st.estimatedSteps);
-  CsvWriter history = CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows);
-  return drive(dir, def, (dir / "scenario.toml").string(), w, st, history, sourceDir, profile);
+  return drive(dir, def, (dir / "scenario.toml").string(), w, st, *history, sourceDir, profile);
 }
 
 }  // namespace debond

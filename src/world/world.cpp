@@ -660,7 +660,11 @@ BondKindId World::bondKind(const std::string& name) {
   return static_cast<BondKindId>(bondKindNames.size() - 1);
 }
 
-Real estimateTimeStep(const World& w) {
+namespace {
+
+/// min sqrt(m/k) (and sqrt(I/k_rot)) over the particles for the current
+/// interactions; infinite when nothing interacts.
+Real stiffestRootMassOverStiffness(const World& w) {
   const ParticleStore& P = w.particles;
   const std::size_t n = P.size();
   std::vector<Real> k(n, 0), kRot(n, 0);
@@ -696,6 +700,15 @@ Real estimateTimeStep(const World& w) {
     if (k[p] > 0) dt = std::min(dt, std::sqrt(P.mass[p] / k[p]));
     if (kRot[p] > 0) dt = std::min(dt, std::sqrt(P.inertia[p] / kRot[p]));
   }
+  return dt;
+}
+
+}  // namespace
+
+Real criticalTimeStep(const World& w) { return 2 * stiffestRootMassOverStiffness(w); }
+
+Real estimateTimeStep(const World& w) {
+  Real dt = stiffestRootMassOverStiffness(w);
   if (!std::isfinite(dt)) {
     // No interaction yet: a free flight. Bound the step by the time to cross
     // a tenth of the smallest radius under gravity from rest for 1 s.
@@ -742,18 +755,68 @@ std::vector<std::string> initialize(World& w) {
   if (!problems.empty()) return problems;
   w.needsRebuild = true;
   rebuild(w);
+  // Above the critical step of the leapfrog the stiffest particle's
+  // oscillation grows without bound: refused, not run.
+  if (const Real limit = criticalTimeStep(w); s.fixedTimeStep > limit)
+    problems.push_back(fmt::format(
+        "world.time_step.fixed = {:.3e} s is above the stability limit {:.3e} s of the leapfrog "
+        "(2 sqrt(m/k) of the stiffest particle); the stable estimate is {:.3e} s",
+        s.fixedTimeStep, limit, w.dtEstimate));
   countBonds(w);
   resetEnergy(w);
   return problems;
 }
 
+namespace {
+
+/// The box of the particles now, and its size (at least a disc diameter).
+void setHome(World& w) {
+  const ParticleStore& P = w.particles;
+  World::HomeBox& h = w.home;
+  h.set = true;
+  if (P.size() == 0) return;
+  h.lo = h.hi = P.pos[0];
+  Real rMax = 0;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    if (!std::isfinite(P.pos[p].x) || !std::isfinite(P.pos[p].y)) continue;
+    h.lo = {std::min(h.lo.x, P.pos[p].x), std::min(h.lo.y, P.pos[p].y)};
+    h.hi = {std::max(h.hi.x, P.pos[p].x), std::max(h.hi.y, P.pos[p].y)};
+    rMax = std::max(rMax, P.radius[p]);
+  }
+  h.size = std::max({h.hi.x - h.lo.x, h.hi.y - h.lo.y, 2 * rMax});
+}
+
+/// Distance of x outside the home box (0 inside).
+Real outsideHome(const World::HomeBox& h, Vec2 x) {
+  const Real dx = std::max({h.lo.x - x.x, x.x - h.hi.x, Real(0)});
+  const Real dy = std::max({h.lo.y - x.y, x.y - h.hi.y, Real(0)});
+  return std::max(dx, dy);
+}
+
+/// The particle farthest outside the home box, and how far.
+std::pair<std::size_t, Real> farthestFromHome(const World& w) {
+  std::pair<std::size_t, Real> far{0, -1};
+  for (std::size_t p = 0; p < w.particles.size(); ++p) {
+    const Real d = outsideHome(w.home, w.particles.pos[p]);
+    if (!(d <= far.second)) far = {p, d};  // a NaN distance wins
+  }
+  return far;
+}
+
+}  // namespace
+
 std::uint32_t step(World& w) {
   std::uint32_t status = kStepOk;
+  if (!w.home.set) setHome(w);
   StageClock clock(w.profile);
   if (w.needsRebuild || wallsMovedPastSkin(w, skinOf(w))) rebuild(w);
   clock.lap(Stage::Rebuild);
-  if (w.settings.fixedTimeStep > 0 && w.settings.fixedTimeStep > w.dtEstimate)
+  if (w.settings.fixedTimeStep > 0 && w.settings.fixedTimeStep > w.dtEstimate) {
     status |= kStepDtAboveEstimate;
+    // dtEstimate is min sqrt(m/k) after a rebuild with interactions (else the
+    // step itself): twice it is the critical step.
+    if (w.settings.fixedTimeStep > 2 * w.dtEstimate) status |= kStepDtUnstable;
+  }
 
   const RecordLayout L = layoutOf(w);
   const bool scatter = omp_get_max_threads() == 1;
@@ -814,6 +877,12 @@ std::uint32_t step(World& w) {
   w.time += w.dt;
   ++w.stepCount;
   if (!pt.finite) status |= kStepNaN;
+  // A particle gone absurdly far (before the cell grid and the pictures see
+  // it). Every particle is within skin/2 of where it was at the last check,
+  // which ran whenever one had moved farther, as the next rebuild will.
+  else if (2 * std::sqrt(w.maxDispSq) > skinOf(w) &&
+           !(farthestFromHome(w).second <= kRunawayFactor * w.home.size))
+    status |= kStepRunaway;
   const Real budget = std::abs(E.input()) + std::abs(E.initial);
   if (E.kinetic > w.settings.blowUpRatio * budget && E.kinetic > 0 && budget >= 0 &&
       w.stepCount > 1 && E.kinetic > 1e-300)
@@ -826,7 +895,7 @@ std::uint32_t run(World& w, std::int64_t n) {
   for (std::int64_t k = 0; k < n; ++k) {
     const std::uint32_t s = step(w);
     all |= s;
-    if (s & (kStepNaN | kStepEnergyBlowUp)) break;
+    if (s & kStepFailure) break;
   }
   return all;
 }
@@ -895,16 +964,27 @@ std::string describeStatus(const World& w, std::uint32_t status) {
       worst = p;
     }
   }
+  if ((status & kStepRunaway) && w.home.set) worst = farthestFromHome(w).first;
   std::string msg;
   if (status & kStepNaN) msg += "a position or velocity became NaN or infinite; ";
+  if ((status & kStepRunaway) && w.home.set && worst < P.size())
+    msg += fmt::format("particle tag {} is {:.3g} m outside the specimen's starting box, more "
+                       "than {:g} times its size {:.3g} m; ",
+                       P.tag[worst], outsideHome(w.home, P.pos[worst]), kRunawayFactor,
+                       w.home.size);
   if (status & kStepEnergyBlowUp)
     msg += fmt::format("kinetic energy {:.3e} J exceeds {} x the work put in ({:.3e} J); ",
                        w.energy.kinetic, w.settings.blowUpRatio,
                        std::abs(w.energy.input()) + std::abs(w.energy.initial));
-  if (status & kStepDtAboveEstimate)
+  if (status & kStepDtUnstable)
+    msg += fmt::format("the interactions stiffened: world.time_step.fixed = {:.3e} s is now above "
+                       "the stability limit {:.3e} s of the leapfrog at step {} (t = {:.6e} s); "
+                       "lower it or leave the step to the estimate",
+                       w.settings.fixedTimeStep, 2 * w.dtEstimate, w.stepCount, w.time);
+  else if (status & kStepDtAboveEstimate)
     msg += fmt::format("the fixed time step {:.3e} s exceeds the stability estimate {:.3e} s; ",
                        w.settings.fixedTimeStep, w.dtEstimate);
-  if (status & (kStepNaN | kStepEnergyBlowUp))
+  if (status & (kStepNaN | kStepEnergyBlowUp | kStepRunaway))
     msg += fmt::format("the system blew up at step {} (t = {:.6e} s), worst particle tag {} at "
                        "({:.4e}, {:.4e}) m. Reduce the time step (time_step.safety or "
                        "time_step.fixed) or check stiffnesses and masses.",

@@ -30,7 +30,7 @@ struct WorldSettings {
   Real localDamping = 0;      ///< PFC local damping alpha, in [0, 1)
   Real viscousDamping = 0;    ///< mass-proportional rate c: F = -c m v (unit: 1/s), >= 0
   Real timeStepSafety = 0.5;  ///< dt = safety * min sqrt(m/k), in (0, 1]
-  Real fixedTimeStep = 0;     ///< > 0: use this dt (unit: s); warns when above the estimate
+  Real fixedTimeStep = 0;     ///< > 0: use this dt (unit: s); warns above the estimate, fails above 2x it
   Real skin = 0;              ///< Verlet skin (unit: m); 0 = 0.4 R_min
   Real blowUpRatio = 10;      ///< kinetic energy above ratio * (energy put in) is a blow-up
   /// Re-sort the particles along a Hilbert curve (and the bonds and contacts
@@ -45,7 +45,17 @@ enum StepStatus : std::uint32_t {
   kStepNaN = 1u << 0,           ///< a position or velocity is not finite
   kStepEnergyBlowUp = 1u << 1,  ///< kinetic energy grows far beyond the work put in
   kStepDtAboveEstimate = 1u << 2,  ///< fixed dt exceeds the stability estimate (warning)
+  kStepDtUnstable = 1u << 3,  ///< fixed dt exceeds the critical step 2 sqrt(m/k) (failure)
+  kStepRunaway = 1u << 4,     ///< a particle is absurdly far from the specimen (blow-up)
 };
+
+/// The bits that end a run.
+inline constexpr std::uint32_t kStepFailure =
+    kStepNaN | kStepEnergyBlowUp | kStepDtUnstable | kStepRunaway;
+
+/// A particle farther than this many times the specimen's size from the box
+/// the particles filled at the first step is a blow-up (kStepRunaway).
+inline constexpr Real kRunawayFactor = 1e6;
 
 /// Force that one interaction applies: fj on j, -fj on i; moments on each.
 struct ForceRecord {
@@ -154,6 +164,13 @@ struct World {
   std::vector<std::uint32_t> incidence;      ///< (record << 1) | isJ
   std::vector<Real> blockScratch;
   Real maxDispSq = 0;
+  /// Box of the particles at the first step of this process (derived, not
+  /// saved): the reference of the runaway check.
+  struct HomeBox {
+    Vec2 lo, hi;
+    Real size = 0;
+    bool set = false;
+  } home;
 
   std::int32_t groupCount() const { return static_cast<std::int32_t>(groupNames.size()); }
   /// Find or add a group by name; returns its id.
@@ -205,7 +222,12 @@ void sortAlongCurve(World& w);
 /// the neighbouring segment.
 bool wallContactPoint(const World& w, std::size_t c, Vec2& xw);
 
-/// Stability estimate of the time step for the current interactions (unit: s).
+/// Stability estimate of the time step for the current interactions (unit: s):
+/// min sqrt(m/k) over the particles (translation and rotation).
 Real estimateTimeStep(const World& w);
+
+/// Critical step of the leapfrog for the current interactions, 2 min sqrt(m/k)
+/// (unit: s); infinite when nothing interacts.
+Real criticalTimeStep(const World& w);
 
 }  // namespace debond
