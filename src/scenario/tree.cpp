@@ -88,6 +88,105 @@ void fillMissing(toml::table& dst, toml::table& src) {
   }
 }
 
+// Limits on the shape of a scenario's text, checked before toml++ sees it:
+// toml++ recurses once per part of a dotted key and per nested value, and a
+// hostile file of tens of thousands of parts would overflow the stack.
+constexpr int kMaxKeyParts = 64;   // "a.b.c" has 3
+constexpr int kMaxNesting = 128;   // tables, inline tables and arrays, dotted keys included
+
+struct TextProblem {
+  int line = 0, column = 0;
+  std::string message;
+};
+
+// Scans TOML text for key paths with more than kMaxKeyParts parts and for
+// values nested deeper than kMaxNesting (each [ or { counts one, plus the
+// parts of the dotted key it is the value of). Strings and comments are
+// skipped; anything malformed is left for toml++ to report.
+std::optional<TextProblem> checkTextShape(std::string_view text) {
+  int line = 1;
+  std::size_t lineStart = 0;  // index of the current line's first character
+  int dots = 0;               // dots in the current chain of key parts
+  bool inChain = false;       // a chain of bare or quoted key parts is open
+  int keyParts = 0;           // parts of the key before the last '=' at this level
+  int depth = 0;
+  std::vector<int> opened;    // what each open [ or { added to depth
+  const auto problem = [&](std::size_t i, std::string message) {
+    return TextProblem{line, static_cast<int>(i - lineStart) + 1, std::move(message)};
+  };
+  const auto newline = [&](std::size_t i) {
+    ++line;
+    lineStart = i + 1;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '#') {  // a comment, to the end of the line
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      // A string: basic or literal, one-line or multi-line (three quotes).
+      const bool multi = i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c;
+      std::size_t j = i + (multi ? 3 : 1);
+      while (j < text.size()) {
+        const char d = text[j];
+        if (d == '\n' && !multi) break;  // unclosed: toml++ reports it
+        if (d == '\n') newline(j);
+        if (d == '\\' && c == '"' && j + 1 < text.size()) {
+          if (text[j + 1] == '\n') newline(j + 1);
+          j += 2;
+          continue;
+        }
+        if (d == c && (!multi || (j + 2 < text.size() && text[j + 1] == c && text[j + 2] == c))) {
+          j += multi ? 2 : 0;
+          break;
+        }
+        ++j;
+      }
+      i = j < text.size() && text[j] == '\n' ? j - 1 : j;
+      inChain = true;
+      continue;
+    }
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') {
+      inChain = true;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    if (c == '.' && inChain) {
+      ++dots;
+      if (dots + 1 > kMaxKeyParts)
+        return problem(i, fmt::format("a key path has more than {} parts", kMaxKeyParts));
+      if (depth + dots + 1 > kMaxNesting)
+        return problem(i, fmt::format("tables and arrays nest deeper than {} levels", kMaxNesting));
+      continue;
+    }
+    const int chainParts = inChain ? dots + 1 : 0;
+    inChain = false;
+    dots = 0;
+    if (c == '\n') {
+      newline(i);
+      if (opened.empty()) keyParts = 0;
+    } else if (c == '=') {
+      keyParts = chainParts;
+    } else if (c == '[' || c == '{') {
+      opened.push_back(keyParts + 1);
+      depth += opened.back();
+      keyParts = 0;
+      if (depth > kMaxNesting)
+        return problem(i, fmt::format("tables and arrays nest deeper than {} levels", kMaxNesting));
+    } else if (c == ']' || c == '}') {
+      if (!opened.empty()) {
+        depth -= opened.back();
+        opened.pop_back();
+      }
+      keyParts = 0;
+    } else if (c == ',') {
+      keyParts = 0;
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> readText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
@@ -133,6 +232,10 @@ std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>&
       sink.add(from->source, "include", message);
     else
       sink.add(Diagnostic{path.string(), 0, 0, "", message});
+    return std::nullopt;
+  }
+  if (const auto problem = checkTextShape(*text)) {
+    sink.add(Diagnostic{path.string(), problem->line, problem->column, "", problem->message});
     return std::nullopt;
   }
   toml::table table;
@@ -192,6 +295,14 @@ std::optional<toml::table> parseAt(int ordinal, int column, const std::string& t
                                    std::string& error, toml::source_region& errorAt) {
   const std::string doc = std::string(static_cast<std::size_t>(ordinal - 1), '\n') +
                           std::string(static_cast<std::size_t>(column - 3), ' ') + "v=" + text;
+  if (const auto problem = checkTextShape(doc)) {
+    error = problem->message;
+    errorAt.path = std::make_shared<const std::string>(kCommandLine);
+    errorAt.begin = {static_cast<toml::source_index>(problem->line),
+                     static_cast<toml::source_index>(problem->column)};
+    errorAt.end = errorAt.begin;
+    return std::nullopt;
+  }
   try {
     return toml::parse(doc, std::string_view(kCommandLine));
   } catch (const toml::parse_error& e) {
@@ -237,6 +348,7 @@ bool splitKeyPath(std::string_view key, std::vector<PathStep>& steps) {
       return false;
     step.name = std::string(part);
     steps.push_back(std::move(step));
+    if (steps.size() > static_cast<std::size_t>(kMaxKeyParts)) return false;
     start = dot + 1;
   }
   return !steps.empty();
