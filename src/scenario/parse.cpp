@@ -227,7 +227,12 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
       std::error_code ec;
       p = fs::absolute(p, ec).lexically_normal();
       sp.file = p.string();
-      if (!fs::exists(p, ec)) r.error("file", fmt::format("specimen file '{}' does not exist", sp.file));
+      const fs::file_status status = fs::status(p, ec);
+      if (status.type() == fs::file_type::not_found)
+        r.error("file", fmt::format("specimen file '{}' does not exist", sp.file));
+      else if (!fs::is_regular_file(status))
+        r.error("file", fmt::format("specimen file '{}' is not a regular file; a saved specimen "
+                                    "is a plain .dbw file", sp.file));
     }
   } else {
     r.notHere("file", notHere + " (it is a key of kind 'file')");

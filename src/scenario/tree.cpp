@@ -93,6 +93,7 @@ void fillMissing(toml::table& dst, toml::table& src) {
 // hostile file of tens of thousands of parts would overflow the stack.
 constexpr int kMaxKeyParts = 64;   // "a.b.c" has 3
 constexpr int kMaxNesting = 128;   // tables, inline tables and arrays, dotted keys included
+constexpr std::size_t kMaxScenarioBytes = std::size_t(16) << 20;  // per file
 
 struct TextProblem {
   int line = 0, column = 0;
@@ -187,13 +188,17 @@ std::optional<TextProblem> checkTextShape(std::string_view text) {
   return std::nullopt;
 }
 
+// Reads at most kMaxScenarioBytes + 1 bytes: a file that grows while it is
+// read is still refused as too large.
 std::optional<std::string> readText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxScenarioBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
   if (in.bad()) return std::nullopt;
-  return text.str();
+  return text;
 }
 
 fs::path identityPath(const fs::path& p) {
@@ -212,22 +217,32 @@ struct IncludeItem {
 std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>& chain,
                                     std::vector<std::string>& display, DiagnosticSink& sink,
                                     const IncludeItem* from) {
+  // Regular files only: a device (/dev/zero) or a FIFO would be read forever.
   std::error_code ec;
-  const std::optional<std::string> text =
-      fs::is_directory(path, ec) ? std::nullopt : readText(path);
-  if (!text) {
-    const bool exists = fs::exists(path);
-    std::string message;
-    if (fs::is_directory(path, ec))
-      message = fmt::format("'{}' is a folder, not a scenario file", path.string());
-    else if (exists)
-      message = fmt::format("cannot read {} '{}'", from ? "include file" : "scenario file",
-                            path.string());
-    else if (from)
-      message = fmt::format("include file '{}' does not exist (looked for '{}')", from->path,
-                            path.string());
-    else
-      message = fmt::format("scenario file '{}' does not exist", path.string());
+  const fs::file_status status = fs::status(path, ec);
+  const std::string what = from ? "include file" : "scenario file";
+  std::string message;
+  std::optional<std::string> text;
+  if (status.type() == fs::file_type::not_found)
+    message = from ? fmt::format("include file '{}' does not exist (looked for '{}')", from->path,
+                                 path.string())
+                   : fmt::format("scenario file '{}' does not exist", path.string());
+  else if (ec)
+    message = fmt::format("cannot read {} '{}': {}", what, path.string(), ec.message());
+  else if (fs::is_directory(status))
+    message = fmt::format("'{}' is a folder, not a scenario file", path.string());
+  else if (!fs::is_regular_file(status))
+    message = fmt::format("{} '{}' is not a regular file (a device, pipe or socket); only plain "
+                          "files are read", what, path.string());
+  else if (const auto size = fs::file_size(path, ec); !ec && size > kMaxScenarioBytes)
+    message = fmt::format("{} '{}' has {} bytes; a scenario file may have at most {} MiB", what,
+                          path.string(), size, kMaxScenarioBytes >> 20);
+  else if (!(text = readText(path)))
+    message = fmt::format("cannot read {} '{}'", what, path.string());
+  else if (text->size() > kMaxScenarioBytes)
+    message = fmt::format("{} '{}' has more than {} MiB; a scenario file may have at most {} MiB",
+                          what, path.string(), kMaxScenarioBytes >> 20, kMaxScenarioBytes >> 20);
+  if (!message.empty()) {
     if (from)
       sink.add(from->source, "include", message);
     else

@@ -16,4 +16,11 @@ mkdir "$tmp/exists"
 rc=$?
 [ $rc -eq 2 ] || { echo "existing folder: exit code $rc, expected 2"; cat "$tmp/log2"; exit 1; }
 [ -z "$(ls -A "$tmp/exists")" ] || { echo "existing folder was written into"; exit 1; }
+# A FIFO passes the command line's "existing file" test; the reader refuses it
+# instead of waiting for a writer forever.
+mkfifo "$tmp/pipe.toml"
+timeout 20 "$debond" check "$tmp/pipe.toml" > "$tmp/log3" 2>&1
+rc=$?
+[ $rc -eq 2 ] || { echo "FIFO scenario: exit code $rc, expected 2"; cat "$tmp/log3"; exit 1; }
+grep -q "pipe.toml' is not a regular file" "$tmp/log3" || { echo "FIFO: no clear message"; cat "$tmp/log3"; exit 1; }
 echo "bad input refused with exit 2, nothing written"

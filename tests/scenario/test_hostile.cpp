@@ -126,5 +126,47 @@ TEST(ScenarioHostile, DeepOverrideIsRefused) {
   })) << allErrors(key);
 }
 
+TEST(ScenarioHostile, DeviceAsScenarioIsRefused) {
+  // /dev/zero never ends: it must be refused without reading it.
+  const ParseResult r = parseScenario("/dev/zero", {});
+  ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
+  EXPECT_EQ(r.errors[0].file, "/dev/zero");
+  EXPECT_NE(r.errors[0].message.find("'/dev/zero' is not a regular file"), std::string::npos)
+      << allErrors(r);
+}
+
+TEST(ScenarioHostile, FifoIncludeIsRefusedAtTheInclude) {
+  ScratchDir dir;
+  ASSERT_EQ(::mkfifo((dir.path() / "pipe.toml").c_str(), 0600), 0);
+  const std::string path =
+      dir.write("top.toml", "name = \"x\"\ninclude = [\"" + kBadDir + "common/base.toml\",\n"
+                            "  \"pipe.toml\"]\n");
+  const ParseResult r = parseScenario(path, {});
+  ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
+  EXPECT_TRUE(has(r, path, 3, "include file '" + (dir.path() / "pipe.toml").string() +
+                                  "' is not a regular file"))
+      << allErrors(r);
+  EXPECT_EQ(r.errors[0].key, "include");
+}
+
+TEST(ScenarioHostile, OversizedFileIsRefused) {
+  ScratchDir dir;
+  const std::string path = dir.write("big.toml", "name = \"x\"\n");
+  fs::resize_file(path, (std::uintmax_t(16) << 20) + 1);  // sparse: no 16 MiB written
+  const ParseResult r = parseScenario(path, {});
+  ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
+  EXPECT_NE(r.errors[0].message.find("may have at most 16 MiB"), std::string::npos)
+      << allErrors(r);
+  EXPECT_EQ(r.errors[0].file, path);
+}
+
+TEST(ScenarioHostile, SpecimenFileMustBeARegularFile) {
+  ScratchDir dir;
+  const std::string path = dir.write("top.toml", "[specimen]\nkind = \"file\"\n"
+                                                 "file = \"/dev/zero\"\n[stop]\nsteps = 1\n");
+  const ParseResult r = parseScenario(path, {});
+  EXPECT_TRUE(has(r, path, 3, "specimen file '/dev/zero' is not a regular file")) << allErrors(r);
+}
+
 }  // namespace
 }  // namespace debond
