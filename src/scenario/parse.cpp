@@ -60,10 +60,10 @@ bool checkNames(TableReader& r, std::string_view key, const std::vector<std::str
       continue;
     const toml::node* at = n && n->is_array() ? n->as_array()->get(i) : n;
     std::string known;
-    for (const std::string& d : defined) known += (known.empty() ? "'" : ", '") + d + "'";
+    for (const std::string& d : defined) known += (known.empty() ? "'" : ", '") + shown(d) + "'";
     r.sink().add(at ? at->source() : r.table().source(),
                  n && n->is_array() ? indexPath(r.keyPath(key), i) : r.keyPath(key),
-                 fmt::format("unknown {} '{}'{}{}", what, name, didYouMean(name, defined),
+                 fmt::format("unknown {} '{}'{}{}", what, shown(name), didYouMean(name, defined),
                              defined.empty() ? fmt::format(" (no {} is defined)", what)
                                              : fmt::format(" (defined: {})", known)));
     ok = false;
@@ -107,7 +107,7 @@ bool readName(TableReader& q, std::string& name,
   const auto prev =
       std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == name; });
   if (prev != seen.end()) {
-    q.error("name", fmt::format("{} '{}' is already defined at {}", what, name,
+    q.error("name", fmt::format("{} '{}' is already defined at {}", what, shown(name),
                                 positionOf(*prev->second)));
     return false;
   }

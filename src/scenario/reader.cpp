@@ -280,7 +280,7 @@ std::string TableReader::badChoiceMessage(const std::string& value,
   for (std::size_t i = 0; i < names.size(); ++i)
     list += (i == 0 ? "'" : i + 1 == names.size() ? " or '" : ", '") + names[i] + "'";
   const std::string best = closestMatch(value, names);
-  return fmt::format("'{}' is not one of {}{}", value, list,
+  return fmt::format("'{}' is not one of {}{}", shown(value), list,
                      best.empty() ? "" : "; did you mean '" + best + "'?");
 }
 
@@ -295,8 +295,8 @@ void TableReader::finish() {
                  fmt::format("key '{}' does not apply {}", name, other->second));
       continue;
     }
-    m_sink.add(k.source(), keyPath(name),
-               fmt::format("unknown key '{}' {}{}", name, where(), didYouMean(name, m_known)));
+    m_sink.add(k.source(), keyPath(shown(name)),
+               fmt::format("unknown key '{}' {}{}", shown(name), where(), didYouMean(name, m_known)));
   }
 }
 

@@ -2,7 +2,8 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // Edit distance and suggestions (suggest.h). The distance is the textbook
-// two-row dynamic programme; the words are scenario keys, so O(n m) is nothing.
+// two-row dynamic programme; the words are scenario keys, so O(n m) is nothing
+// once words longer than kMaxSuggestLength are left out.
 #include "scenario/suggest.h"
 
 #include <algorithm>
@@ -28,7 +29,10 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
   constexpr int kMaxEdits = 3;
   std::string best;
   int bestDistance = kMaxEdits + 1;
+  if (word.size() > kMaxSuggestLength) return best;
   for (const std::string& c : candidates) {
+    const std::size_t gap = c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+    if (c.size() > kMaxSuggestLength || gap > static_cast<std::size_t>(kMaxEdits)) continue;
     const int d = editDistance(word, c);
     if (d < bestDistance && d < static_cast<int>(word.size())) {
       best = c;
@@ -36,6 +40,12 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
     }
   }
   return best;
+}
+
+std::string shown(std::string_view word) {
+  if (word.size() <= kMaxSuggestLength) return std::string(word);
+  return std::string(word.substr(0, kMaxSuggestLength - 16)) + "... (" +
+         std::to_string(word.size()) + " characters)";
 }
 
 std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -166,6 +167,27 @@ TEST(ScenarioHostile, SpecimenFileMustBeARegularFile) {
                                                  "file = \"/dev/zero\"\n[stop]\nsteps = 1\n");
   const ParseResult r = parseScenario(path, {});
   EXPECT_TRUE(has(r, path, 3, "specimen file '/dev/zero' is not a regular file")) << allErrors(r);
+}
+
+TEST(ScenarioHostile, HugeNamesAreNeitherComparedNorEchoedWhole) {
+  ScratchDir dir;
+  const std::string mib(std::size_t(1) << 20, 'g');
+  const std::string path = dir.write(
+      "top.toml", "include = [\"" + kBadDir + "common/base.toml\"]\n" + std::string(1 << 20, 'k') +
+                      " = 1\n[[group]]\nname = \"" + mib + "\"\nmaterial = \"glass\"\n"
+                      "region = { shape = \"rectangle\", min = [0, 0], max = [1e-6, 1e-6] }\n"
+                      "[[bonds.rule]]\ngroups = [\"" + std::string(1 << 20, 'q') +
+                      "\", \"fibre\"]\nmodel = \"contact_bond\"\nmodulus = 1e9\n"
+                      "tensile_strength = 1\nshear_strength = 1\n");
+  const auto start = std::chrono::steady_clock::now();
+  const ParseResult r = parseScenario(path, {});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 5.0);  // an edit distance of two 1 MiB names would take hours
+  ASSERT_EQ(r.errors.size(), 2u) << allErrors(r);
+  EXPECT_TRUE(has(r, path, 2, "unknown key 'kkkk")) << allErrors(r);
+  EXPECT_TRUE(has(r, path, 8, "(1048576 characters)")) << allErrors(r);  // the rule's group
+  for (const Diagnostic& d : r.errors) EXPECT_LT(formatDiagnostic(d).size(), 600u) << allErrors(r);
 }
 
 }  // namespace
