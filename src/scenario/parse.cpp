@@ -73,6 +73,23 @@ bool checkNames(TableReader& r, std::string_view key, const std::vector<std::str
 
 namespace {
 
+// Materials and groups per scenario: the contact-law table is groups x
+// groups, and no composite has anywhere near this many phases.
+constexpr std::size_t kMaxMaterials = 256;
+constexpr std::size_t kMaxGroups = 256;
+
+// True for the entries up to `limit`; the first one beyond it is reported.
+bool withinLimit(TableReader& q, const std::string& path, std::size_t& count, std::size_t limit,
+                 std::string_view what) {
+  if (++count <= limit) return true;
+  if (count == limit + 1)
+    q.sink().add(q.table().source(), path,
+                 fmt::format("more than {0} [[{1}]] entries: a scenario may have at most {0} {1}s "
+                             "(this is entry {2})",
+                             limit, what, count));
+  return false;
+}
+
 void readWorld(TableReader& top, ScenarioDef& s) {
   const toml::table* t = top.subtable("world");
   if (!t) return;
@@ -117,8 +134,10 @@ bool readName(TableReader& q, std::string& name,
 
 void readMaterials(TableReader& top, ScenarioDef& s, std::vector<std::string>& names) {
   std::vector<std::pair<std::string, const toml::node*>> seen;
+  std::size_t count = 0;
   forEachEntry(top, "material", [&](const toml::table& t, const std::string& path) {
     TableReader q(top.sink(), t, path);
+    if (!withinLimit(q, path, count, kMaxMaterials, "material")) return;
     MaterialDef m;
     if (readName(q, m.name, seen, "material")) names.push_back(m.name);
     q.real("density", m.density, quantity::kDensity, Bounds::positive());
@@ -150,8 +169,10 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
   std::vector<std::pair<std::string, const toml::node*>> seen;
   const toml::table* rest = nullptr;  // the group without a region
   std::string restName;
+  std::size_t count = 0;
   forEachEntry(top, "group", [&](const toml::table& t, const std::string& path) {
     TableReader q(top.sink(), t, path);
+    if (!withinLimit(q, path, count, kMaxGroups, "group")) return;
     GroupDef g;
     if (readName(q, g.name, seen, "group")) names.push_back(g.name);
     if (q.text("material", g.material, Need::Required))

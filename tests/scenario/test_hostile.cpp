@@ -190,5 +190,32 @@ TEST(ScenarioHostile, HugeNamesAreNeitherComparedNorEchoedWhole) {
   for (const Diagnostic& d : r.errors) EXPECT_LT(formatDiagnostic(d).size(), 600u) << allErrors(r);
 }
 
+TEST(ScenarioHostile, AbsurdGroupCountsAreRefusedAtTheFirstEntryBeyondTheLimit) {
+  ScratchDir dir;
+  // 20 000 groups would fill a 20 000 x 20 000 contact-law table.
+  std::string text = "include = [\"" + kBadDir + "common/base.toml\"]\n";  // fibre, matrix
+  for (int g = 0; g < 20000; ++g)
+    text += "[[group]]\nname = \"g" + std::to_string(g) +
+            "\"\nmaterial = \"glass\"\nregion = { shape = \"rectangle\", min = [0, 0], "
+            "max = [1e-6, 1e-6] }\n";
+  const std::string path = dir.write("groups.toml", text);
+  const auto start = std::chrono::steady_clock::now();
+  const ParseResult r = parseScenario(path, {});
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
+  // The including file's 20 000 come after base.toml's 2: entry 257 is g254,
+  // whose [[group]] header is at line 2 + 4 * 254.
+  EXPECT_TRUE(has(r, path, 2 + 4 * 254, "a scenario may have at most 256 groups")) << allErrors(r);
+  EXPECT_EQ(r.errors[0].key, "group[256]");
+
+  std::string materials = "include = [\"" + kBadDir + "common/base.toml\"]\n";  // glass
+  for (int m = 0; m < 300; ++m)
+    materials += "[[material]]\nname = \"m" + std::to_string(m) + "\"\ncontact_modulus = 1e9\n";
+  const std::string mpath = dir.write("materials.toml", materials);
+  const ParseResult rm = parseScenario(mpath, {});
+  ASSERT_EQ(rm.errors.size(), 1u) << allErrors(rm);
+  EXPECT_TRUE(has(rm, mpath, 2 + 3 * 255, "at most 256 materials")) << allErrors(rm);
+}
+
 }  // namespace
 }  // namespace debond
