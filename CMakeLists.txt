@@ -7,6 +7,9 @@ option(DEBOND_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(DEBOND_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(DEBOND_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
 option(DEBOND_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+# A configuration of its own (clang, see fuzz/run.sh): only the scenario
+# parser and its libFuzzer target, with the sanitizers.
+option(DEBOND_FUZZ "Build only the scenario parser's fuzz target (clang, libFuzzer)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,13 +19,15 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+if(NOT DEBOND_FUZZ)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+endif()
 
 # Common compile settings for every target of the project.
 add_library(debond_options INTERFACE)
@@ -50,6 +55,17 @@ if(DEBOND_SANITIZE)
   target_link_options(debond_options INTERFACE -fsanitize=address,undefined)
 endif()
 target_compile_definitions(debond_options INTERFACE DEBOND_VERSION="${PROJECT_VERSION}")
+
+if(DEBOND_FUZZ)
+  # Coverage for libFuzzer in every library the target links; undefined
+  # behaviour aborts, so that the fuzzer counts it as a crash.
+  target_compile_options(debond_options INTERFACE -g -fno-omit-frame-pointer
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  target_link_options(debond_options INTERFACE -fsanitize=address,undefined)
+  include(src/scenario/sources.cmake)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 # Each layer lists its own sources in a sources.cmake beside them.
 include(src/engine.cmake)

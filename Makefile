@@ -8,7 +8,10 @@ RUN_DIR ?= runs
 # more than it gains on a 2-core machine (see DESIGN.md, Performance).
 RUN_THREADS ?= 1
 
-.PHONY: all deps configure build run test bench clean
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 600
+
+.PHONY: all deps configure build run test bench fuzz clean
 
 all: build
 
@@ -32,6 +35,11 @@ test: build
 
 bench: build
 	@bash bench/run_all.sh $(BUILD)
+
+# The scenario parser under libFuzzer with the sanitizers (clang-14), in a
+# build folder of its own; fails when the fuzzer finds a crash.
+fuzz:
+	@bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 clean:
 	rm -rf $(BUILD)

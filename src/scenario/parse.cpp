@@ -326,11 +326,12 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
 
 }  // namespace
 
-ParseResult parseScenario(const std::string& path, const std::vector<std::string>& overrides) {
+ParseResult parseScenario(const std::string& path, const std::vector<std::string>& overrides,
+                          const ParseOptions& options) {
   DiagnosticSink sink(path);
   ParseResult result;
   try {
-    std::optional<toml::table> root = loadScenarioTree(path, sink);
+    std::optional<toml::table> root = loadScenarioTree(path, sink, options.allowIncludes);
     if (root) {
       applyOverrides(*root, overrides, sink);
       ScenarioDef s;

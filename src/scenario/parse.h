@@ -34,11 +34,19 @@ struct ParseResult {
   std::vector<Diagnostic> errors;
 };
 
+/// How parseScenario may reach outside the one file.
+struct ParseOptions {
+  /// When false, any `include` is an error at its position (for reading
+  /// untrusted text, such as a fuzzer's, without touching other files).
+  bool allowIncludes = true;
+};
+
 /// Reads the scenario at `path`, merges its includes (the including file's
 /// keys win), applies `overrides` ("a.b.c=value", the value a TOML value or
 /// else a bare string; array elements as "bonds.rule[1].modulus=3e9"), and
 /// validates the result. Never throws.
-ParseResult parseScenario(const std::string& path, const std::vector<std::string>& overrides);
+ParseResult parseScenario(const std::string& path, const std::vector<std::string>& overrides,
+                          const ParseOptions& options = {});
 
 /// "file:line:col: key: message" (the key part is left out when empty).
 std::string formatDiagnostic(const Diagnostic& d);

@@ -216,7 +216,7 @@ struct IncludeItem {
 // that led here (identity paths), for cycle detection; `display` the chain as written.
 std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>& chain,
                                     std::vector<std::string>& display, DiagnosticSink& sink,
-                                    const IncludeItem* from) {
+                                    const IncludeItem* from, bool allowIncludes) {
   // Regular files only: a device (/dev/zero) or a FIFO would be read forever.
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -284,6 +284,10 @@ std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>&
 
   // Later includes win over earlier ones, so fill from the last one first.
   for (auto it = items.rbegin(); it != items.rend(); ++it) {
+    if (!allowIncludes) {
+      sink.add(it->source, "include", fmt::format("includes are not read here ('{}')", it->path));
+      continue;
+    }
     const fs::path target = fs::path(it->path).is_absolute()
                                 ? fs::path(it->path)
                                 : (path.parent_path() / it->path).lexically_normal();
@@ -296,7 +300,8 @@ std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>&
     }
     chain.push_back(id);
     display.push_back(target.string());
-    std::optional<toml::table> included = loadFile(target, chain, display, sink, &*it);
+    std::optional<toml::table> included =
+        loadFile(target, chain, display, sink, &*it, allowIncludes);
     chain.pop_back();
     display.pop_back();
     if (included) fillMissing(table, *included);
@@ -451,11 +456,12 @@ void applyOne(toml::table& root, const std::string& text, int ordinal, Diagnosti
 
 }  // namespace
 
-std::optional<toml::table> loadScenarioTree(const std::string& path, DiagnosticSink& sink) {
+std::optional<toml::table> loadScenarioTree(const std::string& path, DiagnosticSink& sink,
+                                            bool allowIncludes) {
   const fs::path top(path);
   std::vector<fs::path> chain{identityPath(top)};
   std::vector<std::string> display{top.string()};
-  return loadFile(top, chain, display, sink, nullptr);
+  return loadFile(top, chain, display, sink, nullptr, allowIncludes);
 }
 
 void applyOverrides(toml::table& root, const std::vector<std::string>& overrides,

@@ -33,8 +33,10 @@ inline constexpr const char* kCommandLine = "<command line>";
 
 /// The merged tree of `path` and its includes; nullopt when the top file
 /// cannot be read or is not valid TOML (the reason is in `sink`). Problems in
-/// included files are reported and that include is skipped.
-std::optional<toml::table> loadScenarioTree(const std::string& path, DiagnosticSink& sink);
+/// included files are reported and that include is skipped. With
+/// `allowIncludes` false every include is reported and none is read.
+std::optional<toml::table> loadScenarioTree(const std::string& path, DiagnosticSink& sink,
+                                            bool allowIncludes = true);
 
 /// Applies "a.b[1].c=value" overrides in order (a later one wins); malformed
 /// ones are reported against "<command line>", line = the override's ordinal.

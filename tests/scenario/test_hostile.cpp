@@ -217,5 +217,16 @@ TEST(ScenarioHostile, AbsurdGroupCountsAreRefusedAtTheFirstEntryBeyondTheLimit) 
   EXPECT_TRUE(has(rm, mpath, 2 + 3 * 255, "at most 256 materials")) << allErrors(rm);
 }
 
+TEST(ScenarioHostile, IncludesCanBeRefused) {
+  // The fuzzer's mode: text that names other files reads none of them.
+  ScratchDir dir;
+  const std::string path = dir.write("top.toml", "name = \"x\"\ninclude = [\"/etc/passwd\"]\n");
+  ParseOptions options;
+  options.allowIncludes = false;
+  const ParseResult r = parseScenario(path, {}, options);
+  EXPECT_TRUE(has(r, path, 2, "includes are not read here ('/etc/passwd')")) << allErrors(r);
+  for (const Diagnostic& d : r.errors) EXPECT_EQ(d.file, path) << allErrors(r);
+}
+
 }  // namespace
 }  // namespace debond
