@@ -2,7 +2,10 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // `debond check` (validate a scenario and print it resolved, running
-// nothing) and `debond info` (summary of a finished run).
+// nothing) and `debond info` (summary of a finished run). check validates
+// what run does before its first step: the parse, then the specimen built
+// (packed, grouped, bonded, loaded) exactly as run builds it, so that what
+// check accepts, run does not refuse.
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -25,6 +28,13 @@ int checkCommand(const std::string& scenario, const std::vector<std::string>& ov
   const ParseResult parsed = parseScenario(scenario, overrides);
   if (!parsed.scenario) {
     for (const auto& d : parsed.errors) fmt::print(stderr, "{}\n", formatDiagnostic(d));
+    return 2;
+  }
+  const BuildResult built = buildWorld(*parsed.scenario);
+  if (!built.errors.empty()) {
+    for (const auto& e : built.errors) fmt::print(stderr, "{}\n", e);
+    fmt::print(stderr, "debond: the scenario cannot be built ({} problem(s)).\n",
+               built.errors.size());
     return 2;
   }
   fmt::print("{}", formatScenario(*parsed.scenario));

@@ -296,7 +296,7 @@ int runCommand(const RunOptions& opt) {
   fmt::print("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
   BuildResult built = buildWorld(def);
   if (!built.errors.empty()) {
-    for (const auto& e : built.errors) fmt::print(stderr, "{}: {}\n", opt.scenario, e);
+    for (const auto& e : built.errors) fmt::print(stderr, "{}\n", e);  // each names its file
     fmt::print(stderr, "debond: the scenario cannot be built; nothing was run or written.\n");
     return 2;
   }

@@ -239,7 +239,7 @@ ScenarioDef tensionScenario(const CalibrationTargets& t, const MicroParams& p) {
   s.viscousDamping = 0;
   s.timeStepSafety = sp.timeStepSafety;
   s.materials.push_back(materialDef(t, p));
-  s.groups.push_back({t.group, t.name, std::nullopt});
+  s.groups.push_back({t.group, t.name, std::nullopt, {}, {}});
   s.specimen.kind = SpecimenDef::Kind::Random;
   s.specimen.region.shape = RegionDef::Shape::Rectangle;
   s.specimen.region.min = {0, 0};

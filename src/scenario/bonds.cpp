@@ -153,6 +153,7 @@ void readBonds(TableReader& top, const std::vector<std::string>& groups, Scenari
   forEachEntry(r, "rule", [&](const toml::table& entry, const std::string& path) {
     TableReader q(r.sink(), entry, path);
     BondDef d;
+    d.at = q.position();
     readRule(q, groups, d);
     q.finish();
     if (!d.groupA.empty()) {

@@ -29,6 +29,7 @@ void readSelection(TableReader& r, const std::vector<std::string>& groups, Selec
 
 void readBoundary(TableReader& r, const std::vector<std::string>& groups, BoundaryDef& b) {
   r.text("name", b.name);
+  b.at = r.position("select");
   readSelection(r, groups, b.select);
   std::vector<std::string> fix;
   if (r.stringList("fix", fix, Need::Required)) {
@@ -150,6 +151,7 @@ void readBlade(TableReader& r, BladeDef& b) {
   const toml::table* t = r.subtable("blade");
   if (!t) return;
   TableReader q(r.sink(), *t, r.keyPath("blade"));
+  b.at = q.position();
   b.enabled = true;
   q.boolean("enabled", b.enabled);
   q.choice("style", b.style, {{"vertical", "vertical"}, {"inclined", "inclined"}});

@@ -174,6 +174,8 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
     TableReader q(top.sink(), t, path);
     if (!withinLimit(q, path, count, kMaxGroups, "group")) return;
     GroupDef g;
+    g.at = q.position();
+    g.regionAt = q.position("region");
     if (readName(q, g.name, seen, "group")) names.push_back(g.name);
     if (q.text("material", g.material, Need::Required))
       checkNames(q, "material", {g.material}, materials, "material", false);
@@ -198,6 +200,9 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   const toml::table* t = top.subtable("specimen", Need::Required);
   if (!t) return;
   TableReader r(top.sink(), *t, "specimen");
+  sp.at = r.position();
+  sp.regionAt = r.position("region");
+  sp.fileAt = r.position("file");
   using Kind = SpecimenDef::Kind;
   const std::vector<std::pair<std::string, Kind>> kinds = {{"random", Kind::Random},
                                                            {"hexagonal", Kind::Hexagonal},
@@ -225,7 +230,9 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
       r.error(r.has("radius_min") ? "radius_min" : "radius_max",
               fmt::format("radius_min ({} m) is larger than radius_max ({} m)", sp.radiusMin,
                           sp.radiusMax));
-    r.real("porosity", sp.porosity, quantity::kNumber, Bounds::range(0, 0.5, true, true));
+    // The packer's range (PackingParams::validate): looser is not a packing
+    // the front can hold, denser not one it can reach.
+    r.real("porosity", sp.porosity, quantity::kNumber, Bounds::range(0.05, 0.4, false, false));
     std::int64_t seed = static_cast<std::int64_t>(sp.seed);
     if (r.integer("seed", seed, Bounds::nonNegative())) sp.seed = static_cast<std::uint64_t>(seed);
   } else {
@@ -238,7 +245,10 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   else
     r.notHere("radius", notHere + " (it is a key of kinds 'hexagonal' and 'square')");
   if (file) {
-    if (r.text("file", sp.file, hasKind ? Need::Required : Need::Optional)) {
+    const bool given = r.text("file", sp.file, hasKind ? Need::Required : Need::Optional);
+    if (given && sp.file.empty()) {
+      r.error("file", "specimen.file is empty: name a saved specimen (.dbw)");
+    } else if (given) {
       // Relative to the file that gives the key; stored absolute, so that
       // formatScenario's output means the same file wherever it is written.
       const toml::source_region& src = r.table().get("file")->source();

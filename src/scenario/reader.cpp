@@ -99,6 +99,17 @@ std::string TableReader::where() const {
   return m_path.empty() ? "at the top level" : "in [" + m_path + "]";
 }
 
+SourcePos TableReader::position(std::string_view key) const {
+  const toml::node* n = key.empty() ? nullptr : m_table.get(key);
+  const toml::source_region& where = n ? n->source() : m_table.source();
+  SourcePos p;
+  p.file = where.path ? *where.path : m_sink.topFile();
+  p.line = static_cast<int>(where.begin.line);
+  p.column = static_cast<int>(where.begin.column);
+  p.key = key.empty() ? m_path : keyPath(key);
+  return p;
+}
+
 const toml::node* TableReader::node(std::string_view key) {
   if (std::find(m_known.begin(), m_known.end(), key) == m_known.end())
     m_known.emplace_back(key);

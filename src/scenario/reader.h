@@ -81,6 +81,9 @@ class TableReader {
   std::string where() const;
   bool has(std::string_view key) const { return m_table.contains(key); }
 
+  /// Where `key` is (its value; the table when absent or when `key` is
+  /// empty), with its key path, for set-up's messages.
+  SourcePos position(std::string_view key = {}) const;
   /// The node of a key (nullptr when absent), marking the key as known.
   const toml::node* node(std::string_view key);
   /// An error about `key`: at its value when present, else at the table.

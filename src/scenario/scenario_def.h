@@ -17,6 +17,18 @@
 
 namespace debond {
 
+/// Where a table or key of the scenario was written, so that what set-up
+/// finds wrong (a group region that holds no particles) names its file, line
+/// and key. Not part of the scenario's meaning: any two compare equal, so
+/// that a scenario and its formatted text are still the same ScenarioDef.
+struct SourcePos {
+  std::string file;             ///< empty when the def was not read from a file
+  int line = 0, column = 0;
+  std::string key;              ///< key path, e.g. "group[1].region"
+
+  friend bool operator==(const SourcePos&, const SourcePos&) { return true; }
+};
+
 /// A region in a scenario: a primitive or a boolean combination.
 struct RegionDef {
   enum class Shape { Rectangle, Ellipse, HalfEllipse, Union, Difference };
@@ -46,6 +58,7 @@ struct GroupDef {
   std::string name;
   std::string material;         ///< a MaterialDef name
   std::optional<RegionDef> region;  ///< particles whose centre lies here; none = the rest
+  SourcePos at, regionAt;       ///< the [[group]] entry; its region (the entry when none)
 
   friend bool operator==(const GroupDef&, const GroupDef&) = default;
 };
@@ -60,6 +73,7 @@ struct SpecimenDef {
   std::uint64_t seed = 1;
   Real radius = 0;              ///< lattice radius (unit: m)
   std::string file;             ///< saved specimen (kind File)
+  SourcePos at, regionAt, fileAt;  ///< [specimen], its region, its file
 
   friend bool operator==(const SpecimenDef&, const SpecimenDef&) = default;
 };
@@ -87,6 +101,7 @@ struct BondDef {
   /// Bond only the pairs whose contact point lies inside (e.g. the DCB's
   /// initial crack leaves part of the interface unbonded); none = anywhere.
   std::optional<RegionDef> region;
+  SourcePos at;                 ///< the [[bonds.rule]] entry
 
   friend bool operator==(const BondDef&, const BondDef&) = default;
 };
@@ -106,6 +121,7 @@ struct BoundaryDef {
   bool fixVx = false, fixVy = false, fixSpin = false;
   Vec2 velocity;                ///< prescribed value of fixed components (unit: m/s)
   Real spin = 0;                ///< (unit: rad/s)
+  SourcePos at;                 ///< its `select`
 
   friend bool operator==(const BoundaryDef&, const BoundaryDef&) = default;
 };
@@ -135,6 +151,7 @@ struct BladeDef {
   Real travel = 50e-6;              ///< (unit: m)
   Real stiffnessFactor = 10;        ///< x the stiffest particle contact
   Real friction = 0.2;
+  SourcePos at;                 ///< [blade]
 
   friend bool operator==(const BladeDef&, const BladeDef&) = default;
 };

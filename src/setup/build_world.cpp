@@ -44,6 +44,23 @@ Region toRegion(const RegionDef& d) {
 
 namespace {
 
+/// "file:line:col: key: message", the form of the parser's diagnostics, for a
+/// problem set-up finds with a table or key of the scenario; "file: message"
+/// when only the file is known.
+std::string at(const SourcePos& p, std::string_view message) {
+  const std::string key = p.key.empty() ? std::string() : p.key + ": ";
+  if (p.file.empty()) return key + std::string(message);
+  if (p.line <= 0) return fmt::format("{}: {}{}", p.file, key, message);
+  return fmt::format("{}:{}:{}: {}{}", p.file, p.line, p.column, key, message);
+}
+
+/// The scenario file itself, for problems that no one table causes.
+SourcePos whole(const ScenarioDef& def) {
+  SourcePos p;
+  p.file = def.file;
+  return p;
+}
+
 const MaterialDef* findMaterial(const ScenarioDef& def, const std::string& name) {
   for (const auto& m : def.materials)
     if (m.name == name) return &m;
@@ -138,7 +155,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
   for (const auto& bc : def.boundaries) {
     const auto chosen = select(w, bc.select);
     if (chosen.empty()) {
-      fail(fmt::format("boundary '{}' selects no particles", bc.name));
+      fail(at(bc.at, fmt::format("boundary '{}' selects no particles", bc.name)));
       continue;
     }
     ParticleStore& P = w.particles;
@@ -163,7 +180,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
 
   // Walls need the contact stiffness for their default; a first neighbour
   // list gives it.
-  for (auto& e : initialize(w)) fail(e);
+  for (auto& e : initialize(w)) fail(at(whole(def), e));
   if (!out.errors.empty()) return;
   const Real kRef = stiffestContact(w);
   for (const auto& wd : def.walls) {
@@ -180,7 +197,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
   if (def.blade.enabled) {
     const BladeGeometry blade = placeBlade(w, def.blade);
     if (!blade.error.empty()) {
-      fail(blade.error);
+      fail(at(def.blade.at, blade.error));
       return;
     }
     Wall wall;
@@ -215,14 +232,14 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
                                     blade.tip.x * 1e6, blade.tip.y * 1e6));
   }
   if (!def.walls.empty() || def.blade.enabled)
-    for (auto& e : initialize(w)) fail(e);
+    for (auto& e : initialize(w)) fail(at(whole(def), e));
 }
 
 /// A saved specimen (kind = "file"): particles, groups, contact laws and
 /// bonds come from the file; the scenario adds its loading.
 BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   if (const std::string err = loadWorld(def.specimen.file, out.world); !err.empty()) {
-    out.errors.push_back(err);
+    out.errors.push_back(at(def.specimen.fileAt, err));
     return out;
   }
   restoreDerived(out.world);
@@ -257,12 +274,12 @@ BuildResult buildWorld(const ScenarioDef& def) {
   s.sortInterval = def.sortInterval;
 
   // Groups and their materials.
-  if (def.groups.empty()) fail("the scenario defines no [[group]]");
+  if (def.groups.empty()) fail(at(whole(def), "the scenario defines no [[group]]"));
   std::vector<const MaterialDef*> material;
   for (const auto& g : def.groups) {
     w.group(g.name);
     const MaterialDef* m = findMaterial(def, g.material);
-    if (!m) fail(fmt::format("group '{}' names unknown material '{}'", g.name, g.material));
+    if (!m) fail(at(g.at, fmt::format("group '{}' names unknown material '{}'", g.name, g.material)));
     material.push_back(m);
   }
   if (!out.errors.empty()) return out;
@@ -280,7 +297,7 @@ BuildResult buildWorld(const ScenarioDef& def) {
     pp.sizes = SizeDistribution::uniform(sp.radiusMin, sp.radiusMax);
     pp.porosity = sp.porosity;
     pp.seed = sp.seed;
-    for (auto& e : pp.validate()) fail("specimen: " + e);
+    for (auto& e : pp.validate()) fail(at(sp.at, e));
     if (!out.errors.empty()) return out;
     Packing packing = packDiscs(region, pp);
     pos = std::move(packing.pos);
@@ -301,7 +318,7 @@ BuildResult buildWorld(const ScenarioDef& def) {
     return buildFromSpecimenFile(def, std::move(out));
   }
   if (pos.empty()) {
-    fail("the specimen region contains no particles");
+    fail(at(sp.regionAt, "the specimen region holds no particles"));
     return out;
   }
   std::vector<GroupRule> rules;
@@ -319,7 +336,11 @@ BuildResult buildWorld(const ScenarioDef& def) {
     ++perGroup[std::size_t(groupOf[p])];
   }
   for (std::size_t g = 0; g < def.groups.size(); ++g) {
-    if (perGroup[g] == 0) fail(fmt::format("group '{}' holds no particles", def.groups[g].name));
+    if (perGroup[g] == 0)
+      fail(at(def.groups[g].regionAt,
+              fmt::format("group '{}' holds no particles{}", def.groups[g].name,
+                          def.groups[g].region ? ": no particle centre lies in its region"
+                                               : ": the other groups' regions take them all")));
     else out.notes.push_back(fmt::format("group {}: {} particles", def.groups[g].name, perGroup[g]));
   }
   if (!out.errors.empty()) return out;
@@ -332,7 +353,7 @@ BuildResult buildWorld(const ScenarioDef& def) {
       if (name == "*") return BondRule::kAnyGroup;
       for (std::int32_t g = 0; g < w.groupCount(); ++g)
         if (w.groupNames[std::size_t(g)] == name) return g;
-      fail(fmt::format("bond rule names unknown group '{}'", name));
+      fail(at(b.at, fmt::format("bond rule names unknown group '{}'", name)));
       return BondRule::kAnyGroup;
     };
     r.groupA = groupId(b.groupA);
@@ -340,7 +361,8 @@ BuildResult buildWorld(const ScenarioDef& def) {
     r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
     r.params = toBondParams(b);
     if (b.region) r.where = [region = toRegion(*b.region)](Vec2 x) { return region.contains(x); };
-    for (auto& e : validateBondParams(r.params)) fail(fmt::format("bond rule '{}': {}", r.kind, e));
+    for (auto& e : validateBondParams(r.params))
+      fail(at(b.at, fmt::format("bond rule '{}': {}", r.kind, e)));
     bondRules.push_back(r);
   }
   if (!out.errors.empty()) return out;

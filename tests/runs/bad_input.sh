@@ -23,4 +23,17 @@ timeout 20 "$debond" check "$tmp/pipe.toml" > "$tmp/log3" 2>&1
 rc=$?
 [ $rc -eq 2 ] || { echo "FIFO scenario: exit code $rc, expected 2"; cat "$tmp/log3"; exit 1; }
 grep -q "pipe.toml' is not a regular file" "$tmp/log3" || { echo "FIFO: no clear message"; cat "$tmp/log3"; exit 1; }
+# What only building the specimen finds (a group region that holds no
+# particle): check refuses it as run does, both naming file:line and key.
+empty="$root/tests/scenario/bad/group_region_empty.toml"
+where="group_region_empty.toml:10:[0-9]*: group\[0\]\.region: group 'fibre' holds no particles"
+"$debond" check "$empty" > "$tmp/log4" 2>&1
+rc=$?
+[ $rc -eq 2 ] || { echo "check, empty group: exit code $rc, expected 2"; cat "$tmp/log4"; exit 1; }
+grep -q "$where" "$tmp/log4" || { echo "check, empty group: no file:line and key"; cat "$tmp/log4"; exit 1; }
+"$debond" run "$empty" -o "$tmp/empty" > "$tmp/log5" 2>&1
+rc=$?
+[ $rc -eq 2 ] || { echo "run, empty group: exit code $rc, expected 2"; cat "$tmp/log5"; exit 1; }
+grep -q "$where" "$tmp/log5" || { echo "run, empty group: no file:line and key"; cat "$tmp/log5"; exit 1; }
+[ -e "$tmp/empty" ] && { echo "a run folder was left behind for the empty group"; exit 1; }
 echo "bad input refused with exit 2, nothing written"

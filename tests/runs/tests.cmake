@@ -4,3 +4,5 @@ foreach(t check_shipped bad_input kill_resume vtu_run)
   add_test(NAME Run.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runs/${t}.sh $<TARGET_FILE:debond> ${PROJECT_SOURCE_DIR})
   set_tests_properties(Run.${t} PROPERTIES TIMEOUT 300)
 endforeach()
+# check builds each specimen as run does: the microbond ones pack for tens of seconds.
+set_tests_properties(Run.check_shipped PROPERTIES TIMEOUT 900)

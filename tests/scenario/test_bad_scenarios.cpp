@@ -6,12 +6,15 @@
 // diagnostics (one, unless noted), one of which has the expected file, line,
 // key path and message fragment; and parseScenario must return no scenario.
 // Most files include bad/common/base.toml, a valid scenario, so that the one
-// mistake is all there is.
+// mistake is all there is. The files of kBuildCases parse, but building their
+// specimen (as run and check do) fails: set-up's errors must name the file,
+// line and key just as the parser's do.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "scenario/parse.h"
+#include "setup/build_world.h"
 
 namespace debond {
 namespace {
@@ -39,7 +42,7 @@ const BadCase kCases[] = {
      "'3 GPa' is a pressure, but this key takes a length (m)"},
     {"unit_unknown", 4, "specimen.radius_max", "unknown unit 'furlong'"},
     {"negative_radius", 4, "specimen.radius_min", "must be > 0"},
-    {"porosity_range", 4, "specimen.porosity", "must be in (0, 0.5), got 0.6"},
+    {"porosity_range", 4, "specimen.porosity", "must be in [0.05, 0.4], got 0.6"},
     {"friction_too_high", 5, "material[0].friction", "must be in [0, 10], got 12"},
     {"friction_negative", 5, "wall[0].friction", "must be in [0, 10], got -0.1"},
     {"rmin_above_rmax", 4, "specimen.radius_min", "is larger than radius_max"},
@@ -95,6 +98,17 @@ const BadCase kCases[] = {
     {"name_with_slash", 2, "name", "must be a plain folder name"},
     {"vector_length", 4, "world.gravity", "expected [x, y]"},
     {"number_as_string", 4, "specimen.porosity", "write the number without quotes"},
+    {"porosity_unreachable", 4, "specimen.porosity", "must be in [0.05, 0.4], got 0.45"},
+    {"specimen_file_empty", 11, "specimen.file", "specimen.file is empty"},
+};
+
+// Parse, then fail to build; `key` and `fragment` are looked for in the message.
+const BadCase kBuildCases[] = {
+    {"group_region_empty", 10, "group[0].region",
+     "group 'fibre' holds no particles: no particle centre lies in its region"},
+    {"boundary_selects_nothing", 18, "boundary[0].select", "boundary 'grip' selects no particles"},
+    {"specimen_region_empty", 13, "specimen.region", "the specimen region holds no particles"},
+    {"specimen_file_crafted", 13, "specimen.file", "common/crafted.dbw"},
 };
 
 class ScenarioBadFile : public ::testing::TestWithParam<BadCase> {};
@@ -124,13 +138,42 @@ INSTANTIATE_TEST_SUITE_P(All, ScenarioBadFile, ::testing::ValuesIn(kCases),
                            return std::string(info.param.file);
                          });
 
+class ScenarioBadBuild : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(ScenarioBadBuild, ReportsTheMistakeWhereItIs) {
+  const BadCase& c = GetParam();
+  const std::string path = kBadDir + c.file + ".toml";
+  ASSERT_TRUE(std::filesystem::exists(path)) << path;
+  const ParseResult r = parseScenario(path, {});
+  ASSERT_TRUE(r.scenario.has_value()) << "expected to parse";
+  const BuildResult built = buildWorld(*r.scenario);
+  std::string all;
+  for (const std::string& e : built.errors) all += "  " + e + "\n";
+  EXPECT_EQ(built.errors.size(), c.count) << all;
+  // "file:line:column: key: message", as the parser writes its diagnostics.
+  const std::string where = path + ":" + std::to_string(c.line) + ":";
+  const bool found = std::any_of(built.errors.begin(), built.errors.end(), [&](const std::string& e) {
+    const std::size_t key = e.find(": " + std::string(c.key) + ": ");
+    return e.starts_with(where) && key != std::string::npos && key > where.size() &&
+           e.find(c.fragment, key) != std::string::npos;
+  });
+  EXPECT_TRUE(found) << "expected " << where << "<column>: " << c.key << ": ..." << c.fragment
+                     << "...\ngot:\n" << all;
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ScenarioBadBuild, ::testing::ValuesIn(kBuildCases),
+                         [](const ::testing::TestParamInfo<BadCase>& info) {
+                           return std::string(info.param.file);
+                         });
+
 TEST(ScenarioBadFiles, EveryFileHasACase) {
   // A bad file without a row in the table would test nothing.
   for (const auto& entry : std::filesystem::directory_iterator(kBadDir)) {
     if (entry.path().extension() != ".toml") continue;
     const std::string stem = entry.path().stem().string();
-    const bool listed = std::any_of(std::begin(kCases), std::end(kCases),
-                                    [&](const BadCase& c) { return stem == c.file; });
+    const auto named = [&](const BadCase& c) { return stem == c.file; };
+    const bool listed = std::any_of(std::begin(kCases), std::end(kCases), named) ||
+                        std::any_of(std::begin(kBuildCases), std::end(kBuildCases), named);
     EXPECT_TRUE(listed) << stem;
   }
 }

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # Tests of the scenario parser. Suites are named Scenario*, so `ctest -R Scenario`
 # runs them. The scenario files they read live in tests/scenario/good and bad.
-set(DEBOND_TEST_LIBS debond_scenario)
+# The bad files that parse but cannot be built need set-up too.
+set(DEBOND_TEST_LIBS debond_scenario debond_setup)
 debond_add_test_exe(debond_tests_scenario
   scenario/test_bad_scenarios.cpp
   scenario/test_hostile.cpp
