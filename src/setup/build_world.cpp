@@ -61,6 +61,40 @@ SourcePos whole(const ScenarioDef& def) {
   return p;
 }
 
+/// Most particles a specimen may have: far above any specimen this code steps
+/// (the paper's microbond specimen has 7 600), far below what exhausts memory.
+constexpr double kMaxParticles = 20e6;
+
+/// A message when the region would hold more than kMaxParticles discs, from
+/// its area (the region's, times 1 - porosity, over the mean disc area; a
+/// lattice's over its cell area), before anything is packed. A region in
+/// metres with radii in micrometres asks for ~1e14 discs.
+std::string tooManyParticles(const SpecimenDef& sp, const Region& region) {
+  const double area = region.area();
+  double count = 0;
+  Real radius = sp.radius;
+  if (sp.kind == SpecimenDef::Kind::Random) {
+    const Real a = sp.radiusMin, b = sp.radiusMax;
+    count = area * (1 - sp.porosity) / (kPi * (a * a + a * b + b * b) / 3);  // E[pi r^2]
+    radius = a;
+  } else {
+    const Real cell = sp.kind == SpecimenDef::Kind::Square ? 4 * radius * radius
+                                                           : 2 * std::sqrt(Real(3)) * radius * radius;
+    count = area / cell;
+  }
+  if (!(count > kMaxParticles)) return {};
+  const Box box = region.bounds();
+  std::string message = fmt::format(
+      "the specimen would hold about {:.2g} particles, more than the limit of {:g} million: the "
+      "region is {:g} m x {:g} m and the smallest disc radius {:g} m",
+      count, kMaxParticles / 1e6, box.width(), box.height(), radius);
+  if (std::max(box.width(), box.height()) >= 0.1 && radius < 1e-3)
+    message += "; the region looks written in metres: did you mean um (e.g. \"400 um\")?";
+  else
+    message += "; use larger discs or a smaller region";
+  return message;
+}
+
 const MaterialDef* findMaterial(const ScenarioDef& def, const std::string& name) {
   for (const auto& m : def.materials)
     if (m.name == name) return &m;
@@ -292,6 +326,12 @@ BuildResult buildWorld(const ScenarioDef& def) {
   const Region region = toRegion(sp.region);
   std::vector<Vec2> pos;
   std::vector<Real> radius;
+  if (sp.kind != SpecimenDef::Kind::File) {
+    if (const std::string problem = tooManyParticles(sp, region); !problem.empty()) {
+      fail(at(sp.at, problem));
+      return out;
+    }
+  }
   if (sp.kind == SpecimenDef::Kind::Random) {
     PackingParams pp;
     pp.sizes = SizeDistribution::uniform(sp.radiusMin, sp.radiusMax);

@@ -109,6 +109,12 @@ const BadCase kBuildCases[] = {
     {"boundary_selects_nothing", 18, "boundary[0].select", "boundary 'grip' selects no particles"},
     {"specimen_region_empty", 13, "specimen.region", "the specimen region holds no particles"},
     {"specimen_file_crafted", 13, "specimen.file", "common/crafted.dbw"},
+    {"region_in_metres", 11, "specimen",
+     "about 1.4e+16 particles, more than the limit of 20 million: the region is 400 m x 200 m and "
+     "the smallest disc radius 1e-06 m; the region looks written in metres: did you mean um"},
+    {"lattice_too_fine", 11, "specimen",
+     "about 2.5e+07 particles, more than the limit of 20 million: the region is 0.01 m x 0.01 m "
+     "and the smallest disc radius 1e-06 m; use larger discs or a smaller region"},
 };
 
 class ScenarioBadFile : public ::testing::TestWithParam<BadCase> {};
