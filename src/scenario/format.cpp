@@ -164,8 +164,10 @@ std::string formatScenario(const ScenarioDef& s) {
   w.line("name", quote(s.name));
   w.line("type", quote(s.type));
 
+  // A saved specimen fixes the thickness, materials, groups and bonds.
+  const bool fromFile = s.specimen.kind == SpecimenDef::Kind::File;
   w.header("[world]");
-  w.line("thickness", num(s.thickness), "m");
+  if (!fromFile) w.line("thickness", num(s.thickness), "m");
   w.line("gravity", vec(s.gravity), "m/s^2");
   w.line("density_scale", num(s.densityScale));
   w.line("sort_interval", std::to_string(s.sortInterval), "neighbour rebuilds; 0 = never");
@@ -193,8 +195,10 @@ std::string formatScenario(const ScenarioDef& s) {
   }
   writeSpecimen(w, s.specimen);
 
-  w.header("[bonds]");
-  w.line("gap_tolerance", num(s.bondGapTolerance), "m");
+  if (!fromFile) {
+    w.header("[bonds]");
+    w.line("gap_tolerance", num(s.bondGapTolerance), "m");
+  }
   for (const BondDef& b : s.bonds) writeBond(w, b);
 
   for (const BoundaryDef& b : s.boundaries) {

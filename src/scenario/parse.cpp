@@ -49,8 +49,14 @@ void forEachEntry(TableReader& r, std::string_view key,
   }
 }
 
+const std::vector<std::string>& namesOfTheSpecimenFile() {
+  static const std::vector<std::string> none;
+  return none;
+}
+
 bool checkNames(TableReader& r, std::string_view key, const std::vector<std::string>& names,
                 const std::vector<std::string>& defined, std::string_view what, bool wildcard) {
+  if (&defined == &namesOfTheSpecimenFile()) return true;  // set-up checks them
   bool ok = true;
   const toml::node* n = r.table().get(key);
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -90,11 +96,22 @@ bool withinLimit(TableReader& q, const std::string& path, std::size_t& count, st
   return false;
 }
 
-void readWorld(TableReader& top, ScenarioDef& s) {
+// "key 'x' has no effect with specimen.kind = "file"", at the key.
+void noEffectWithFile(TableReader& r, std::string_view key) {
+  if (!r.node(key)) return;
+  r.error(key, fmt::format("key '{}' has no effect with specimen.kind = \"file\": the saved "
+                           "specimen fixes it",
+                           r.keyPath(key)));
+}
+
+void readWorld(TableReader& top, ScenarioDef& s, bool fromFile) {
   const toml::table* t = top.subtable("world");
   if (!t) return;
   TableReader r(top.sink(), *t, "world");
-  r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
+  if (fromFile)
+    noEffectWithFile(r, "thickness");
+  else
+    r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
   r.vec2("gravity", s.gravity, quantity::kAcceleration);
   r.real("density_scale", s.densityScale, quantity::kNumber, Bounds::positive());
   r.integer("sort_interval", s.sortInterval);
@@ -320,13 +337,24 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
   r.choice("type", s.type,
            {{"generic", "generic"}, {"tension", "tension"}, {"microbond", "microbond"},
             {"dcb", "dcb"}});
-  readWorld(r, s);
-  std::vector<std::string> materials, groups;
-  readMaterials(r, s, materials);
-  readGroups(r, s, materials, groups);
+  // The specimen first: a saved one (kind "file") brings its own particles,
+  // materials, groups, bonds and thickness, and the scenario may not give them.
   readSpecimen(r, s.specimen);
-  readBonds(r, groups, s);
-  readBoundaries(r, groups, s);
+  const toml::table* specimen = root.get_as<toml::table>("specimen");
+  const toml::node* kind = specimen ? specimen->get("kind") : nullptr;
+  const bool fromFile = kind && kind->value_exact<std::string>() == "file";
+  readWorld(r, s, fromFile);
+  std::vector<std::string> materials, groups;
+  if (fromFile) {
+    for (const char* key : {"material", "group", "bonds"}) noEffectWithFile(r, key);
+    // The boundaries' group names are those of the file: set-up checks them.
+    readBoundaries(r, namesOfTheSpecimenFile(), s);
+  } else {
+    readMaterials(r, s, materials);
+    readGroups(r, s, materials, groups);
+    readBonds(r, groups, s);
+    readBoundaries(r, groups, s);
+  }
   readWalls(r, s);
   readBlade(r, s.blade);
   readStop(r, s.stop);

@@ -28,6 +28,10 @@ void forEachEntry(TableReader& r, std::string_view key,
 /// "file:line" of a node, for "already defined at ..." messages.
 std::string positionOf(const toml::node& n);
 
+/// A list of names for checkNames that accepts every name: the group names
+/// of a saved specimen, which only set-up can check (it reads the file).
+const std::vector<std::string>& namesOfTheSpecimenFile();
+
 /// Checks that every name in `names` (at r's key `key`) is one of `defined`
 /// ("*" allowed when `wildcard`); reports the others with a suggestion.
 bool checkNames(TableReader& r, std::string_view key, const std::vector<std::string>& names,

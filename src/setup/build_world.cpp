@@ -278,6 +278,18 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   }
   restoreDerived(out.world);
   out.specimen = encodeWorld(out.world);
+  // The parser could not know the file's groups: check the boundaries' here.
+  const std::vector<std::string>& names = out.world.groupNames;
+  for (const auto& bc : def.boundaries)
+    for (const auto& g : bc.select.groups)
+      if (std::find(names.begin(), names.end(), g) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
+        out.errors.push_back(at(bc.at, fmt::format("group '{}' is not a group of the saved "
+                                                   "specimen (its groups: {})",
+                                                   g, list)));
+      }
+  if (!out.errors.empty()) return out;
   WorldSettings& s = out.world.settings;
   s.gravity = def.gravity;
   s.localDamping = def.localDamping;
@@ -295,6 +307,7 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
 
 BuildResult buildWorld(const ScenarioDef& def) {
   BuildResult out;
+  if (def.specimen.kind == SpecimenDef::Kind::File) return buildFromSpecimenFile(def, std::move(out));
   World& w = out.world;
   auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
 
@@ -326,11 +339,9 @@ BuildResult buildWorld(const ScenarioDef& def) {
   const Region region = toRegion(sp.region);
   std::vector<Vec2> pos;
   std::vector<Real> radius;
-  if (sp.kind != SpecimenDef::Kind::File) {
-    if (const std::string problem = tooManyParticles(sp, region); !problem.empty()) {
-      fail(at(sp.at, problem));
-      return out;
-    }
+  if (const std::string problem = tooManyParticles(sp, region); !problem.empty()) {
+    fail(at(sp.at, problem));
+    return out;
   }
   if (sp.kind == SpecimenDef::Kind::Random) {
     PackingParams pp;
@@ -343,7 +354,7 @@ BuildResult buildWorld(const ScenarioDef& def) {
     pos = std::move(packing.pos);
     radius = std::move(packing.radius);
     out.packing = packing.report;
-  } else if (sp.kind == SpecimenDef::Kind::Square || sp.kind == SpecimenDef::Kind::Hexagonal) {
+  } else {
     LatticePacking lattice = fillLattice(
         region, sp.kind == SpecimenDef::Kind::Square ? LatticeKind::Square : LatticeKind::Hexagonal,
         sp.radius);
@@ -354,8 +365,6 @@ BuildResult buildWorld(const ScenarioDef& def) {
     Real solid = 0;
     for (Real r : radius) solid += kPi * r * r;
     out.packing.porosity = out.packing.regionArea > 0 ? 1 - solid / out.packing.regionArea : 0;
-  } else {
-    return buildFromSpecimenFile(def, std::move(out));
   }
   if (pos.empty()) {
     fail(at(sp.regionAt, "the specimen region holds no particles"));

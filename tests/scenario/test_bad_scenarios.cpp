@@ -91,7 +91,12 @@ const BadCase kCases[] = {
     {"half_unknown", 5, "group[1].region.half", "'left' is not one of 'upper' or 'lower'"},
     {"difference_one_part", 4, "specimen.region.parts", "a difference needs at least 2 parts"},
     {"kind_key_elsewhere", 6, "specimen.porosity", "does not apply to specimen kind 'square'"},
-    {"specimen_file_missing", 11, "specimen.file", "does not exist"},
+    {"specimen_file_missing", 3, "specimen.file", "does not exist"},
+    {"file_specimen_thickness", 4, "world.thickness",
+     "key 'world.thickness' has no effect with specimen.kind = \"file\": the saved specimen fixes it"},
+    {"file_specimen_material", 5, "material",
+     "key 'material' has no effect with specimen.kind = \"file\": the saved specimen fixes it"},
+    {"file_specimen_bonds", 5, "bonds", "key 'bonds' has no effect with specimen.kind = \"file\""},
     {"seed_float", 4, "specimen.seed", "expected an integer, got a float"},
     {"steps_negative", 4, "stop.steps", "must be >= 0, got -1"},
     {"angle_range", 4, "blade.face_angle_deg", "must be in [0, 90), got 95"},
@@ -99,7 +104,7 @@ const BadCase kCases[] = {
     {"vector_length", 4, "world.gravity", "expected [x, y]"},
     {"number_as_string", 4, "specimen.porosity", "write the number without quotes"},
     {"porosity_unreachable", 4, "specimen.porosity", "must be in [0.05, 0.4], got 0.45"},
-    {"specimen_file_empty", 11, "specimen.file", "specimen.file is empty"},
+    {"specimen_file_empty", 3, "specimen.file", "specimen.file is empty"},
 };
 
 // Parse, then fail to build; `key` and `fragment` are looked for in the message.
@@ -108,7 +113,7 @@ const BadCase kBuildCases[] = {
      "group 'fibre' holds no particles: no particle centre lies in its region"},
     {"boundary_selects_nothing", 18, "boundary[0].select", "boundary 'grip' selects no particles"},
     {"specimen_region_empty", 13, "specimen.region", "the specimen region holds no particles"},
-    {"specimen_file_crafted", 13, "specimen.file", "common/crafted.dbw"},
+    {"specimen_file_crafted", 5, "specimen.file", "common/crafted.dbw"},
     {"region_in_metres", 11, "specimen",
      "about 1.4e+16 particles, more than the limit of 20 million: the region is 400 m x 200 m and "
      "the smallest disc radius 1e-06 m; the region looks written in metres: did you mean um"},

@@ -330,9 +330,7 @@ TEST(ScenarioParse, SpecimenFileIsResolvedNextToTheScenario) {
   ScratchFile specimen("0 0 1e-6\n");
   const std::string dir = fs::path(specimen.path()).parent_path().string();
   const std::string name = fs::path(specimen.path()).filename().string();
-  ScratchFile scenario(
-      "[[material]]\nname = \"m\"\ncontact_modulus = 1e9\n[[group]]\nname = \"all\"\n"
-      "material = \"m\"\n[specimen]\nkind = \"file\"\nfile = \"" + name + "\"\n[stop]\nsteps = 1\n");
+  ScratchFile scenario("[specimen]\nkind = \"file\"\nfile = \"" + name + "\"\n[stop]\nsteps = 1\n");
   const ParseResult r = parseScenario(scenario.path(), {});
   ASSERT_TRUE(r.errors.empty()) << allErrors(r);
   EXPECT_EQ(r.scenario->specimen.file, (fs::path(dir) / name).string());
