@@ -48,7 +48,7 @@ ScenarioDef latticeStrip(int rows, int columns, Real kn, Real ks, Real v) {
   m.contactStiffness = kn;
   m.stiffnessRatio = kn / ks;
   s.materials.push_back(m);
-  s.groups.push_back({"disc", "disc", std::nullopt});
+  s.groups.push_back({"disc", "disc", std::nullopt, {}, {}});
   s.specimen.kind = SpecimenDef::Kind::Hexagonal;
   s.specimen.radius = kR;
   s.specimen.region.shape = RegionDef::Shape::Rectangle;
