@@ -68,7 +68,7 @@ constexpr double kMaxParticles = 20e6;
 /// A message when the region would hold more than kMaxParticles discs, from
 /// its area (the region's, times 1 - porosity, over the mean disc area; a
 /// lattice's over its cell area), before anything is packed. A region in
-/// metres with radii in micrometres asks for ~1e14 discs.
+/// metres with radii in micrometres asks for ~1e16 discs.
 std::string tooManyParticles(const SpecimenDef& sp, const Region& region) {
   const double area = region.area();
   double count = 0;
