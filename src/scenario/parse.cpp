@@ -49,8 +49,14 @@ void forEachEntry(TableReader& r, std::string_view key,
   }
 }
 
+const std::vector<std::string>& namesOfTheSpecimenFile() {
+  static const std::vector<std::string> none;
+  return none;
+}
+
 bool checkNames(TableReader& r, std::string_view key, const std::vector<std::string>& names,
                 const std::vector<std::string>& defined, std::string_view what, bool wildcard) {
+  if (&defined == &namesOfTheSpecimenFile()) return true;  // set-up checks them
   bool ok = true;
   const toml::node* n = r.table().get(key);
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -60,10 +66,10 @@ bool checkNames(TableReader& r, std::string_view key, const std::vector<std::str
       continue;
     const toml::node* at = n && n->is_array() ? n->as_array()->get(i) : n;
     std::string known;
-    for (const std::string& d : defined) known += (known.empty() ? "'" : ", '") + d + "'";
+    for (const std::string& d : defined) known += (known.empty() ? "'" : ", '") + shown(d) + "'";
     r.sink().add(at ? at->source() : r.table().source(),
                  n && n->is_array() ? indexPath(r.keyPath(key), i) : r.keyPath(key),
-                 fmt::format("unknown {} '{}'{}{}", what, name, didYouMean(name, defined),
+                 fmt::format("unknown {} '{}'{}{}", what, shown(name), didYouMean(name, defined),
                              defined.empty() ? fmt::format(" (no {} is defined)", what)
                                              : fmt::format(" (defined: {})", known)));
     ok = false;
@@ -73,11 +79,39 @@ bool checkNames(TableReader& r, std::string_view key, const std::vector<std::str
 
 namespace {
 
-void readWorld(TableReader& top, ScenarioDef& s) {
+// Materials and groups per scenario: the contact-law table is groups x
+// groups, and no composite has anywhere near this many phases.
+constexpr std::size_t kMaxMaterials = 256;
+constexpr std::size_t kMaxGroups = 256;
+
+// True for the entries up to `limit`; the first one beyond it is reported.
+bool withinLimit(TableReader& q, const std::string& path, std::size_t& count, std::size_t limit,
+                 std::string_view what) {
+  if (++count <= limit) return true;
+  if (count == limit + 1)
+    q.sink().add(q.table().source(), path,
+                 fmt::format("more than {0} [[{1}]] entries: a scenario may have at most {0} {1}s "
+                             "(this is entry {2})",
+                             limit, what, count));
+  return false;
+}
+
+// "key 'x' has no effect with specimen.kind = "file"", at the key.
+void noEffectWithFile(TableReader& r, std::string_view key) {
+  if (!r.node(key)) return;
+  r.error(key, fmt::format("key '{}' has no effect with specimen.kind = \"file\": the saved "
+                           "specimen fixes it",
+                           r.keyPath(key)));
+}
+
+void readWorld(TableReader& top, ScenarioDef& s, bool fromFile) {
   const toml::table* t = top.subtable("world");
   if (!t) return;
   TableReader r(top.sink(), *t, "world");
-  r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
+  if (fromFile)
+    noEffectWithFile(r, "thickness");
+  else
+    r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
   r.vec2("gravity", s.gravity, quantity::kAcceleration);
   r.real("density_scale", s.densityScale, quantity::kNumber, Bounds::positive());
   r.integer("sort_interval", s.sortInterval);
@@ -107,7 +141,7 @@ bool readName(TableReader& q, std::string& name,
   const auto prev =
       std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == name; });
   if (prev != seen.end()) {
-    q.error("name", fmt::format("{} '{}' is already defined at {}", what, name,
+    q.error("name", fmt::format("{} '{}' is already defined at {}", what, shown(name),
                                 positionOf(*prev->second)));
     return false;
   }
@@ -117,8 +151,10 @@ bool readName(TableReader& q, std::string& name,
 
 void readMaterials(TableReader& top, ScenarioDef& s, std::vector<std::string>& names) {
   std::vector<std::pair<std::string, const toml::node*>> seen;
+  std::size_t count = 0;
   forEachEntry(top, "material", [&](const toml::table& t, const std::string& path) {
     TableReader q(top.sink(), t, path);
+    if (!withinLimit(q, path, count, kMaxMaterials, "material")) return;
     MaterialDef m;
     if (readName(q, m.name, seen, "material")) names.push_back(m.name);
     q.real("density", m.density, quantity::kDensity, Bounds::positive());
@@ -150,9 +186,13 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
   std::vector<std::pair<std::string, const toml::node*>> seen;
   const toml::table* rest = nullptr;  // the group without a region
   std::string restName;
+  std::size_t count = 0;
   forEachEntry(top, "group", [&](const toml::table& t, const std::string& path) {
     TableReader q(top.sink(), t, path);
+    if (!withinLimit(q, path, count, kMaxGroups, "group")) return;
     GroupDef g;
+    g.at = q.position();
+    g.regionAt = q.position("region");
     if (readName(q, g.name, seen, "group")) names.push_back(g.name);
     if (q.text("material", g.material, Need::Required))
       checkNames(q, "material", {g.material}, materials, "material", false);
@@ -177,6 +217,9 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   const toml::table* t = top.subtable("specimen", Need::Required);
   if (!t) return;
   TableReader r(top.sink(), *t, "specimen");
+  sp.at = r.position();
+  sp.regionAt = r.position("region");
+  sp.fileAt = r.position("file");
   using Kind = SpecimenDef::Kind;
   const std::vector<std::pair<std::string, Kind>> kinds = {{"random", Kind::Random},
                                                            {"hexagonal", Kind::Hexagonal},
@@ -204,7 +247,9 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
       r.error(r.has("radius_min") ? "radius_min" : "radius_max",
               fmt::format("radius_min ({} m) is larger than radius_max ({} m)", sp.radiusMin,
                           sp.radiusMax));
-    r.real("porosity", sp.porosity, quantity::kNumber, Bounds::range(0, 0.5, true, true));
+    // The packer's range (PackingParams::validate): looser is not a packing
+    // the front can hold, denser not one it can reach.
+    r.real("porosity", sp.porosity, quantity::kNumber, Bounds::range(0.05, 0.4, false, false));
     std::int64_t seed = static_cast<std::int64_t>(sp.seed);
     if (r.integer("seed", seed, Bounds::nonNegative())) sp.seed = static_cast<std::uint64_t>(seed);
   } else {
@@ -217,7 +262,10 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   else
     r.notHere("radius", notHere + " (it is a key of kinds 'hexagonal' and 'square')");
   if (file) {
-    if (r.text("file", sp.file, hasKind ? Need::Required : Need::Optional)) {
+    const bool given = r.text("file", sp.file, hasKind ? Need::Required : Need::Optional);
+    if (given && sp.file.empty()) {
+      r.error("file", "specimen.file is empty: name a saved specimen (.dbw)");
+    } else if (given) {
       // Relative to the file that gives the key; stored absolute, so that
       // formatScenario's output means the same file wherever it is written.
       const toml::source_region& src = r.table().get("file")->source();
@@ -227,7 +275,12 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
       std::error_code ec;
       p = fs::absolute(p, ec).lexically_normal();
       sp.file = p.string();
-      if (!fs::exists(p, ec)) r.error("file", fmt::format("specimen file '{}' does not exist", sp.file));
+      const fs::file_status status = fs::status(p, ec);
+      if (status.type() == fs::file_type::not_found)
+        r.error("file", fmt::format("specimen file '{}' does not exist", sp.file));
+      else if (!fs::is_regular_file(status))
+        r.error("file", fmt::format("specimen file '{}' is not a regular file; a saved specimen "
+                                    "is a plain .dbw file", sp.file));
     }
   } else {
     r.notHere("file", notHere + " (it is a key of kind 'file')");
@@ -302,13 +355,24 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
   r.choice("type", s.type,
            {{"generic", "generic"}, {"tension", "tension"}, {"microbond", "microbond"},
             {"dcb", "dcb"}});
-  readWorld(r, s);
-  std::vector<std::string> materials, groups;
-  readMaterials(r, s, materials);
-  readGroups(r, s, materials, groups);
+  // The specimen first: a saved one (kind "file") brings its own particles,
+  // materials, groups, bonds and thickness, and the scenario may not give them.
   readSpecimen(r, s.specimen);
-  readBonds(r, groups, s);
-  readBoundaries(r, groups, s);
+  const toml::table* specimen = root.get_as<toml::table>("specimen");
+  const toml::node* kind = specimen ? specimen->get("kind") : nullptr;
+  const bool fromFile = kind && kind->value_exact<std::string>() == "file";
+  readWorld(r, s, fromFile);
+  std::vector<std::string> materials, groups;
+  if (fromFile) {
+    for (const char* key : {"material", "group", "bonds"}) noEffectWithFile(r, key);
+    // The boundaries' group names are those of the file: set-up checks them.
+    readBoundaries(r, namesOfTheSpecimenFile(), s);
+  } else {
+    readMaterials(r, s, materials);
+    readGroups(r, s, materials, groups);
+    readBonds(r, groups, s);
+    readBoundaries(r, groups, s);
+  }
   readWalls(r, s);
   readBlade(r, s.blade);
   readLoading(r, s);
@@ -322,11 +386,12 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
 
 }  // namespace
 
-ParseResult parseScenario(const std::string& path, const std::vector<std::string>& overrides) {
+ParseResult parseScenario(const std::string& path, const std::vector<std::string>& overrides,
+                          const ParseOptions& options) {
   DiagnosticSink sink(path);
   ParseResult result;
   try {
-    std::optional<toml::table> root = loadScenarioTree(path, sink);
+    std::optional<toml::table> root = loadScenarioTree(path, sink, options.allowIncludes);
     if (root) {
       applyOverrides(*root, overrides, sink);
       ScenarioDef s;

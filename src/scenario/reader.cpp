@@ -99,6 +99,17 @@ std::string TableReader::where() const {
   return m_path.empty() ? "at the top level" : "in [" + m_path + "]";
 }
 
+SourcePos TableReader::position(std::string_view key) const {
+  const toml::node* n = key.empty() ? nullptr : m_table.get(key);
+  const toml::source_region& where = n ? n->source() : m_table.source();
+  SourcePos p;
+  p.file = where.path ? *where.path : m_sink.topFile();
+  p.line = static_cast<int>(where.begin.line);
+  p.column = static_cast<int>(where.begin.column);
+  p.key = key.empty() ? m_path : keyPath(key);
+  return p;
+}
+
 const toml::node* TableReader::node(std::string_view key) {
   if (std::find(m_known.begin(), m_known.end(), key) == m_known.end())
     m_known.emplace_back(key);
@@ -280,7 +291,7 @@ std::string TableReader::badChoiceMessage(const std::string& value,
   for (std::size_t i = 0; i < names.size(); ++i)
     list += (i == 0 ? "'" : i + 1 == names.size() ? " or '" : ", '") + names[i] + "'";
   const std::string best = closestMatch(value, names);
-  return fmt::format("'{}' is not one of {}{}", value, list,
+  return fmt::format("'{}' is not one of {}{}", shown(value), list,
                      best.empty() ? "" : "; did you mean '" + best + "'?");
 }
 
@@ -295,8 +306,8 @@ void TableReader::finish() {
                  fmt::format("key '{}' does not apply {}", name, other->second));
       continue;
     }
-    m_sink.add(k.source(), keyPath(name),
-               fmt::format("unknown key '{}' {}{}", name, where(), didYouMean(name, m_known)));
+    m_sink.add(k.source(), keyPath(shown(name)),
+               fmt::format("unknown key '{}' {}{}", shown(name), where(), didYouMean(name, m_known)));
   }
 }
 

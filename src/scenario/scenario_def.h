@@ -18,6 +18,18 @@
 
 namespace debond {
 
+/// Where a table or key of the scenario was written, so that what set-up
+/// finds wrong (a group region that holds no particles) names its file, line
+/// and key. Not part of the scenario's meaning: any two compare equal, so
+/// that a scenario and its formatted text are still the same ScenarioDef.
+struct SourcePos {
+  std::string file;             ///< empty when the def was not read from a file
+  int line = 0, column = 0;
+  std::string key;              ///< key path, e.g. "group[1].region"
+
+  friend bool operator==(const SourcePos&, const SourcePos&) { return true; }
+};
+
 /// A region in a scenario: a primitive or a boolean combination.
 struct RegionDef {
   enum class Shape { Rectangle, Ellipse, HalfEllipse, Union, Difference };
@@ -47,6 +59,7 @@ struct GroupDef {
   std::string name;
   std::string material;         ///< a MaterialDef name
   std::optional<RegionDef> region;  ///< particles whose centre lies here; none = the rest
+  SourcePos at, regionAt;       ///< the [[group]] entry; its region (the entry when none)
 
   friend bool operator==(const GroupDef&, const GroupDef&) = default;
 };
@@ -61,6 +74,7 @@ struct SpecimenDef {
   std::uint64_t seed = 1;
   Real radius = 0;              ///< lattice radius (unit: m)
   std::string file;             ///< saved specimen (kind File)
+  SourcePos at, regionAt, fileAt;  ///< [specimen], its region, its file
 
   friend bool operator==(const SpecimenDef&, const SpecimenDef&) = default;
 };
@@ -88,6 +102,7 @@ struct BondDef {
   /// Bond only the pairs whose contact point lies inside (e.g. the DCB's
   /// initial crack leaves part of the interface unbonded); none = anywhere.
   std::optional<RegionDef> region;
+  SourcePos at;                 ///< the [[bonds.rule]] entry
 
   friend bool operator==(const BondDef&, const BondDef&) = default;
 };
@@ -109,6 +124,7 @@ struct BoundaryDef {
   Real spin = 0;                ///< (unit: rad/s)
   std::vector<VelocityPoint> velocityTable;  ///< non-empty: velocity in time instead of `velocity`
   Real rampTime = 0;            ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
+  SourcePos at;                 ///< its `select`
 
   friend bool operator==(const BoundaryDef&, const BoundaryDef&) = default;
 };
@@ -153,6 +169,7 @@ struct BladeDef {
   Real travel = 50e-6;              ///< (unit: m)
   Real stiffnessFactor = 10;        ///< x the stiffest particle contact
   Real friction = 0.2;
+  SourcePos at;                 ///< [blade]
 
   friend bool operator==(const BladeDef&, const BladeDef&) = default;
 };

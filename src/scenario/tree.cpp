@@ -88,13 +88,117 @@ void fillMissing(toml::table& dst, toml::table& src) {
   }
 }
 
+// Limits on the shape of a scenario's text, checked before toml++ sees it:
+// toml++ recurses once per part of a dotted key and per nested value, and a
+// hostile file of tens of thousands of parts would overflow the stack.
+constexpr int kMaxKeyParts = 64;   // "a.b.c" has 3
+constexpr int kMaxNesting = 128;   // tables, inline tables and arrays, dotted keys included
+constexpr std::size_t kMaxScenarioBytes = std::size_t(16) << 20;  // per file
+
+struct TextProblem {
+  int line = 0, column = 0;
+  std::string message;
+};
+
+// Scans TOML text for key paths with more than kMaxKeyParts parts and for
+// values nested deeper than kMaxNesting (each [ or { counts one, plus the
+// parts of the dotted key it is the value of). Strings and comments are
+// skipped; anything malformed is left for toml++ to report.
+std::optional<TextProblem> checkTextShape(std::string_view text) {
+  int line = 1;
+  std::size_t lineStart = 0;  // index of the current line's first character
+  int dots = 0;               // dots in the current chain of key parts
+  bool inChain = false;       // a chain of bare or quoted key parts is open
+  int keyParts = 0;           // parts of the key before the last '=' at this level
+  int depth = 0;
+  std::vector<int> opened;    // what each open [ or { added to depth
+  const auto problem = [&](std::size_t i, std::string message) {
+    return TextProblem{line, static_cast<int>(i - lineStart) + 1, std::move(message)};
+  };
+  const auto newline = [&](std::size_t i) {
+    ++line;
+    lineStart = i + 1;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '#') {  // a comment, to the end of the line
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      // A string: basic or literal, one-line or multi-line (three quotes).
+      const bool multi = i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c;
+      std::size_t j = i + (multi ? 3 : 1);
+      while (j < text.size()) {
+        const char d = text[j];
+        if (d == '\n' && !multi) break;  // unclosed: toml++ reports it
+        if (d == '\n') newline(j);
+        if (d == '\\' && c == '"' && j + 1 < text.size()) {
+          if (text[j + 1] == '\n') newline(j + 1);
+          j += 2;
+          continue;
+        }
+        if (d == c && (!multi || (j + 2 < text.size() && text[j + 1] == c && text[j + 2] == c))) {
+          j += multi ? 2 : 0;
+          break;
+        }
+        ++j;
+      }
+      i = j < text.size() && text[j] == '\n' ? j - 1 : j;
+      inChain = true;
+      continue;
+    }
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') {
+      inChain = true;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') continue;
+    if (c == '.' && inChain) {
+      ++dots;
+      if (dots + 1 > kMaxKeyParts)
+        return problem(i, fmt::format("a key path has more than {} parts", kMaxKeyParts));
+      if (depth + dots + 1 > kMaxNesting)
+        return problem(i, fmt::format("tables and arrays nest deeper than {} levels", kMaxNesting));
+      continue;
+    }
+    const int chainParts = inChain ? dots + 1 : 0;
+    inChain = false;
+    dots = 0;
+    if (c == '\n') {
+      newline(i);
+      if (opened.empty()) keyParts = 0;
+    } else if (c == '=') {
+      keyParts = chainParts;
+    } else if (c == '[' || c == '{') {
+      opened.push_back(keyParts + 1);
+      depth += opened.back();
+      keyParts = 0;
+      if (depth > kMaxNesting)
+        return problem(i, fmt::format("tables and arrays nest deeper than {} levels", kMaxNesting));
+    } else if (c == ']' || c == '}') {
+      if (!opened.empty()) {
+        depth -= opened.back();
+        opened.pop_back();
+      }
+      keyParts = 0;
+    } else if (c == ',') {
+      keyParts = 0;
+    }
+  }
+  return std::nullopt;
+}
+
+// Reads at most kMaxScenarioBytes + 1 bytes: a file that grows while it is
+// read is still refused as too large.
 std::optional<std::string> readText(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  char chunk[1 << 16];
+  while (text.size() <= kMaxScenarioBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
   if (in.bad()) return std::nullopt;
-  return text.str();
+  return text;
 }
 
 fs::path identityPath(const fs::path& p) {
@@ -112,27 +216,41 @@ struct IncludeItem {
 // that led here (identity paths), for cycle detection; `display` the chain as written.
 std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>& chain,
                                     std::vector<std::string>& display, DiagnosticSink& sink,
-                                    const IncludeItem* from) {
+                                    const IncludeItem* from, bool allowIncludes) {
+  // Regular files only: a device (/dev/zero) or a FIFO would be read forever.
   std::error_code ec;
-  const std::optional<std::string> text =
-      fs::is_directory(path, ec) ? std::nullopt : readText(path);
-  if (!text) {
-    const bool exists = fs::exists(path);
-    std::string message;
-    if (fs::is_directory(path, ec))
-      message = fmt::format("'{}' is a folder, not a scenario file", path.string());
-    else if (exists)
-      message = fmt::format("cannot read {} '{}'", from ? "include file" : "scenario file",
-                            path.string());
-    else if (from)
-      message = fmt::format("include file '{}' does not exist (looked for '{}')", from->path,
-                            path.string());
-    else
-      message = fmt::format("scenario file '{}' does not exist", path.string());
+  const fs::file_status status = fs::status(path, ec);
+  const std::string what = from ? "include file" : "scenario file";
+  std::string message;
+  std::optional<std::string> text;
+  if (status.type() == fs::file_type::not_found)
+    message = from ? fmt::format("include file '{}' does not exist (looked for '{}')", from->path,
+                                 path.string())
+                   : fmt::format("scenario file '{}' does not exist", path.string());
+  else if (ec)
+    message = fmt::format("cannot read {} '{}': {}", what, path.string(), ec.message());
+  else if (fs::is_directory(status))
+    message = fmt::format("'{}' is a folder, not a scenario file", path.string());
+  else if (!fs::is_regular_file(status))
+    message = fmt::format("{} '{}' is not a regular file (a device, pipe or socket); only plain "
+                          "files are read", what, path.string());
+  else if (const auto size = fs::file_size(path, ec); !ec && size > kMaxScenarioBytes)
+    message = fmt::format("{} '{}' has {} bytes; a scenario file may have at most {} MiB", what,
+                          path.string(), size, kMaxScenarioBytes >> 20);
+  else if (!(text = readText(path)))
+    message = fmt::format("cannot read {} '{}'", what, path.string());
+  else if (text->size() > kMaxScenarioBytes)
+    message = fmt::format("{} '{}' has more than {} MiB; a scenario file may have at most {} MiB",
+                          what, path.string(), kMaxScenarioBytes >> 20, kMaxScenarioBytes >> 20);
+  if (!message.empty()) {
     if (from)
       sink.add(from->source, "include", message);
     else
       sink.add(Diagnostic{path.string(), 0, 0, "", message});
+    return std::nullopt;
+  }
+  if (const auto problem = checkTextShape(*text)) {
+    sink.add(Diagnostic{path.string(), problem->line, problem->column, "", problem->message});
     return std::nullopt;
   }
   toml::table table;
@@ -166,6 +284,10 @@ std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>&
 
   // Later includes win over earlier ones, so fill from the last one first.
   for (auto it = items.rbegin(); it != items.rend(); ++it) {
+    if (!allowIncludes) {
+      sink.add(it->source, "include", fmt::format("includes are not read here ('{}')", it->path));
+      continue;
+    }
     const fs::path target = fs::path(it->path).is_absolute()
                                 ? fs::path(it->path)
                                 : (path.parent_path() / it->path).lexically_normal();
@@ -178,7 +300,8 @@ std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>&
     }
     chain.push_back(id);
     display.push_back(target.string());
-    std::optional<toml::table> included = loadFile(target, chain, display, sink, &*it);
+    std::optional<toml::table> included =
+        loadFile(target, chain, display, sink, &*it, allowIncludes);
     chain.pop_back();
     display.pop_back();
     if (included) fillMissing(table, *included);
@@ -192,6 +315,14 @@ std::optional<toml::table> parseAt(int ordinal, int column, const std::string& t
                                    std::string& error, toml::source_region& errorAt) {
   const std::string doc = std::string(static_cast<std::size_t>(ordinal - 1), '\n') +
                           std::string(static_cast<std::size_t>(column - 3), ' ') + "v=" + text;
+  if (const auto problem = checkTextShape(doc)) {
+    error = problem->message;
+    errorAt.path = std::make_shared<const std::string>(kCommandLine);
+    errorAt.begin = {static_cast<toml::source_index>(problem->line),
+                     static_cast<toml::source_index>(problem->column)};
+    errorAt.end = errorAt.begin;
+    return std::nullopt;
+  }
   try {
     return toml::parse(doc, std::string_view(kCommandLine));
   } catch (const toml::parse_error& e) {
@@ -237,6 +368,7 @@ bool splitKeyPath(std::string_view key, std::vector<PathStep>& steps) {
       return false;
     step.name = std::string(part);
     steps.push_back(std::move(step));
+    if (steps.size() > static_cast<std::size_t>(kMaxKeyParts)) return false;
     start = dot + 1;
   }
   return !steps.empty();
@@ -324,11 +456,12 @@ void applyOne(toml::table& root, const std::string& text, int ordinal, Diagnosti
 
 }  // namespace
 
-std::optional<toml::table> loadScenarioTree(const std::string& path, DiagnosticSink& sink) {
+std::optional<toml::table> loadScenarioTree(const std::string& path, DiagnosticSink& sink,
+                                            bool allowIncludes) {
   const fs::path top(path);
   std::vector<fs::path> chain{identityPath(top)};
   std::vector<std::string> display{top.string()};
-  return loadFile(top, chain, display, sink, nullptr);
+  return loadFile(top, chain, display, sink, nullptr, allowIncludes);
 }
 
 void applyOverrides(toml::table& root, const std::vector<std::string>& overrides,

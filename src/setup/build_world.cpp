@@ -44,6 +44,57 @@ Region toRegion(const RegionDef& d) {
 
 namespace {
 
+/// "file:line:col: key: message", the form of the parser's diagnostics, for a
+/// problem set-up finds with a table or key of the scenario; "file: message"
+/// when only the file is known.
+std::string at(const SourcePos& p, std::string_view message) {
+  const std::string key = p.key.empty() ? std::string() : p.key + ": ";
+  if (p.file.empty()) return key + std::string(message);
+  if (p.line <= 0) return fmt::format("{}: {}{}", p.file, key, message);
+  return fmt::format("{}:{}:{}: {}{}", p.file, p.line, p.column, key, message);
+}
+
+/// The scenario file itself, for problems that no one table causes.
+SourcePos whole(const ScenarioDef& def) {
+  SourcePos p;
+  p.file = def.file;
+  return p;
+}
+
+/// Most particles a specimen may have: far above any specimen this code steps
+/// (the paper's microbond specimen has 7 600), far below what exhausts memory.
+constexpr double kMaxParticles = 20e6;
+
+/// A message when the region would hold more than kMaxParticles discs, from
+/// its area (the region's, times 1 - porosity, over the mean disc area; a
+/// lattice's over its cell area), before anything is packed. A region in
+/// metres with radii in micrometres asks for ~1e16 discs.
+std::string tooManyParticles(const SpecimenDef& sp, const Region& region) {
+  const double area = region.area();
+  double count = 0;
+  Real radius = sp.radius;
+  if (sp.kind == SpecimenDef::Kind::Random) {
+    const Real a = sp.radiusMin, b = sp.radiusMax;
+    count = area * (1 - sp.porosity) / (kPi * (a * a + a * b + b * b) / 3);  // E[pi r^2]
+    radius = a;
+  } else {
+    const Real cell = sp.kind == SpecimenDef::Kind::Square ? 4 * radius * radius
+                                                           : 2 * std::sqrt(Real(3)) * radius * radius;
+    count = area / cell;
+  }
+  if (!(count > kMaxParticles)) return {};
+  const Box box = region.bounds();
+  std::string message = fmt::format(
+      "the specimen would hold about {:.2g} particles, more than the limit of {:g} million: the "
+      "region is {:g} m x {:g} m and the smallest disc radius {:g} m",
+      count, kMaxParticles / 1e6, box.width(), box.height(), radius);
+  if (std::max(box.width(), box.height()) >= 0.1 && radius < 1e-3)
+    message += "; the region looks written in metres: did you mean um (e.g. \"400 um\")?";
+  else
+    message += "; use larger discs or a smaller region";
+  return message;
+}
+
 const MaterialDef* findMaterial(const ScenarioDef& def, const std::string& name) {
   for (const auto& m : def.materials)
     if (m.name == name) return &m;
@@ -185,7 +236,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
   for (const auto& bc : def.boundaries) {
     const auto chosen = select(w, bc.select);
     if (chosen.empty()) {
-      fail(fmt::format("boundary '{}' selects no particles", bc.name));
+      fail(at(bc.at, fmt::format("boundary '{}' selects no particles", bc.name)));
       continue;
     }
     ParticleStore& P = w.particles;
@@ -224,7 +275,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
 
   // Walls need the contact stiffness for their default; a first neighbour
   // list gives it.
-  for (auto& e : initialize(w)) fail(e);
+  for (auto& e : initialize(w)) fail(at(whole(def), e));
   if (!out.errors.empty()) return;
   const Real kRef = stiffestContact(w);
   for (const auto& wd : def.walls) {
@@ -253,7 +304,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
   if (def.blade.enabled) {
     const BladeGeometry blade = placeBlade(w, def.blade);
     if (!blade.error.empty()) {
-      fail(blade.error);
+      fail(at(def.blade.at, blade.error));
       return;
     }
     Wall wall;
@@ -290,18 +341,30 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
   chooseLoadingSource(def, std::move(sourceDriven), out);
   if (!out.errors.empty()) return;
   if (!def.walls.empty() || def.blade.enabled)
-    for (auto& e : initialize(w)) fail(e);
+    for (auto& e : initialize(w)) fail(at(whole(def), e));
 }
 
 /// A saved specimen (kind = "file"): particles, groups, contact laws and
 /// bonds come from the file; the scenario adds its loading.
 BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   if (const std::string err = loadWorld(def.specimen.file, out.world); !err.empty()) {
-    out.errors.push_back(err);
+    out.errors.push_back(at(def.specimen.fileAt, err));
     return out;
   }
   restoreDerived(out.world);
   out.specimen = encodeWorld(out.world);
+  // The parser could not know the file's groups: check the boundaries' here.
+  const std::vector<std::string>& names = out.world.groupNames;
+  for (const auto& bc : def.boundaries)
+    for (const auto& g : bc.select.groups)
+      if (std::find(names.begin(), names.end(), g) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
+        out.errors.push_back(at(bc.at, fmt::format("group '{}' is not a group of the saved "
+                                                   "specimen (its groups: {})",
+                                                   g, list)));
+      }
+  if (!out.errors.empty()) return out;
   WorldSettings& s = out.world.settings;
   s.gravity = def.gravity;
   s.localDamping = def.localDamping;
@@ -319,6 +382,7 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
 
 BuildResult buildWorld(const ScenarioDef& def) {
   BuildResult out;
+  if (def.specimen.kind == SpecimenDef::Kind::File) return buildFromSpecimenFile(def, std::move(out));
   World& w = out.world;
   auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
 
@@ -332,12 +396,12 @@ BuildResult buildWorld(const ScenarioDef& def) {
   s.sortInterval = def.sortInterval;
 
   // Groups and their materials.
-  if (def.groups.empty()) fail("the scenario defines no [[group]]");
+  if (def.groups.empty()) fail(at(whole(def), "the scenario defines no [[group]]"));
   std::vector<const MaterialDef*> material;
   for (const auto& g : def.groups) {
     w.group(g.name);
     const MaterialDef* m = findMaterial(def, g.material);
-    if (!m) fail(fmt::format("group '{}' names unknown material '{}'", g.name, g.material));
+    if (!m) fail(at(g.at, fmt::format("group '{}' names unknown material '{}'", g.name, g.material)));
     material.push_back(m);
   }
   if (!out.errors.empty()) return out;
@@ -350,18 +414,22 @@ BuildResult buildWorld(const ScenarioDef& def) {
   const Region region = toRegion(sp.region);
   std::vector<Vec2> pos;
   std::vector<Real> radius;
+  if (const std::string problem = tooManyParticles(sp, region); !problem.empty()) {
+    fail(at(sp.at, problem));
+    return out;
+  }
   if (sp.kind == SpecimenDef::Kind::Random) {
     PackingParams pp;
     pp.sizes = SizeDistribution::uniform(sp.radiusMin, sp.radiusMax);
     pp.porosity = sp.porosity;
     pp.seed = sp.seed;
-    for (auto& e : pp.validate()) fail("specimen: " + e);
+    for (auto& e : pp.validate()) fail(at(sp.at, e));
     if (!out.errors.empty()) return out;
     Packing packing = packDiscs(region, pp);
     pos = std::move(packing.pos);
     radius = std::move(packing.radius);
     out.packing = packing.report;
-  } else if (sp.kind == SpecimenDef::Kind::Square || sp.kind == SpecimenDef::Kind::Hexagonal) {
+  } else {
     LatticePacking lattice = fillLattice(
         region, sp.kind == SpecimenDef::Kind::Square ? LatticeKind::Square : LatticeKind::Hexagonal,
         sp.radius);
@@ -372,11 +440,9 @@ BuildResult buildWorld(const ScenarioDef& def) {
     Real solid = 0;
     for (Real r : radius) solid += kPi * r * r;
     out.packing.porosity = out.packing.regionArea > 0 ? 1 - solid / out.packing.regionArea : 0;
-  } else {
-    return buildFromSpecimenFile(def, std::move(out));
   }
   if (pos.empty()) {
-    fail("the specimen region contains no particles");
+    fail(at(sp.regionAt, "the specimen region holds no particles"));
     return out;
   }
   std::vector<GroupRule> rules;
@@ -394,7 +460,11 @@ BuildResult buildWorld(const ScenarioDef& def) {
     ++perGroup[std::size_t(groupOf[p])];
   }
   for (std::size_t g = 0; g < def.groups.size(); ++g) {
-    if (perGroup[g] == 0) fail(fmt::format("group '{}' holds no particles", def.groups[g].name));
+    if (perGroup[g] == 0)
+      fail(at(def.groups[g].regionAt,
+              fmt::format("group '{}' holds no particles{}", def.groups[g].name,
+                          def.groups[g].region ? ": no particle centre lies in its region"
+                                               : ": the other groups' regions take them all")));
     else out.notes.push_back(fmt::format("group {}: {} particles", def.groups[g].name, perGroup[g]));
   }
   if (!out.errors.empty()) return out;
@@ -407,7 +477,7 @@ BuildResult buildWorld(const ScenarioDef& def) {
       if (name == "*") return BondRule::kAnyGroup;
       for (std::int32_t g = 0; g < w.groupCount(); ++g)
         if (w.groupNames[std::size_t(g)] == name) return g;
-      fail(fmt::format("bond rule names unknown group '{}'", name));
+      fail(at(b.at, fmt::format("bond rule names unknown group '{}'", name)));
       return BondRule::kAnyGroup;
     };
     r.groupA = groupId(b.groupA);
@@ -415,7 +485,8 @@ BuildResult buildWorld(const ScenarioDef& def) {
     r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
     r.params = toBondParams(b);
     if (b.region) r.where = [region = toRegion(*b.region)](Vec2 x) { return region.contains(x); };
-    for (auto& e : validateBondParams(r.params)) fail(fmt::format("bond rule '{}': {}", r.kind, e));
+    for (auto& e : validateBondParams(r.params))
+      fail(at(b.at, fmt::format("bond rule '{}': {}", r.kind, e)));
     bondRules.push_back(r);
   }
   if (!out.errors.empty()) return out;

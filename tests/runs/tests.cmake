@@ -6,3 +6,5 @@ foreach(t check_shipped bad_input kill_resume vtu_run platen_run tension_energy 
   # Exit code 77: the test could not run here (a missing optional tool) and says so.
   set_tests_properties(Run.${t} PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
+# check builds each specimen as run does: the microbond ones pack for tens of seconds.
+set_tests_properties(Run.check_shipped PROPERTIES TIMEOUT 900)
