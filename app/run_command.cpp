@@ -301,8 +301,14 @@ int runCommand(const RunOptions& opt) {
     return 2;
   }
   World& w = built.world;
-  fmt::print("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
-             built.packing.porosity, built.packing.meanCoordination);
+  if (built.packing.overBoundingBox)
+    fmt::print("  particles: {}   porosity {:.3f} (over the discs' bounding box, {:.4g} um^2)   "
+               "coordination {:.2f} (contacts), {:.2f} (bonds)\n",
+               w.particles.size(), built.packing.porosity, built.packing.regionArea * 1e12,
+               built.packing.meanCoordination, built.packing.bondCoordination);
+  else
+    fmt::print("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
+               built.packing.porosity, built.packing.meanCoordination);
   for (const auto& n : built.notes) fmt::print("  {}\n", n);
   // The two speed-ups a user may have chosen, printed where the run starts.
   if (w.settings.fixedTimeStep > 0)

@@ -218,6 +218,37 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     for (auto& e : initialize(w)) fail(e);
 }
 
+/// Packing statistics of a loaded specimen. The file keeps the discs, not
+/// the region they were packed in: the porosity is measured over the discs'
+/// bounding box, contacts with the packer's gap tolerance (1e-3 r_min), and
+/// the bonded coordination from the bonds.
+PackingReport measureLoadedSpecimen(const World& w) {
+  PackingReport rep;
+  const ParticleStore& P = w.particles;
+  if (P.size() == 0) return rep;
+  constexpr Real kHuge = std::numeric_limits<Real>::max();
+  Vec2 lo{kHuge, kHuge}, hi{-kHuge, -kHuge};
+  Real rMin = kHuge, rMax = 0;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const Real r = P.radius[p];
+    lo = {std::min(lo.x, P.pos[p].x - r), std::min(lo.y, P.pos[p].y - r)};
+    hi = {std::max(hi.x, P.pos[p].x + r), std::max(hi.y, P.pos[p].y + r)};
+    rMin = std::min(rMin, r);
+    rMax = std::max(rMax, r);
+  }
+  PackingParams pp;
+  pp.sizes = SizeDistribution::uniform(rMin, rMax);
+  rep = measurePacking(Region::rectangle(lo, hi), pp, P.pos, P.radius);
+  rep.targetPorosity = 0;
+  rep.sizeDeviation = 0;
+  rep.problems.clear();
+  rep.overBoundingBox = true;
+  std::size_t bonds = 0;
+  forEachStore(w.bonds, [&](const auto& store) { bonds += store.size(); });
+  rep.bondCoordination = 2 * static_cast<Real>(bonds) / static_cast<Real>(P.size());
+  return rep;
+}
+
 /// A saved specimen (kind = "file"): particles, groups, contact laws and
 /// bonds come from the file; the scenario adds its loading.
 BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
@@ -226,6 +257,7 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
     return out;
   }
   restoreDerived(out.world);
+  out.packing = measureLoadedSpecimen(out.world);
   out.specimen = encodeWorld(out.world);
   WorldSettings& s = out.world.settings;
   s.gravity = def.gravity;

@@ -129,6 +129,12 @@ struct PackingReport {
   Real radiusMin = 0;                     ///< (unit: m)
   Real radiusMax = 0;                     ///< (unit: m)
   Real sizeDeviation = 0;  ///< max |F_packed(r) - F_requested(r)| (Kolmogorov distance)
+  /// A loaded specimen (a saved world) keeps its discs but not the region they
+  /// were packed in: its porosity is then measured over the discs' bounding
+  /// box (regionArea is the box's area), which is the region for a rectangle
+  /// and an overestimate of the porosity for any other shape.
+  bool overBoundingBox = false;
+  Real bondCoordination = 0;  ///< 2 bonds / particles (a loaded specimen; 0 otherwise)
   /// Problems against MODELS.md section 5 (porosity, coordination >= 3.5, floaters,
   /// overlaps, crossings); empty when all criteria are met.
   std::vector<std::string> problems;
