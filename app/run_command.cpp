@@ -51,6 +51,7 @@ struct RunState {
   Loading loading;
   std::vector<Vec2> start;  ///< particle positions at the start, by tag
   std::vector<std::string> pictures;
+  std::string groups;  ///< the groups' densities after packing, as one line of JSON
 
   std::string encode() const {
     std::ostringstream o;
@@ -70,6 +71,7 @@ struct RunState {
     for (auto x : start) o << ' ' << x.x << ' ' << x.y;
     o << '\n' << pictures.size() << '\n';
     for (const auto& p : pictures) o << p << '\n';
+    o << groups << '\n';
     return o.str();
   }
 
@@ -93,7 +95,9 @@ struct RunState {
     in >> n;
     pictures.resize(n);
     for (auto& p : pictures) in >> p;
-    return bool(in);
+    const bool ok = bool(in);
+    if (ok && std::getline(in >> std::ws, groups) && groups.empty()) groups.clear();
+    return ok;
   }
 };
 
@@ -117,6 +121,9 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
   summary["steps"] = w.stepCount;
   summary["time_step_s"] = w.dt;
   summary["density_scale"] = def.densityScale;
+  // Per group: the discs' density and the packed assembly's bulk density
+  // (disc density x solid fraction), both before density scaling.
+  if (!st.groups.empty()) summary["groups"] = nlohmann::json::parse(st.groups);
   auto& r = summary["results"];
   r["peak_force_x_N"] = st.peakForce;
   r["displacement_at_peak_m"] = st.peakDisp;
@@ -335,6 +342,17 @@ int runCommand(const RunOptions& opt) {
 
   RunState st;
   st.loading = built.loading;
+  {
+    nlohmann::json groups = nlohmann::json::array();
+    for (const GroupDensity& d : built.groups)
+      groups.push_back({{"name", d.name},
+                        {"particles", d.particles},
+                        {"solid_fraction", d.solidFraction},
+                        {"disc_density_kg_m3", d.discDensity},
+                        {"bulk_density_kg_m3", d.bulkDensity},
+                        {"given", d.fromBulk ? "bulk_density" : "density (of the discs)"}});
+    st.groups = groups.dump();
+  }
   const Real speed = std::abs(st.loading.speed) > 0 ? std::abs(st.loading.speed) : 1;
   st.estimatedSteps = def.stop.steps;
   if (st.estimatedSteps == 0 && def.stop.displacement > 0)

@@ -179,7 +179,10 @@ std::string formatScenario(const ScenarioDef& s) {
   for (const MaterialDef& m : s.materials) {
     w.header("[[material]]");
     w.line("name", quote(m.name));
-    w.line("density", num(m.density), "kg/m^3");
+    if (m.bulkDensity > 0)
+      w.line("bulk_density", num(m.bulkDensity), "kg/m^3, of the packed assembly");
+    else
+      w.line("density", num(m.density), "kg/m^3, of the discs");
     if (m.contactModulus > 0) w.line("contact_modulus", num(m.contactModulus), "Pa");
     if (m.contactStiffness > 0) w.line("contact_stiffness", num(m.contactStiffness), "N/m");
     w.line("stiffness_ratio", num(m.stiffnessRatio), "Kn / Ks");

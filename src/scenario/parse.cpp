@@ -121,7 +121,12 @@ void readMaterials(TableReader& top, ScenarioDef& s, std::vector<std::string>& n
     TableReader q(top.sink(), t, path);
     MaterialDef m;
     if (readName(q, m.name, seen, "material")) names.push_back(m.name);
+    // Density of the discs, or of the packed assembly (its bulk density).
     q.real("density", m.density, quantity::kDensity, Bounds::positive());
+    q.real("bulk_density", m.bulkDensity, quantity::kDensity, Bounds::positive());
+    if (q.has("density") && q.has("bulk_density"))
+      q.error("bulk_density", "give 'density' (of the discs) or 'bulk_density' (of the packed "
+                              "assembly), not both");
     const bool modulusFine =
         q.real("contact_modulus", m.contactModulus, quantity::kPressure, Bounds::nonNegative()) ||
         !q.has("contact_modulus");

@@ -33,7 +33,13 @@ struct RegionDef {
 /// A contact-and-mass material.
 struct MaterialDef {
   std::string name;
-  Real density = 2500;          ///< (unit: kg/m^3)
+  /// Density of the discs (unit: kg/m^3). A packed assembly of porosity n is
+  /// lighter: its bulk density is density (1 - n).
+  Real density = 2500;
+  /// Bulk density of the packed assembly (unit: kg/m^3); > 0 replaces
+  /// `density`: each group's discs then get bulkDensity / (1 - n_group), n_group
+  /// the group's porosity measured after packing. 0 = not given.
+  Real bulkDensity = 0;
   Real contactModulus = 0;      ///< Ec of the linear contact (unit: Pa); or contactStiffness
   Real contactStiffness = 0;    ///< Kn (unit: N/m)
   Real stiffnessRatio = 1;      ///< Kn / Ks

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -218,6 +219,26 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     for (auto& e : initialize(w)) fail(e);
 }
 
+/// Area of each group's part of the specimen region (unit: m^2), as
+/// assignGroups shares it out: a group with a region gets what of the
+/// specimen it covers and the groups before it did not (first rule wins), the
+/// default group the rest.
+std::vector<Real> groupAreas(const ScenarioDef& def, const Region& specimen,
+                             std::int32_t defaultGroup) {
+  std::vector<Real> area(def.groups.size(), 0);
+  std::optional<Region> taken;  // union of the group regions so far
+  for (std::size_t g = 0; g < def.groups.size(); ++g) {
+    if (!def.groups[g].region) continue;
+    const Region r = toRegion(*def.groups[g].region);
+    Region part = specimen - (specimen - r);  // the intersection
+    if (taken) part = part - *taken;
+    area[g] = part.area();
+    taken = taken ? *taken | r : r;
+  }
+  area[std::size_t(defaultGroup)] += taken ? (specimen - *taken).area() : specimen.area();
+  return area;
+}
+
 /// Packing statistics of a loaded specimen. The file keeps the discs, not
 /// the region they were packed in: the porosity is measured over the discs'
 /// bounding box, contacts with the packer's gap tolerance (1e-3 r_min), and
@@ -258,6 +279,37 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   }
   restoreDerived(out.world);
   out.packing = measureLoadedSpecimen(out.world);
+  // Disc densities from the masses; the solid fraction is known (over the
+  // bounding box) only where one group fills the specimen.
+  const World& w = out.world;
+  const ParticleStore& P = w.particles;
+  out.groups.resize(std::size_t(w.groupCount()));
+  std::vector<Real> mass(out.groups.size(), 0), volume(out.groups.size(), 0);
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const auto g = std::size_t(P.group[p]);
+    ++out.groups[g].particles;
+    mass[g] += P.mass[p];
+    volume[g] += kPi * P.radius[p] * P.radius[p] * w.settings.thickness;
+  }
+  const Real unknown = std::numeric_limits<Real>::quiet_NaN();
+  std::size_t used = 0;
+  for (const GroupDensity& d : out.groups) used += d.particles > 0;
+  for (std::size_t g = 0; g < out.groups.size(); ++g) {
+    GroupDensity& d = out.groups[g];
+    d.name = w.groupNames[g];
+    d.discDensity = volume[g] > 0 ? mass[g] / volume[g] : 0;
+    d.solidFraction = used == 1 && d.particles > 0 ? 1 - out.packing.porosity : unknown;
+    d.bulkDensity = d.discDensity * d.solidFraction;
+    if (d.particles == 0) continue;
+    out.notes.push_back(
+        std::isnan(d.solidFraction)
+            ? fmt::format("group {}: {} particles, disc density {:.6g} kg/m^3, bulk density not "
+                          "known (the file keeps no group regions)",
+                          d.name, d.particles, d.discDensity)
+            : fmt::format("group {}: {} particles, solid fraction {:.4f} (over the bounding "
+                          "box), disc density {:.6g} kg/m^3, bulk density {:.6g} kg/m^3",
+                          d.name, d.particles, d.solidFraction, d.discDensity, d.bulkDensity));
+  }
   out.specimen = encodeWorld(out.world);
   WorldSettings& s = out.world.settings;
   s.gravity = def.gravity;
@@ -344,17 +396,41 @@ BuildResult buildWorld(const ScenarioDef& def) {
     else defaultGroup = g;
   }
   const std::vector<std::int32_t> groupOf = assignGroups(pos, rules, defaultGroup);
-  std::vector<std::size_t> perGroup(def.groups.size(), 0);
+  // Densities: a material's `density` is its discs'; its `bulk_density` sets
+  // the discs' density from the group's solid fraction, measured here.
+  const std::vector<Real> area = groupAreas(def, region, defaultGroup);
+  out.groups.resize(def.groups.size());
+  std::vector<Real> solid(def.groups.size(), 0);
   for (std::size_t p = 0; p < pos.size(); ++p) {
-    const MaterialDef& m = *material[std::size_t(groupOf[p])];
-    w.particles.add(pos[p], radius[p], m.density, s.thickness, groupOf[p]);
-    ++perGroup[std::size_t(groupOf[p])];
+    solid[std::size_t(groupOf[p])] += kPi * radius[p] * radius[p];
+    ++out.groups[std::size_t(groupOf[p])].particles;
   }
   for (std::size_t g = 0; g < def.groups.size(); ++g) {
-    if (perGroup[g] == 0) fail(fmt::format("group '{}' holds no particles", def.groups[g].name));
-    else out.notes.push_back(fmt::format("group {}: {} particles", def.groups[g].name, perGroup[g]));
+    GroupDensity& d = out.groups[g];
+    const MaterialDef& m = *material[g];
+    d.name = def.groups[g].name;
+    d.solidFraction = area[g] > 0 ? solid[g] / area[g] : 0;
+    d.fromBulk = m.bulkDensity > 0;
+    d.discDensity = d.fromBulk ? m.bulkDensity / d.solidFraction : m.density;
+    d.bulkDensity = d.discDensity * d.solidFraction;
+    if (d.particles == 0) {
+      fail(fmt::format("group '{}' holds no particles", d.name));
+    } else if (d.fromBulk && !(d.solidFraction > 0 && d.solidFraction <= 1)) {
+      fail(fmt::format("group '{}': material '{}' gives bulk_density, but the group's solid "
+                       "fraction {} (disc area / area {} m^2) is not in (0, 1]",
+                       d.name, m.name, d.solidFraction, area[g]));
+    } else {
+      out.notes.push_back(fmt::format(
+          "group {}: {} particles, solid fraction {:.4f}, disc density {:.6g} kg/m^3, bulk "
+          "density {:.6g} kg/m^3 ({})",
+          d.name, d.particles, d.solidFraction, d.discDensity, d.bulkDensity,
+          d.fromBulk ? "bulk_density given" : "density is the discs'"));
+    }
   }
   if (!out.errors.empty()) return out;
+  for (std::size_t p = 0; p < pos.size(); ++p)
+    w.particles.add(pos[p], radius[p], out.groups[std::size_t(groupOf[p])].discDensity,
+                    s.thickness, groupOf[p]);
 
   // Bonds by group pair.
   std::vector<BondRule> bondRules;

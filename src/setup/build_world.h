@@ -27,10 +27,24 @@ struct Loading {
   Real speed = 0;                     ///< loading speed (unit: m/s)
 };
 
+/// Density of one group of the specimen, after packing. A packed assembly
+/// is lighter than its discs: bulk density = disc density x solid fraction.
+struct GroupDensity {
+  std::string name;
+  std::size_t particles = 0;
+  /// Disc area / the group's area of the specimen region (2D), 1 - its
+  /// porosity; NaN where the region is not known.
+  Real solidFraction = 0;
+  Real discDensity = 0;       ///< (unit: kg/m^3), before density scaling
+  Real bulkDensity = 0;       ///< discDensity x solidFraction (unit: kg/m^3); NaN where not known
+  bool fromBulk = false;      ///< `bulk_density` was given: the disc density follows from it
+};
+
 struct BuildResult {
   World world;
   Loading loading;
   PackingReport packing;
+  std::vector<GroupDensity> groups;   ///< one per group, in the scenario's order
   std::string specimen;               ///< the specimen before loading, as a world file
   std::vector<std::string> errors;    ///< empty on success
   std::vector<std::string> notes;     ///< facts worth printing (counts, speed-ups)

@@ -89,6 +89,26 @@ TEST(Calibration, GlassOnAShortStripReachesItsModulusAndPoissonRatio) {
   fs::remove_all(dir);
 }
 
+TEST(Calibration, MaterialFileSaysWhichDensityItWrites) {
+  // The calibration runs its specimen with discs of the targets' density:
+  // the file writes that as `density` and says it is the discs', with the
+  // bulk density it gives at the specimen's porosity, 2540 x (1 - 0.16).
+  CalibrationTargets t;
+  t.name = "glass";
+  t.model = "parallel_bond";
+  t.group = t.kind = "fibre";
+  t.density = 2540;
+  CalibrationOutcome out;
+  out.final.porosity = 0.16;
+  const std::string text = materialFileText(t, out, "debond test");
+  EXPECT_NE(text.find("# the discs' density; packed at porosity 0.160 (the calibration specimen) "
+                      "it gives a bulk density of 2133.6 kg/m^3.\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("bulk_density = \"2540 kg/m^3\" instead"), std::string::npos) << text;
+  EXPECT_NE(text.find("\ndensity = \"2540 kg/m^3\"\n"), std::string::npos) << text;
+}
+
 TEST(Calibration, TargetsFileMistakesAreReportedWithFileLineAndSuggestion) {
   const fs::path file = fs::temp_directory_path() / "debond-bad-targets.toml";
   std::ofstream(file) << "[material]\nname = \"glass\"\nmodel = \"parallel_bond\"\n"

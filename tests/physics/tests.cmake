@@ -5,3 +5,8 @@ debond_add_test_exe(debond_tests_laws physics/test_bond_laws.cpp)
 # Bonded assemblies through the engine (beams, bars, breakage, energy).
 set(DEBOND_TEST_LIBS debond_scenes)
 debond_add_test_exe(debond_tests_assemblies physics/test_bonded_assemblies.cpp)
+
+# The mass of packed assemblies: bulk density and the bar wave speed
+# sqrt(E / rho_bulk) (needs the scenario builder and the tension test).
+set(DEBOND_TEST_LIBS debond_calibrate)
+debond_add_test_exe(debond_tests_wave physics/test_wave_speed.cpp)

@@ -47,6 +47,8 @@ const BadCase kCases[] = {
     {"safety_zero", 4, "world.time_step.safety", "must be in (0, 1]"},
     {"thickness_zero", 4, "world.thickness", "must be > 0"},
     {"density_negative", 5, "material[0].density", "must be > 0"},
+    {"density_and_bulk_density", 6, "material[0].bulk_density",
+     "give 'density' (of the discs) or 'bulk_density' (of the packed assembly), not both"},
     {"unknown_model", 5, "bonds.rule[0].model",
      "'glue_bond' is not one of 'contact_bond', 'parallel_bond' or 'softening_bond'"},
     {"rule_unknown_group", 4, "bonds.rule[0].groups[1]",

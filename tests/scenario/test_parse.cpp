@@ -326,6 +326,13 @@ TEST(ScenarioRoundTrip, AwkwardValuesSurvive) {
   expectRoundTrip(s);
 }
 
+TEST(ScenarioRoundTrip, BulkDensitySurvivesInsteadOfDensity) {
+  ScenarioDef s = parseGood("microbond.toml");
+  s.materials[0].density = 2500;  // the default: the formatted file gives bulk_density only
+  s.materials[0].bulkDensity = 1234.5;
+  expectRoundTrip(s);
+}
+
 TEST(ScenarioParse, SpecimenFileIsResolvedNextToTheScenario) {
   ScratchFile specimen("0 0 1e-6\n");
   const std::string dir = fs::path(specimen.path()).parent_path().string();
