@@ -73,7 +73,6 @@ constexpr int kSwapRounds = 10;
 // When the packing jams before the nominal radii, discs are removed from the
 // last unjammed packing where it jammed, and the growth goes on; at most
 // kMaxRemovals times. See densify().
-constexpr Real kRemovalMargin = 0.002;
 constexpr int kMaxRemovals = 8;
 // At the nominal radii the discs are pressed together by a body force on
 // those within kBand r_max of the boundary (a pressure on the bulk like the
@@ -81,6 +80,14 @@ constexpr int kMaxRemovals = 8;
 // kMaxBalance steps or until every disc is balanced to kBalance of it: the
 // gaps left below jamming close, and the free area gathers at the boundary.
 constexpr Real kBand = 3;
+// The press (see press()): contractions of kPressStart linear strain at
+// first, grown by kPressGrow after each that relaxes and halved after each
+// that jams, until below kPressEnd, at most kPressRounds tries.
+constexpr Real kPressStart = 1e-3;
+constexpr Real kPressGrow = 1.5;
+constexpr Real kPressEnd = 1e-4;
+constexpr int kPressRounds = 24;
+constexpr std::size_t kPressRelax = 1500;
 constexpr Real kBalance = 0.01;
 constexpr std::size_t kMaxBalance = 5000;
 
@@ -110,12 +117,12 @@ class Densifier {
     const Real h = 1e-4 * m_rMin;
     for (std::size_t p = 0; p < m_body.size(); ++p) {
       const Vec2 x = m_pos[p];
-      if (band > 0 && m_region.signedDistance(x, band) < -band) continue;
+      if (band > 0 && distance(x, band) < -band) continue;
       const Real lim = band > 0 ? 2 * band : Region::kNoLimit;
-      const Vec2 grad{m_region.signedDistance(x + Vec2{h, 0}, lim) -
-                          m_region.signedDistance(x - Vec2{h, 0}, lim),
-                      m_region.signedDistance(x + Vec2{0, h}, lim) -
-                          m_region.signedDistance(x - Vec2{0, h}, lim)};
+      const Vec2 grad{distance(x + Vec2{h, 0}, lim) -
+                          distance(x - Vec2{h, 0}, lim),
+                      distance(x + Vec2{0, h}, lim) -
+                          distance(x - Vec2{0, h}, lim)};
       const Real len = length(grad);
       m_body[p] = len > 0 ? (-g / len) * grad : Vec2{};
     }
@@ -201,7 +208,7 @@ class Densifier {
     std::vector<std::uint8_t> atWall(n, 0);
     for (std::size_t p = 0; p < n; ++p) {
       const Real reach = m_scale * m_rMax + m_skin;
-      atWall[p] = m_region.signedDistance(m_pos[p], reach) > -reach;
+      atWall[p] = distance(m_pos[p], reach) > -reach;
     }
     // Energy of disc p's overlaps, except with q, at radius a.
     auto local = [&](std::uint32_t p, std::uint32_t q, Real a) {
@@ -216,7 +223,7 @@ class Densifier {
         e += 0.5 * overlap * overlap;
       }
       if (atWall[p]) {
-        const Real c = m_region.signedDistance(m_pos[p], 2 * a) + a;
+        const Real c = distance(m_pos[p], 2 * a) + a;
         if (c > 0) e += 0.5 * c * c;
       }
       return e;
@@ -251,7 +258,7 @@ class Densifier {
       out[c.j] += overlap;
     }
     for (const std::uint32_t p : m_wall) {
-      out[p] += std::max<Real>(m_region.signedDistance(m_pos[p], 2 * m_rad[p]) + m_rad[p], 0);
+      out[p] += std::max<Real>(distance(m_pos[p], 2 * m_rad[p]) + m_rad[p], 0);
     }
     return out;
   }
@@ -265,6 +272,25 @@ class Densifier {
     m_exact = false;
     return m_maxRelative;
   }
+
+  /// Move every disc and the boundary towards `centre` by `factor`:
+  /// x -> centre + factor (x - centre), the region likewise (cumulative; the
+  /// discs keep their radii).
+  void contract(Vec2 centre, Real factor) {
+    for (Vec2& x : m_pos) x = centre + factor * (x - centre);
+    m_centre = centre;
+    m_shrink *= factor;
+    m_built = false;
+    for (WallModel& w : m_model) w.valid = -1;
+  }
+  /// The region contracted by `shrink` about the last centre (1: itself);
+  /// the discs stay where they are.
+  void setShrink(Real shrink) {
+    m_shrink = shrink;
+    m_built = false;
+    for (WallModel& w : m_model) w.valid = -1;
+  }
+  Real shrink() const { return m_shrink; }
 
   /// The largest overlap / (r_i + r_j), or crossing / r_i, at the last evaluation.
   Real maxRelative() const { return m_maxRelative; }
@@ -359,7 +385,7 @@ class Densifier {
       const WallModel& w = m_model[p];
       // The signed distance is 1-Lipschitz: a model, even a stale one, bounds it.
       const Real bound = w.valid >= 0 ? w.distance + length(m_pos[p] - w.at)
-                                      : m_region.signedDistance(m_pos[p], reach);
+                                      : distance(m_pos[p], reach);
       if (bound > -reach) m_wall.push_back(static_cast<std::uint32_t>(p));
     }
   }
@@ -382,7 +408,7 @@ class Densifier {
     WallModel& w = m_model[p];
     const Vec2 x = m_pos[p];
     const Real limit = 2 * m_rad[p] + m_skin;
-    auto sd = [&](Vec2 q) { return m_region.signedDistance(q, limit); };
+    auto sd = [&](Vec2 q) { return distance(q, limit); };
     w.at = x;
     w.distance = sd(x);
     const Real h = 1e-4 * m_rMin;
@@ -433,9 +459,9 @@ class Densifier {
         moved = 0;
       }
       if (w.distance + moved + r <= 0) continue;  // cannot reach the boundary yet
-      const Real distance = m_exact ? m_region.signedDistance(m_pos[p], 2 * r + m_skin)
-                                    : w.distance + dot(w.normal, m_pos[p] - w.at);
-      const Real crossing = distance + r;
+      const Real d = m_exact ? distance(m_pos[p], 2 * r + m_skin)
+                             : w.distance + dot(w.normal, m_pos[p] - w.at);
+      const Real crossing = d + r;
       if (crossing <= 0) continue;
       energy += 0.5 * crossing * crossing;
       worst = std::max(worst, crossing / r);
@@ -445,7 +471,17 @@ class Densifier {
     return energy;
   }
 
+  // Signed distance to the boundary of the region contracted about
+  // m_centre by m_shrink (the region itself when m_shrink = 1).
+  Real distance(Vec2 x, Real limit = Region::kNoLimit) const {
+    if (m_shrink == 1) return m_region.signedDistance(x, limit);
+    return m_shrink *
+           m_region.signedDistance(m_centre + (1 / m_shrink) * (x - m_centre), limit / m_shrink);
+  }
+
   const Region& m_region;
+  Vec2 m_centre;
+  Real m_shrink = 1;
   Real m_rMin;
   Real m_rMax;
   Real m_skin;
@@ -515,10 +551,10 @@ void sortByCells(const Box& box, Real cell, std::vector<Vec2>& pos, std::vector<
 // loads) where it jammed, the whole packing when the bulk jams, a narrow part
 // or a crowded corner when that jams alone: the discs loaded above a tenth of
 // the 98th-percentile load. They lose as much solid as growing them from s to
-// 1 would add, plus kRemovalMargin, each the one of four random candidates
+// 1 would add, plus `margin`, each the one of four random candidates
 // whose radius is nearest to a radius drawn from `sizes`, so that the size
 // distribution is kept. Returns the number removed.
-std::size_t removeWhereJammed(const std::vector<Real>& pressure, Real s,
+std::size_t removeWhereJammed(const std::vector<Real>& pressure, Real s, Real margin,
                               const SizeDistribution& sizes, Rng& rng, std::vector<Vec2>& pos,
                               std::vector<Real>& nominal) {
   std::vector<Real> sorted = pressure;
@@ -536,7 +572,7 @@ std::size_t removeWhereJammed(const std::vector<Real>& pressure, Real s,
   }
   std::vector<std::uint8_t> removed(nominal.size(), 0);
   std::size_t count = 0;
-  Real deficit = (1 - s * s * (1 - kRemovalMargin)) * jammedSolid;
+  Real deficit = (1 - s * s * (1 - margin)) * jammedSolid;
   while (deficit > 0 && !jammed.empty()) {
     const Real want = sizes.sample(rng.uniform());
     std::size_t pick = 0;
@@ -569,7 +605,7 @@ std::size_t removeWhereJammed(const std::vector<Real>& pressure, Real s,
 
 DensePacking densify(const Region& region, const PackingParams& params,
                      const std::vector<Vec2>& frontPos, const std::vector<Real>& frontRadius,
-                     Real solidArea) {
+                     Real solidArea, Real removalMargin) {
   const Real rMin = params.sizes.minRadius();
   const Real rMax = params.sizes.maxRadius();
   const Real area = region.area();
@@ -649,7 +685,8 @@ DensePacking densify(const Region& region, const PackingParams& params,
     if (removals == kMaxRemovals) break;
     ++removals;
     out.removed +=
-        removeWhereJammed(fire.pressures(), s, params.sizes, rng, savedPos, savedNominal);
+        removeWhereJammed(fire.pressures(), s, removalMargin, params.sizes, rng, savedPos,
+                          savedNominal);
     fire.reset(savedPos, savedNominal);
     ok = fire.relax(s, kStageTolerance, kMaxRelax, false);
   }
@@ -669,6 +706,47 @@ DensePacking densify(const Region& region, const PackingParams& params,
   out.pos = fire.positions();
   out.radius = fire.nominal();
   return out;
+}
+
+bool press(const Region& region, const PackingParams& params, std::vector<Vec2>& pos,
+           std::vector<Real>& radius, std::size_t& iterations) {
+  if (pos.empty()) return false;
+  Vec2 centre{};
+  for (const Vec2& x : pos) centre += x;
+  centre = (1 / Real(pos.size())) * centre;
+  Densifier fire(region, params, pos, radius);
+  const Real top = 1 + kMargin;
+  if (!fire.relax(top, kStageTolerance, kMaxRelax, false)) return false;
+  std::vector<Vec2> saved = fire.positions();
+  Real savedShrink = 1;
+  Real strain = kPressStart;
+  int accepted = 0;
+  for (int round = 0; round < kPressRounds && strain >= kPressEnd; ++round) {
+    fire.contract(centre, 1 - strain);
+    const bool ok = fire.relax(top, kStageTolerance, kPressRelax, false);
+    if (ok) {
+      saved = fire.positions();
+      savedShrink = fire.shrink();
+      ++accepted;
+      strain = std::min(kPressGrow * strain, kPressStart);
+    } else {
+      fire.reset(saved, fire.nominal());
+      fire.setShrink(savedShrink);
+      strain *= 0.5;
+    }
+  }
+  // Back in the full region: the contracted one lies inside it wherever the
+  // region is star-shaped about the centre; elsewhere the exact relaxation
+  // brings the discs back in.
+  fire.reset(saved, fire.nominal());
+  fire.setShrink(1);
+  const bool ok = fire.exactMaxRelative() < 0.5 * kMargin ||
+                  fire.relax(top, kStageTolerance, kMaxRelax, true);
+  iterations += fire.iterations;
+  if (!ok || accepted == 0) return false;
+  pos = fire.positions();
+  radius = fire.nominal();
+  return true;
 }
 
 std::size_t fillHoles(const Region& region, const PackingParams& params, std::vector<Vec2>& pos,

@@ -17,6 +17,9 @@
 
 namespace debond {
 
+/// Default margin of the removal where the growth jams (see densify()).
+inline constexpr Real kRemovalMargin = 0.002;
+
 struct DensePacking {
   std::vector<Vec2> pos;     ///< centres (unit: m)
   std::vector<Real> radius;  ///< nominal radii (unit: m)
@@ -35,9 +38,24 @@ struct DensePacking {
 /// overlap energy (disc-disc and disc-boundary) with FIRE after each, and
 /// remove discs where the growth jams first. Serial and deterministic:
 /// depends only on the arguments.
+/// `removalMargin`: the solid fraction removed at a jam beyond what the growth
+/// to nominal needs.
 DensePacking densify(const Region& region, const PackingParams& params,
                      const std::vector<Vec2>& frontPos, const std::vector<Real>& frontRadius,
-                     Real solidArea);
+                     Real solidArea, Real removalMargin = kRemovalMargin);
+
+/// Press a packing at its nominal radii (overlap-free) together: contract
+/// every position towards the discs' centroid by a small strain and relax the
+/// overlaps (FIRE, radii 2e-4 above nominal, boundary included), as long as
+/// the packing relaxes; halve the strain when it jams, until it jams at
+/// strains below 3e-5. The contraction is affine, so it closes the gaps left
+/// below jamming everywhere at once, however far from the boundary, where a
+/// body force would have to push the free area through the whole packing;
+/// the free area gathers in a gap along the boundary. The radii come back at
+/// nominal, free of overlaps. Returns false (and leaves the discs as they
+/// were) if no contraction relaxed; `iterations` counts its force evaluations.
+bool press(const Region& region, const PackingParams& params, std::vector<Vec2>& pos,
+           std::vector<Real>& radius, std::size_t& iterations);
 
 /// Fill the holes that another disc of radius r_min would fit into (grid
 /// search at 0.2 r_min, refined by hill climbing on the clearance): each gets

@@ -95,6 +95,13 @@ std::vector<std::string> PackingParams::validate() const {
 
 namespace {
 
+// Mean coordination below which a densified packing is pressed (densify.h).
+constexpr Real kPressCoordination = 3.6;
+// The second growth with a quarter of the removal margin is tried where the
+// first misses the tolerance by less than this (it gains about 0.002 at
+// most; a narrow strip, 0.013 off, would gain nothing measurable).
+constexpr Real kRetryReach = 0.004;
+
 // Remove interior discs with fewer than 2 contacts and any disc without one,
 // until none is left; returns how many were removed.
 std::size_t removeFloaters(const Region& region, Real interiorDepth, Real tolerance,
@@ -222,6 +229,7 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
     Real porosity = 0;
     std::size_t removed = 0;
     bool densified = false;
+    bool pressed = false;
     std::size_t inserted = 0, removedAtJamming = 0, steps = 0, holesFilled = 0, settled = 0;
     Packing packing;
   };
@@ -256,9 +264,17 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
   } else {
     const Real densest = pack(1).porosity;
     if (target < densest - params.porosityTolerance) {
-      const Packing& front = attempts.back().packing;
-      DensePacking dense = densify(region, params, front.pos, front.radius, (1 - target) * area);
-      if (dense.reached) {
+      // Densify the densest front packing (with `margin`, the extra solid
+      // removed where the growth jams, densify.h); false if it jammed for good.
+      auto densifyFront = [&](Real margin) {
+        const Packing& front = attempts.front().packing;
+        DensePacking dense =
+            densify(region, params, front.pos, front.radius, (1 - target) * area, margin);
+        if (!dense.reached) {
+          densifyNote = "the densification jammed before the nominal radii (after removing " +
+                        std::to_string(dense.removed) + " discs); the front packing is kept";
+          return false;
+        }
         Attempt a;
         a.density = 1;
         a.densified = true;
@@ -273,17 +289,55 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
           return settleLooseDiscs(region, tolerance, interiorDepth,
                                   0.5 * params.sizes.minRadius(), a.packing.pos, a.packing.radius);
         };
-        a.settled = settle();
-        const std::size_t floaters =
-            removeFloaters(region, interiorDepth, tolerance, a.packing.pos, a.packing.radius);
-        a.holesFilled = fillHoles(region, params, a.packing.pos, a.packing.radius);
-        a.settled += settle();
-        clean(a);
-        a.removed += floaters;
+        auto finish = [&] {
+          a.settled += settle();
+          const std::size_t floaters =
+              removeFloaters(region, interiorDepth, tolerance, a.packing.pos, a.packing.radius);
+          a.holesFilled += fillHoles(region, params, a.packing.pos, a.packing.radius);
+          a.settled += settle();
+          clean(a);
+          a.removed += floaters;
+        };
+        finish();
+        // Large packings keep gaps below jamming far from the boundary,
+        // where the growth's load cannot gather them (mean coordination
+        // 3.2 at 100 000 discs): below a mean coordination of
+        // kPressCoordination the packing is pressed together (an affine
+        // contraction, densify.h) and finished again. Packings that meet it
+        // are left as they are.
+        auto coordination = [&] {
+          return meanCoordination(a.packing.pos.size(),
+                                  findContacts(a.packing.pos, a.packing.radius, tolerance));
+        };
+        const Real unpressed = a.removedAtJamming == 0 ? coordination() : kPressCoordination;
+        if (unpressed < kPressCoordination) {
+          // Not where the growth jammed (jammed, it has no gaps to close),
+          // and kept only if it helps.
+          Attempt copy = a;
+          if (press(region, params, a.packing.pos, a.packing.radius, a.steps)) {
+            a.pressed = true;
+            finish();
+          }
+          if (!a.pressed || coordination() <= unpressed) {
+            copy.steps = a.steps;
+            a = std::move(copy);
+          }
+        }
         attempts.push_back(std::move(a));
-      } else {
-        densifyNote = "the densification jammed before the nominal radii (after removing " +
-                      std::to_string(dense.removed) + " discs); the front packing is kept";
+        return true;
+      };
+      // Where the growth jammed and the result misses the target by little,
+      // the removal may have taken too much: once more with a quarter of the
+      // margin, kept only if that meets the target (else the first stands).
+      auto misses = [&] {
+        return std::abs(attempts.back().porosity - target) > params.porosityTolerance;
+      };
+      if (densifyFront(kRemovalMargin) && misses() && attempts.back().removedAtJamming > 0 &&
+          std::abs(attempts.back().porosity - target) <
+              params.porosityTolerance + kRetryReach) {
+        const std::string note = densifyNote;
+        if (!densifyFront(0.25 * kRemovalMargin)) densifyNote = note;
+        else if (misses()) attempts.pop_back();
       }
     } else if (target > densest + good && params.maxAttempts > 1) {
       const Attempt& plain = pack(0);
@@ -316,6 +370,7 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
   out.report.floatersRemoved = best->removed;
   out.report.density = best->density;
   out.report.densified = best->densified;
+  out.report.pressed = best->pressed;
   out.report.attempts = static_cast<int>(attempts.size());
   out.report.inserted = best->inserted;
   out.report.removedAtJamming = best->removedAtJamming;
