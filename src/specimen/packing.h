@@ -35,9 +35,14 @@
 // are set to nominal, so that no overlap remains (no locked-in force) while
 // the discs that touched keep gaps below 6e-4 r_min, within the contact
 // tolerance. Rattlers are then moved against two neighbours of their cage,
-// floaters removed and any hole left that fits a disc filled. Serial and
-// deterministic. Radii [1, 1.5] um reach porosity 0.162 (microbond specimen)
-// to 0.168 (2000 discs in shapes with much boundary).
+// floaters removed and any hole left that fits a disc filled. Where the
+// growth jammed and the result misses the tolerance by little, it is grown
+// once more with a smaller removal margin; where it did not jam but the mean
+// coordination stays below 3.6 (large packings, whose gaps below jamming lie
+// too deep for the pressing), the packing is pressed by affine contractions
+// (densify.h, press()). Serial and deterministic. Radii [1, 1.5] um reach
+// porosity 0.160-0.164 on rectangles of 2000 to 100 000 discs (microbond
+// specimen 0.160), up to 0.167 on 2000 discs in shapes with much boundary.
 #pragma once
 
 #include <cstdint>
