@@ -96,7 +96,8 @@ struct RunState {
     pictures.resize(n);
     for (auto& p : pictures) in >> p;
     const bool ok = bool(in);
-    if (ok && std::getline(in >> std::ws, groups) && groups.empty()) groups.clear();
+    // The groups' line came later: a checkpoint without it resumes without it.
+    if (ok) std::getline(in >> std::ws, groups);
     return ok;
   }
 };
