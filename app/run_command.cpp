@@ -54,6 +54,7 @@ struct RunState {
   Loading loading;
   std::vector<Vec2> start;  ///< particle positions at the start, by tag
   std::vector<std::string> pictures;
+  std::string groups;  ///< the groups' densities after packing, as one line of JSON
 
   std::string encode() const {
     std::ostringstream o;
@@ -74,6 +75,7 @@ struct RunState {
     o << '\n' << pictures.size() << '\n';
     for (const auto& p : pictures) o << p << '\n';
     o << "stepping_s " << steppingSeconds << '\n';
+    if (!groups.empty()) o << "groups " << groups << '\n';
     return o.str();
   }
 
@@ -140,13 +142,19 @@ struct RunState {
       if (!in || p.find('/') != std::string::npos || p == "." || p == "..")
         return "a picture name is unreadable or not a plain file name";
     }
-    // Optional (absent from older checkpoints): the stepping time so far.
-    std::string rest;
-    if (in >> rest) {
-      if (rest != "stepping_s" || !(in >> steppingSeconds) || !std::isfinite(steppingSeconds) ||
-          steppingSeconds < 0)
+    // Optional lines (absent from older checkpoints), each led by its name:
+    // the stepping time so far, and the groups' densities after packing.
+    std::string name;
+    while (in >> name) {
+      if (name == "stepping_s") {
+        if (!(in >> steppingSeconds) || !std::isfinite(steppingSeconds) || steppingSeconds < 0)
+          return "the stepping time is unreadable, negative or not finite";
+      } else if (name == "groups") {
+        std::getline(in >> std::ws, groups);
+        if (!nlohmann::json::accept(groups)) return "the groups' line is not JSON";
+      } else {
         return "unexpected text after the last picture";
-      if (in >> rest) return "unexpected text after the stepping time";
+      }
     }
     return {};
   }
@@ -172,6 +180,9 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
   summary["steps"] = w.stepCount;
   summary["time_step_s"] = w.dt;
   summary["density_scale"] = def.densityScale;
+  // Per group: the discs' density and the packed assembly's bulk density
+  // (disc density x solid fraction), both before density scaling.
+  if (!st.groups.empty()) summary["groups"] = nlohmann::json::parse(st.groups);
   auto& r = summary["results"];
   r["peak_force_x_N"] = st.peakForce;
   r["displacement_at_peak_m"] = st.peakDisp;
@@ -420,8 +431,14 @@ int runCommand(const RunOptions& opt) {
     return 2;
   }
   World& w = built.world;
-  fmt::print("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
-             built.packing.porosity, built.packing.meanCoordination);
+  if (built.packing.overBoundingBox)
+    fmt::print("  particles: {}   porosity {:.3f} (over the discs' bounding box, {:.4g} um^2)   "
+               "coordination {:.2f} (contacts), {:.2f} (bonds)\n",
+               w.particles.size(), built.packing.porosity, built.packing.regionArea * 1e12,
+               built.packing.meanCoordination, built.packing.bondCoordination);
+  else
+    fmt::print("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
+               built.packing.porosity, built.packing.meanCoordination);
   for (const auto& n : built.notes) fmt::print("  {}\n", n);
   // The two speed-ups a user may have chosen, printed where the run starts.
   if (w.settings.fixedTimeStep > 0)
@@ -450,6 +467,17 @@ int runCommand(const RunOptions& opt) {
 
   RunState st;
   st.loading = built.loading;
+  {
+    nlohmann::json groups = nlohmann::json::array();
+    for (const GroupDensity& d : built.groups)
+      groups.push_back({{"name", d.name},
+                        {"particles", d.particles},
+                        {"solid_fraction", d.solidFraction},
+                        {"disc_density_kg_m3", d.discDensity},
+                        {"bulk_density_kg_m3", d.bulkDensity},
+                        {"given", d.fromBulk ? "bulk_density" : "density (of the discs)"}});
+    st.groups = groups.dump();
+  }
   const Real speed = std::abs(st.loading.speed) > 0 ? std::abs(st.loading.speed) : 1;
   st.estimatedSteps = def.stop.steps;
   if (st.estimatedSteps == 0 && def.stop.displacement > 0)

@@ -35,9 +35,14 @@
 // are set to nominal, so that no overlap remains (no locked-in force) while
 // the discs that touched keep gaps below 6e-4 r_min, within the contact
 // tolerance. Rattlers are then moved against two neighbours of their cage,
-// floaters removed and any hole left that fits a disc filled. Serial and
-// deterministic. Radii [1, 1.5] um reach porosity 0.162 (microbond specimen)
-// to 0.168 (2000 discs in shapes with much boundary).
+// floaters removed and any hole left that fits a disc filled. Where the
+// growth jammed and the result misses the tolerance by little, it is grown
+// once more with a smaller removal margin; where it did not jam but the mean
+// coordination stays below 3.6 (large packings, whose gaps below jamming lie
+// too deep for the pressing), the packing is pressed by affine contractions
+// (densify.h, press()). Serial and deterministic. Radii [1, 1.5] um reach
+// porosity 0.160-0.164 on rectangles of 2000 to 100 000 discs (microbond
+// specimen 0.160), up to 0.167 on 2000 discs in shapes with much boundary.
 #pragma once
 
 #include <cstdint>
@@ -79,7 +84,7 @@ struct SizeDistribution {
 struct PackingParams {
   SizeDistribution sizes = SizeDistribution::uniform(1e-6, 1.5e-6);
   Real porosity = 0.16;           ///< target region porosity, in [0.05, 0.4]
-  Real porosityTolerance = 0.01;  ///< accepted |achieved - target|
+  Real porosityTolerance = 0.005;  ///< accepted |achieved - target|
   /// Gap below which two discs count as touching (unit: m); 0 means 1e-3 r_min.
   Real contactTolerance = 0;
   std::uint64_t seed = 1;  ///< same seed, same packing, bit for bit
@@ -108,6 +113,7 @@ struct PackingReport {
   Real density = 0;           ///< the density knob used, in [-1, 1]
   int attempts = 0;           ///< complete packings made by the porosity search
   bool densified = false;     ///< the front packing was densified (densify.h)
+  bool pressed = false;       ///< and then pressed together (densify.h, press())
   std::size_t inserted = 0;   ///< discs the densification inserted
   std::size_t removedAtJamming = 0;  ///< discs it removed again where the growth jammed
   std::size_t relaxationSteps = 0;   ///< its FIRE and dynamics steps
@@ -129,6 +135,12 @@ struct PackingReport {
   Real radiusMin = 0;                     ///< (unit: m)
   Real radiusMax = 0;                     ///< (unit: m)
   Real sizeDeviation = 0;  ///< max |F_packed(r) - F_requested(r)| (Kolmogorov distance)
+  /// A loaded specimen (a saved world) keeps its discs but not the region they
+  /// were packed in: its porosity is then measured over the discs' bounding
+  /// box (regionArea is the box's area), which is the region for a rectangle
+  /// and an overestimate of the porosity for any other shape.
+  bool overBoundingBox = false;
+  Real bondCoordination = 0;  ///< 2 bonds / particles (a loaded specimen; 0 otherwise)
   /// Problems against MODELS.md section 5 (porosity, coordination >= 3.5, floaters,
   /// overlaps, crossings); empty when all criteria are met.
   std::vector<std::string> problems;
