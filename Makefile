@@ -11,7 +11,7 @@ RUN_THREADS ?= 1
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 600
 
-.PHONY: all deps configure build run test bench fuzz clean
+.PHONY: all deps configure build run test bench fuzz sanitize format clean
 
 all: build
 
@@ -39,7 +39,18 @@ bench: build
 # The scenario parser under libFuzzer with the sanitizers (clang-14), in a
 # build folder of its own; fails when the fuzzer finds a crash.
 fuzz:
+	@bash scripts/install-deps.sh --dev
 	@bash fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer,
+# with the engine's invariant checks on (as CI runs it).
+sanitize: deps
+	@bash scripts/sanitize.sh build-sanitize
+
+# Reformat every C++ file by .clang-format (CI fails on an unformatted file).
+format:
+	@bash scripts/install-deps.sh --dev
+	@bash scripts/check-format.sh --fix
 
 clean:
 	rm -rf $(BUILD)
