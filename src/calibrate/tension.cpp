@@ -291,7 +291,7 @@ TensionResult runTension(World& w, const TensionGeometry& g, const TensionOption
   while (true) {
     std::uint32_t status = 0;
     if (rampTime > 0 && w.time - t0sim < rampTime) {
-      for (std::int64_t k = 0; k < every && !(status & (kStepNaN | kStepEnergyBlowUp)); ++k) {
+      for (std::int64_t k = 0; k < every && !(status & kStepFailure); ++k) {
         const Real t = std::min(Real(1), (w.time - t0sim + 0.5 * w.dt) / rampTime);
         setGripSpeed(0.5 * (1 - std::cos(kPi * t)));
         status |= step(w);
@@ -300,7 +300,7 @@ TensionResult runTension(World& w, const TensionGeometry& g, const TensionOption
     } else {
       status = run(w, every);
     }
-    if (status & (kStepNaN | kStepEnergyBlowUp)) {
+    if (status & kStepFailure) {
       r.status = describeStatus(w, status);
       r.errors.push_back(r.status);
       break;

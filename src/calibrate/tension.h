@@ -74,7 +74,7 @@ struct TensionSample {
   Real kineticOverStrain = 0;  ///< quasi-static check (no unit)
   std::uint64_t yielded = 0;   ///< bonds yielded so far (all kinds)
   std::uint64_t broken = 0;    ///< bonds broken so far (all kinds)
-  EnergyLedger energy;         ///< the world's energy ledger, strain energy refreshed
+  EnergyLedger energy{};       ///< the world's energy ledger, strain energy refreshed
 };
 
 /// Measure the current state of `w` (refreshes the strain energy).

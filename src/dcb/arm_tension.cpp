@@ -141,7 +141,7 @@ ArmTensionResult measureArmModulus(const ScenarioDef& dcb, const std::string& gr
   status |= run(w, rampSteps);
   out.steps = w.stepCount;
   out.timeStep = w.dt;
-  if (status & (kStepNaN | kStepEnergyBlowUp)) {
+  if (status & kStepFailure) {
     out.errors.push_back("arm tension test: " + describeStatus(w, status));
     return out;
   }

@@ -94,7 +94,7 @@ DcbResult runDcb(World& w, const Loading& load, const DcbOptions& options) {
     if (options.rampTime > 0)
       setSpeed(t < options.rampTime ? 0.5 * (1 - std::cos(kPi * t / options.rampTime)) : 1);
     const std::uint32_t status = step(w);
-    if (status & (kStepNaN | kStepEnergyBlowUp)) {
+    if (status & kStepFailure) {
       out.status = describeStatus(w, status);
       out.errors.push_back(out.status);
       break;

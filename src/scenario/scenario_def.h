@@ -65,7 +65,7 @@ struct GroupDef {
   std::string name;
   std::string material;         ///< a MaterialDef name
   std::optional<RegionDef> region;  ///< particles whose centre lies here; none = the rest
-  SourcePos at, regionAt;       ///< the [[group]] entry; its region (the entry when none)
+  SourcePos at{}, regionAt{};   ///< the [[group]] entry; its region (the entry when none)
 
   friend bool operator==(const GroupDef&, const GroupDef&) = default;
 };
