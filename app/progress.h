@@ -85,7 +85,8 @@ class Progress {
         std::string(std::size_t(filled), '#') + std::string(std::size_t(kWidth - filled), '.');
     std::string line =
         fmt::format("[{}] {:5.1f}%  {:>8.0f} steps/s  ETA {:>6}  {} {:.4g}", bar, 100 * fraction,
-                    rate, eta ? formatSeconds(*eta) : std::string("--"), m_quantity, value);
+                    rate, eta ? formatSeconds(*eta) : std::string("--"), m_quantity,
+                    value + 0.0);  // + 0.0: a negative zero prints as 0
     if (displacement) line += "  d = " + formatLength(*displacement);
     if (m_tty) fmt::print(stderr, "\r{}\x1b[K", line);
     else fmt::print(stderr, "{}\n", line);

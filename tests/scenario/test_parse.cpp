@@ -64,7 +64,7 @@ TEST(ScenarioParse, MicrobondFileGivesSiValues) {
   EXPECT_EQ(s.name, "microbond_test");
   EXPECT_EQ(s.type, "microbond");
   EXPECT_EQ(s.file, kGoodDir + "microbond.toml");
-  EXPECT_EQ(s.thickness, 1.0);  // from materials/base.toml, two includes down
+  EXPECT_EQ(s.thickness, 1.0);  // from good/materials/base.toml, two includes down
   EXPECT_EQ(s.gravity, (Vec2{0, -9.81}));
   EXPECT_EQ(s.localDamping, 0.7);
   EXPECT_EQ(s.viscousDamping, 2.0);
@@ -185,7 +185,7 @@ TEST(ScenarioParse, DcbFileCoversTheOtherVariants) {
 
 TEST(ScenarioInclude, IncludingFileWinsAndIncludesNest) {
   const ScenarioDef s = parseGood("microbond.toml");
-  // materials/base.toml (included by epoxy.toml) says epoxy density 999 and
+  // good/materials/base.toml (included by epoxy.toml) says epoxy density 999 and
   // local damping 0.6; epoxy.toml and microbond.toml win, base fills the rest.
   EXPECT_EQ(s.materials[1].density, 1200);
   EXPECT_EQ(s.materials[1].stiffnessRatio, 1.5);
