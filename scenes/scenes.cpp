@@ -4,7 +4,7 @@
 // Scene builders for tests and benchmarks.
 #include "scenes/scenes.h"
 
-#include "bonds/install.h"
+#include "world/install.h"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@ add_library(debond_core STATIC
   src/world/world.cpp
   src/world/invariants.cpp
   src/world/spatial_order.cpp
-  src/bonds/install.cpp
+  src/world/install.cpp
   src/world/world_file.cpp
 )
 target_link_libraries(debond_core PUBLIC debond_options OpenMP::OpenMP_CXX fmt::fmt)

@@ -14,10 +14,10 @@
 
 #include <fmt/format.h>
 
-#include "bonds/install.h"
 #include "setup/blade.h"
 #include "specimen/groups.h"
 #include "specimen/lattice.h"
+#include "world/install.h"
 #include "world/world_file.h"
 
 namespace debond {

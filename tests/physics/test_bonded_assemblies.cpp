@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "bonds/install.h"
 #include "scenes/scenes.h"
+#include "world/install.h"
 #include "world/world.h"
 
 namespace debond {

@@ -12,9 +12,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "bonds/install.h"
 #include "report/world_report.h"
 #include "scenes/scenes.h"
+#include "world/install.h"
 
 namespace debond {
 namespace {

@@ -4,7 +4,7 @@
 // Bond installation: candidate pairs from the cell grid with the gap
 // tolerance as the search skin, then one bond per pair that a rule matches
 // (by groups, and by contact point where the rule has a region).
-#include "bonds/install.h"
+#include "world/install.h"
 
 #include <algorithm>
 
