@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Specimen generation: regions, random dense packing (advancing front),
-# regular lattices, groups and fabric.
+# regular lattices, groups and fabric; particle and bond lists as CSV.
 add_library(debond_specimen STATIC
   src/specimen/region.cpp
   src/specimen/advancing_front.cpp
@@ -8,5 +8,6 @@ add_library(debond_specimen STATIC
   src/specimen/packing.cpp
   src/specimen/lattice.cpp
   src/specimen/groups.cpp
+  src/specimen/specimen_csv.cpp
 )
-target_link_libraries(debond_specimen PUBLIC debond_options)
+target_link_libraries(debond_specimen PUBLIC debond_options fmt::fmt)

@@ -6,4 +6,5 @@ debond_add_test_exe(debond_tests_specimen
   specimen/test_packing.cpp
   specimen/test_lattice.cpp
   specimen/test_groups.cpp
+  specimen/test_specimen_csv.cpp
 )

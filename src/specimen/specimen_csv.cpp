@@ -1,0 +1,421 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The particle and bond lists (specimen_csv.h). One small table reader does
+// both: it skips comments, reads the header against the known columns, then
+// hands each row's fields to the caller, which checks its values. Reading
+// stops after kMaxErrors messages, so a wrong file gives a screenful, not a
+// million lines.
+#include "specimen/specimen_csv.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace debond {
+
+namespace {
+
+constexpr std::size_t kMaxErrors = 20;
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+/// A value as the messages show it: at most 40 characters, printable.
+std::string shownValue(std::string_view v) {
+  std::string out;
+  for (char c : v.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
+  if (v.size() > 40) out += "...";
+  return out;
+}
+
+struct Column {
+  std::string name;
+  bool required = false;
+};
+
+/// A header and its rows; every message goes through `error`.
+class Table {
+ public:
+  Table(std::string_view text, std::string source, std::vector<std::string>& errors)
+      : m_text(text), m_source(std::move(source)), m_errors(errors) {}
+
+  bool full() const { return m_errors.size() >= kMaxErrors; }
+
+  void error(int line, std::string_view column, const std::string& message) {
+    if (full()) return;
+    m_errors.push_back(column.empty()
+                           ? fmt::format("{}:{}: {}", m_source, line, message)
+                           : fmt::format("{}:{}: column '{}': {}", m_source, line, column, message));
+    if (full())
+      m_errors.push_back(fmt::format("{}: further errors not shown (the first {} are above)",
+                                     m_source, kMaxErrors));
+  }
+
+  /// Reads the header against `columns`; `index[k]` = the field of column
+  /// k, or -1 when absent. False when the header is unusable.
+  bool header(const std::vector<Column>& columns, std::vector<int>& index) {
+    index.assign(columns.size(), -1);
+    std::vector<std::string_view> fields;
+    if (!nextLine(fields)) {
+      error(std::max(m_line, 1), "", "the file is empty: it needs a header line naming its columns");
+      return false;
+    }
+    bool fine = true;
+    m_width = fields.size();
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      const std::string_view name = fields[f];
+      const auto c = std::find_if(columns.begin(), columns.end(),
+                                  [&](const Column& k) { return k.name == name; });
+      if (c == columns.end()) {
+        std::string known;
+        for (const Column& k : columns) known += (known.empty() ? "" : ", ") + k.name;
+        error(m_line, shownValue(name),
+              fmt::format("unknown column (field {}; the columns are: {})", f + 1, known));
+        fine = false;
+      } else if (index[std::size_t(c - columns.begin())] >= 0) {
+        error(m_line, name, fmt::format("column given twice (fields {} and {})",
+                                        index[std::size_t(c - columns.begin())] + 1, f + 1));
+        fine = false;
+      } else {
+        index[std::size_t(c - columns.begin())] = static_cast<int>(f);
+      }
+    }
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      if (columns[k].required && index[k] < 0) {
+        error(m_line, columns[k].name, "missing required column");
+        fine = false;
+      }
+    m_headerLine = m_line;
+    return fine;
+  }
+
+  /// The next data row, with as many fields as the header; false at the end.
+  bool row(std::vector<std::string_view>& fields) {
+    while (nextLine(fields)) {
+      if (fields.size() == m_width) return true;
+      error(m_line, "", fmt::format("{} fields where the header (line {}) names {}",
+                                    fields.size(), m_headerLine, m_width));
+      if (full()) return false;
+    }
+    return false;
+  }
+
+  int line() const { return m_line; }
+  const std::string& source() const { return m_source; }
+
+ private:
+  /// Splits the next line that is not blank or a comment.
+  bool nextLine(std::vector<std::string_view>& fields) {
+    while (m_pos < m_text.size()) {
+      std::size_t end = m_text.find('\n', m_pos);
+      if (end == std::string_view::npos) end = m_text.size();
+      const std::string_view line = trim(m_text.substr(m_pos, end - m_pos));
+      m_pos = end + 1;
+      ++m_line;
+      if (line.empty() || line.front() == '#') continue;
+      fields.clear();
+      std::size_t start = 0;
+      while (true) {
+        const std::size_t comma = line.find(',', start);
+        fields.push_back(trim(line.substr(start, comma == std::string_view::npos
+                                                     ? std::string_view::npos
+                                                     : comma - start)));
+        if (comma == std::string_view::npos) break;
+        start = comma + 1;
+      }
+      return true;
+    }
+    return false;
+  }
+
+  std::string_view m_text;
+  std::string m_source;
+  std::vector<std::string>& m_errors;
+  std::size_t m_pos = 0;
+  int m_line = 0;
+  int m_headerLine = 0;
+  std::size_t m_width = 0;
+};
+
+/// A finite real, or a message.
+std::optional<Real> realOf(Table& t, std::string_view column, std::string_view v) {
+  Real x = 0;
+  const char* first = v.data();
+  if (!v.empty() && v.front() == '+') ++first;
+  const auto [end, ec] = std::from_chars(first, v.data() + v.size(), x);
+  if (v.empty() || ec != std::errc() || end != v.data() + v.size()) {
+    t.error(t.line(), column, fmt::format("'{}' is not a number", shownValue(v)));
+    return std::nullopt;
+  }
+  if (!std::isfinite(x)) {
+    t.error(t.line(), column, fmt::format("'{}' is not a finite number", shownValue(v)));
+    return std::nullopt;
+  }
+  return x;
+}
+
+/// A tag: an integer in [0, 2^32).
+std::optional<std::uint32_t> tagOf(Table& t, std::string_view column, std::string_view v) {
+  std::uint64_t x = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (v.empty() || ec != std::errc() || end != v.data() + v.size() || x > 0xffffffffu) {
+    t.error(t.line(), column,
+            fmt::format("'{}' is not a tag (an integer from 0 to 4294967295)", shownValue(v)));
+    return std::nullopt;
+  }
+  return static_cast<std::uint32_t>(x);
+}
+
+bool tooLarge(std::size_t size, std::size_t maxBytes, const std::string& source,
+              std::vector<std::string>& errors) {
+  if (size <= maxBytes) return false;
+  errors.push_back(fmt::format("{}: the file has {} bytes, more than the limit of {} bytes", source,
+                               size, maxBytes));
+  return true;
+}
+
+/// Overlaps beyond the tolerance, by a sweep along x (rows sorted by tag).
+void checkOverlaps(Table& t, const std::vector<CsvParticle>& rows, Real tolerance) {
+  std::vector<std::uint32_t> order(rows.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return rows[a].pos.x - rows[a].radius < rows[b].pos.x - rows[b].radius;
+  });
+  for (std::size_t a = 0; a < order.size() && !t.full(); ++a) {
+    const CsvParticle& p = rows[order[a]];
+    for (std::size_t b = a + 1; b < order.size() && !t.full(); ++b) {
+      const CsvParticle& q = rows[order[b]];
+      if (q.pos.x - q.radius >= p.pos.x + p.radius) break;  // every later one starts further right
+      const Real overlap = p.radius + q.radius - length(q.pos - p.pos);
+      if (overlap > tolerance * std::min(p.radius, q.radius)) {
+        const CsvParticle& first = p.line < q.line ? p : q;
+        const CsvParticle& second = p.line < q.line ? q : p;
+        t.error(second.line, "",
+                fmt::format("particle (tag {}) overlaps particle of line {} (tag {}) by {:.6g} m, "
+                            "{:.3g} of the smaller radius; at most {:g} is allowed",
+                            second.tag, first.line, first.tag, overlap,
+                            overlap / std::min(p.radius, q.radius), tolerance));
+      }
+    }
+  }
+}
+
+std::string readWhole(const std::filesystem::path& path, std::size_t maxBytes,
+                      std::vector<std::string>& errors) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (status.type() == std::filesystem::file_type::not_found) {
+    errors.push_back(fmt::format("{}: the file does not exist", path.string()));
+    return {};
+  }
+  if (!std::filesystem::is_regular_file(status)) {
+    errors.push_back(fmt::format("{}: not a regular file", path.string()));
+    return {};
+  }
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) {
+    errors.push_back(fmt::format("{}: cannot read its size: {}", path.string(), ec.message()));
+    return {};
+  }
+  if (tooLarge(size, maxBytes, path.string(), errors)) return {};
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) {
+    errors.push_back(fmt::format("{}: cannot be read", path.string()));
+    return {};
+  }
+  return text.str();
+}
+
+}  // namespace
+
+CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
+                               const CsvReadOptions& options) {
+  CsvParticles out;
+  out.source = source;
+  if (tooLarge(text.size(), options.maxBytes, source, out.errors)) return out;
+  Table t(text, source, out.errors);
+  enum { X, Y, Radius, Group, Tag, Vx, Vy, SpinColumn };
+  const std::vector<Column> columns = {{"x", true},     {"y", true},   {"radius", true},
+                                       {"group", true}, {"tag", false}, {"vx", false},
+                                       {"vy", false},   {"spin", false}};
+  std::vector<int> at;
+  if (!t.header(columns, at)) return out;
+  std::vector<std::string_view> f;
+  while (!t.full() && t.row(f)) {
+    CsvParticle p;
+    p.line = t.line();
+    p.tag = static_cast<std::uint32_t>(out.rows.size());
+    bool fine = true;
+    auto real = [&](int column, Real& value) {
+      if (at[column] < 0) return;
+      const auto v = realOf(t, columns[column].name, f[std::size_t(at[column])]);
+      if (v) value = *v;
+      fine &= v.has_value();
+    };
+    real(X, p.pos.x);
+    real(Y, p.pos.y);
+    real(Radius, p.radius);
+    real(Vx, p.vel.x);
+    real(Vy, p.vel.y);
+    real(SpinColumn, p.spin);
+    if (fine && !(p.radius > 0)) {
+      t.error(p.line, "radius", fmt::format("radius {} must be > 0 (unit: m)", p.radius));
+      fine = false;
+    }
+    p.group = std::string(f[std::size_t(at[Group])]);
+    if (p.group.empty()) {
+      t.error(p.line, "group", "the group name is empty");
+      fine = false;
+    } else if (!options.groups.empty() &&
+               std::find(options.groups.begin(), options.groups.end(), p.group) ==
+                   options.groups.end()) {
+      std::string known;
+      for (const auto& g : options.groups) known += (known.empty() ? "'" : ", '") + g + "'";
+      t.error(p.line, "group",
+              fmt::format("unknown group '{}': declare it as a [[group]] of the scenario "
+                          "(defined: {})",
+                          shownValue(p.group), known));
+      fine = false;
+    }
+    if (at[Tag] >= 0) {
+      const auto tag = tagOf(t, "tag", f[std::size_t(at[Tag])]);
+      if (tag) p.tag = *tag;
+      fine &= tag.has_value();
+    }
+    if (fine) out.rows.push_back(std::move(p));
+  }
+  if (!out.errors.empty()) return out;
+  if (out.rows.empty()) {
+    t.error(t.line(), "", "the file lists no particles (only a header)");
+    return out;
+  }
+  std::stable_sort(out.rows.begin(), out.rows.end(),
+                   [](const CsvParticle& a, const CsvParticle& b) { return a.tag < b.tag; });
+  for (std::size_t k = 1; k < out.rows.size() && !t.full(); ++k)
+    if (out.rows[k].tag == out.rows[k - 1].tag) {
+      const CsvParticle& a = out.rows[k - 1];
+      const CsvParticle& b = out.rows[k];
+      t.error(std::max(a.line, b.line), "tag",
+              fmt::format("tag {} is already used on line {}", b.tag, std::min(a.line, b.line)));
+    }
+  if (!out.errors.empty()) return out;
+  checkOverlaps(t, out.rows, options.overlapTolerance);
+  return out;
+}
+
+CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
+                       const CsvParticles& particles, std::size_t maxBytes) {
+  CsvBonds out;
+  out.source = source;
+  if (tooLarge(text.size(), maxBytes, source, out.errors)) return out;
+  Table t(text, source, out.errors);
+  enum { TagI, TagJ, Kind, Model, State };
+  const std::vector<Column> columns = {
+      {"tag_i", true}, {"tag_j", true}, {"kind", true}, {"model", false}, {"state", false}};
+  std::vector<int> at;
+  if (!t.header(columns, at)) return out;
+  const auto known = [&](std::uint32_t tag) {
+    const auto it = std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
+                                     [](const CsvParticle& p, std::uint32_t v) { return p.tag < v; });
+    return it != particles.rows.end() && it->tag == tag;
+  };
+  std::vector<std::pair<std::uint64_t, int>> pairs;  // (lo << 32 | hi, line)
+  std::vector<std::string_view> f;
+  while (!t.full() && t.row(f)) {
+    CsvBond b;
+    b.line = t.line();
+    const auto ti = tagOf(t, "tag_i", f[std::size_t(at[TagI])]);
+    const auto tj = tagOf(t, "tag_j", f[std::size_t(at[TagJ])]);
+    if (!ti || !tj) continue;
+    b.tagI = *ti;
+    b.tagJ = *tj;
+    bool fine = true;
+    for (const auto& [tag, column] : {std::pair{b.tagI, "tag_i"}, std::pair{b.tagJ, "tag_j"}})
+      if (!known(tag)) {
+        t.error(b.line, column,
+                fmt::format("no particle of {} has tag {}", particles.source, tag));
+        fine = false;
+      }
+    if (fine && b.tagI == b.tagJ) {
+      t.error(b.line, "tag_j", fmt::format("a bond of particle {} with itself", b.tagI));
+      fine = false;
+    }
+    b.kind = std::string(f[std::size_t(at[Kind])]);
+    if (b.kind.empty()) {
+      t.error(b.line, "kind", "the bond kind label is empty");
+      fine = false;
+    }
+    if (at[Model] >= 0) b.model = std::string(f[std::size_t(at[Model])]);
+    if (at[State] >= 0) {
+      b.state = std::string(f[std::size_t(at[State])]);
+      if (b.state != "intact" && b.state != "yielded" && b.state != "broken") {
+        t.error(b.line, "state",
+                fmt::format("'{}' is not a bond state (intact, yielded or broken)",
+                            shownValue(b.state)));
+        fine = false;
+      }
+    }
+    if (!fine) continue;
+    const std::uint64_t lo = std::min(b.tagI, b.tagJ), hi = std::max(b.tagI, b.tagJ);
+    pairs.emplace_back(lo << 32 | hi, b.line);
+    out.rows.push_back(std::move(b));
+  }
+  if (!out.errors.empty()) return out;
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t k = 1; k < pairs.size() && !t.full(); ++k)
+    if (pairs[k].first == pairs[k - 1].first)
+      t.error(std::max(pairs[k].second, pairs[k - 1].second), "",
+              fmt::format("the pair of tags {} and {} is already bonded on line {}",
+                          pairs[k].first >> 32, pairs[k].first & 0xffffffffu,
+                          std::min(pairs[k].second, pairs[k - 1].second)));
+  return out;
+}
+
+CsvParticles readParticlesCsv(const std::filesystem::path& path, const CsvReadOptions& options) {
+  CsvParticles out;
+  out.source = path.string();
+  const std::string text = readWhole(path, options.maxBytes, out.errors);
+  if (!out.errors.empty()) return out;
+  return parseParticlesCsv(text, path.string(), options);
+}
+
+CsvBonds readBondsCsv(const std::filesystem::path& path, const CsvParticles& particles,
+                      std::size_t maxBytes) {
+  CsvBonds out;
+  out.source = path.string();
+  const std::string text = readWhole(path, maxBytes, out.errors);
+  if (!out.errors.empty()) return out;
+  return parseBondsCsv(text, path.string(), particles, maxBytes);
+}
+
+std::string formatParticlesCsv(std::span<const CsvParticle> rows) {
+  std::string out = "x,y,radius,group,tag,vx,vy,spin\n";
+  for (const CsvParticle& p : rows)
+    out += fmt::format("{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g}\n", p.pos.x, p.pos.y,
+                       p.radius, p.group, p.tag, p.vel.x, p.vel.y, p.spin);
+  return out;
+}
+
+std::string formatBondsCsv(std::span<const CsvBond> rows) {
+  std::string out = "tag_i,tag_j,kind,model,state\n";
+  for (const CsvBond& b : rows)
+    out += fmt::format("{},{},{},{},{}\n", b.tagI, b.tagJ, b.kind, b.model, b.state);
+  return out;
+}
+
+}  // namespace debond
