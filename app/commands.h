@@ -30,4 +30,14 @@ int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool 
 int checkCommand(const std::string& scenario, const std::vector<std::string>& overrides);
 int infoCommand(const std::string& runDir);
 
+struct ExportOptions {
+  std::string runDir;
+  std::string format = "csv";
+  std::string outDir;                  ///< empty = the run folder
+};
+
+/// Writes the run's latest state as particles.csv and bonds.csv; 2 when the
+/// folder holds no world file or a file to write exists.
+int exportCommand(const ExportOptions& opt);
+
 }  // namespace debond

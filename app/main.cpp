@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The `debond` command line: run, check, info, calibrate, tension.
+// The `debond` command line: run, resume, check, info, export, calibrate, tension.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -48,6 +48,12 @@ int main(int argc, char** argv) {
   auto* infoCmd = app.add_subcommand("info", "summary of a finished run");
   infoCmd->add_option("dir", infoDir, "run folder")->required();
 
+  debond::ExportOptions exportOpt;
+  auto* exportCmd = app.add_subcommand("export", "write a run's latest state as particles.csv and bonds.csv");
+  exportCmd->add_option("dir", exportOpt.runDir, "run folder")->required()->check(CLI::ExistingDirectory);
+  exportCmd->add_option("--format", exportOpt.format, "file format (csv)")->required()->check(CLI::IsMember({"csv"}));
+  exportCmd->add_option("-o,--output", exportOpt.outDir, "folder to write to (default: the run folder)");
+
   debond::CalibrateOptions calibrate;
   auto* calibrateCmd = app.add_subcommand("calibrate", "calibrate a material's micro-parameters by virtual tension tests");
   calibrateCmd->add_option("targets", calibrate.targets, "targets file (TOML, docs/calibration.md)")->required()->check(CLI::ExistingFile);
@@ -81,6 +87,7 @@ int main(int argc, char** argv) {
     if (*resumeCmd) return debond::resumeCommand(resumeDir, run.sourceDir, run.profile);
     if (*checkCmd) return debond::checkCommand(checkFile, checkSet);
     if (*infoCmd) return debond::infoCommand(infoDir);
+    if (*exportCmd) return debond::exportCommand(exportOpt);
     if (*calibrateCmd) {
       calibrate.commandLine = "debond";  // the program's name, not the path it was started by
       for (int k = 1; k < argc; ++k) calibrate.commandLine += " " + std::string(argv[k]);

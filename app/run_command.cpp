@@ -336,6 +336,8 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   }
   const double wall = st.wallSeconds + progress.elapsed();
   writeSummary(dir, def, scenarioFile, w, st, wall, failure);
+  // The state the run ended in, for `debond export`; the checkpoint goes.
+  saveWorld(dir / "final.dbw", w);
   fs::remove(dir / "checkpoint.dbw");
 
   // Plot of the main curve, by the script the user can edit and re-run.

@@ -137,11 +137,16 @@ void writeBond(Writer& w, const BondDef& b) {
 }
 
 void writeSpecimen(Writer& w, const SpecimenDef& sp) {
-  static const char* const kKinds[] = {"random", "hexagonal", "square", "file"};
+  static const char* const kKinds[] = {"random", "hexagonal", "square", "file", "csv"};
   w.header("[specimen]");
   w.line("kind", quote(kKinds[static_cast<int>(sp.kind)]));
   if (sp.kind == SpecimenDef::Kind::File) {
     w.line("file", quote(sp.file));
+    return;
+  }
+  if (sp.kind == SpecimenDef::Kind::Csv) {
+    w.line("particles", quote(sp.particles));
+    if (!sp.bonds.empty()) w.line("bonds", quote(sp.bonds));
     return;
   }
   w.line("region", region(sp.region), "m");

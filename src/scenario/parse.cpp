@@ -187,7 +187,7 @@ void readMaterials(TableReader& top, ScenarioDef& s, std::vector<std::string>& n
 }
 
 void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>& materials,
-                std::vector<std::string>& names) {
+                std::vector<std::string>& names, bool fromCsv) {
   std::vector<std::pair<std::string, const toml::node*>> seen;
   const toml::table* rest = nullptr;  // the group without a region
   std::string restName;
@@ -202,8 +202,12 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
     if (q.text("material", g.material, Need::Required))
       checkNames(q, "material", {g.material}, materials, "material", false);
     RegionDef region;
-    if (readRegion(q, "region", region, Need::Optional)) g.region = std::move(region);
-    if (!q.has("region")) {
+    if (fromCsv)
+      q.notHere("region", "with specimen.kind = \"csv\" (the particle list gives each "
+                          "particle's group)");
+    else if (readRegion(q, "region", region, Need::Optional))
+      g.region = std::move(region);
+    if (!q.has("region") && !fromCsv) {
       if (rest)
         q.error("name", fmt::format("groups '{}' (at {}) and '{}' both have no region; only one "
                                     "group may take the rest of the specimen",
@@ -229,11 +233,13 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   const std::vector<std::pair<std::string, Kind>> kinds = {{"random", Kind::Random},
                                                            {"hexagonal", Kind::Hexagonal},
                                                            {"square", Kind::Square},
-                                                           {"file", Kind::File}};
+                                                           {"file", Kind::File},
+                                                           {"csv", Kind::Csv}};
   const bool hasKind = r.choice("kind", sp.kind, kinds, Need::Required);
   const bool random = !hasKind || sp.kind == Kind::Random;
   const bool lattice = !hasKind || sp.kind == Kind::Hexagonal || sp.kind == Kind::Square;
   const bool file = !hasKind || sp.kind == Kind::File;
+  const bool csv = !hasKind || sp.kind == Kind::Csv;
   std::string kindName;
   for (const auto& [name, k] : kinds)
     if (k == sp.kind) kindName = name;
@@ -241,7 +247,8 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   if (random || lattice) {
     readRegion(r, "region", sp.region, hasKind ? Need::Required : Need::Optional);
   } else {
-    r.notHere("region", notHere + " (the file gives the geometry)");
+    r.notHere("region", notHere + (csv ? " (the particle list gives the geometry)"
+                                       : " (the file gives the geometry)"));
   }
   if (random) {
     const bool lo = r.real("radius_min", sp.radiusMin, quantity::kLength, Bounds::positive()) ||
@@ -266,29 +273,41 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
            hasKind ? Need::Required : Need::Optional);
   else
     r.notHere("radius", notHere + " (it is a key of kinds 'hexagonal' and 'square')");
-  if (file) {
-    const bool given = r.text("file", sp.file, hasKind ? Need::Required : Need::Optional);
-    if (given && sp.file.empty()) {
-      r.error("file", "specimen.file is empty: name a saved specimen (.dbw)");
+  // A file of the specimen, relative to the scenario file that gives the key;
+  // stored absolute, so that formatScenario's output means the same file
+  // wherever it is written.
+  auto path = [&](const char* key, std::string& out, Need need, std::string_view what) {
+    const bool given = r.text(key, out, hasKind ? need : Need::Optional);
+    if (given && out.empty()) {
+      r.error(key, fmt::format("specimen.{} is empty: name {}", key, what));
     } else if (given) {
-      // Relative to the file that gives the key; stored absolute, so that
-      // formatScenario's output means the same file wherever it is written.
-      const toml::source_region& src = r.table().get("file")->source();
-      fs::path p(sp.file);
+      const toml::source_region& src = r.table().get(key)->source();
+      fs::path p(out);
       if (p.is_relative() && src.path && *src.path != kCommandLine)
         p = fs::path(*src.path).parent_path() / p;
       std::error_code ec;
       p = fs::absolute(p, ec).lexically_normal();
-      sp.file = p.string();
+      out = p.string();
       const fs::file_status status = fs::status(p, ec);
       if (status.type() == fs::file_type::not_found)
-        r.error("file", fmt::format("specimen file '{}' does not exist", sp.file));
+        r.error(key, fmt::format("specimen file '{}' does not exist", out));
       else if (!fs::is_regular_file(status))
-        r.error("file", fmt::format("specimen file '{}' is not a regular file; a saved specimen "
-                                    "is a plain .dbw file", sp.file));
+        r.error(key, fmt::format("specimen file '{}' is not a regular file; {} is a plain file",
+                                 out, what));
     }
-  } else {
+  };
+  if (file)
+    path("file", sp.file, Need::Required, "a saved specimen (.dbw)");
+  else
     r.notHere("file", notHere + " (it is a key of kind 'file')");
+  if (csv) {
+    sp.particlesAt = r.position("particles");
+    sp.bondsAt = r.position("bonds");
+    path("particles", sp.particles, Need::Required, "a particle list (.csv)");
+    path("bonds", sp.bonds, Need::Optional, "a bond list (.csv)");
+  } else {
+    for (const char* k : {"particles", "bonds"})
+      r.notHere(k, notHere + " (it is a key of kind 'csv')");
   }
   r.finish();
 }
@@ -374,7 +393,7 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
     readBoundaries(r, namesOfTheSpecimenFile(), s);
   } else {
     readMaterials(r, s, materials);
-    readGroups(r, s, materials, groups);
+    readGroups(r, s, materials, groups, kind && kind->value_exact<std::string>() == "csv");
     readBonds(r, groups, s);
     readBoundaries(r, groups, s);
   }

@@ -71,7 +71,7 @@ struct GroupDef {
 };
 
 struct SpecimenDef {
-  enum class Kind { Random, Hexagonal, Square, File };
+  enum class Kind { Random, Hexagonal, Square, File, Csv };
   Kind kind = Kind::Random;
   RegionDef region;
   Real radiusMin = 1e-6;        ///< (unit: m)
@@ -80,7 +80,10 @@ struct SpecimenDef {
   std::uint64_t seed = 1;
   Real radius = 0;              ///< lattice radius (unit: m)
   std::string file;             ///< saved specimen (kind File)
+  std::string particles;        ///< particle list (kind Csv), absolute path
+  std::string bonds;            ///< bond list (kind Csv); empty = bonds by the gap tolerance
   SourcePos at, regionAt, fileAt;  ///< [specimen], its region, its file
+  SourcePos particlesAt, bondsAt;  ///< its particle and bond lists
 
   friend bool operator==(const SpecimenDef&, const SpecimenDef&) = default;
 };

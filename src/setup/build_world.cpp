@@ -18,6 +18,7 @@
 #include "setup/blade.h"
 #include "specimen/groups.h"
 #include "specimen/lattice.h"
+#include "specimen/specimen_csv.h"
 #include "world/world_file.h"
 
 namespace debond {
@@ -345,6 +346,69 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     for (auto& e : initialize(w)) fail(at(whole(def), e));
 }
 
+/// World settings, groups, their materials and the contact laws between
+/// them; the material of each group (in the scenario's order).
+std::vector<const MaterialDef*> setUpGroups(const ScenarioDef& def, BuildResult& out) {
+  World& w = out.world;
+  WorldSettings& s = w.settings;
+  s.thickness = def.thickness;
+  s.gravity = def.gravity;
+  s.localDamping = def.localDamping;
+  s.viscousDamping = def.viscousDamping;
+  s.timeStepSafety = def.timeStepSafety;
+  s.fixedTimeStep = def.fixedTimeStep;
+  s.sortInterval = def.sortInterval;
+  if (def.groups.empty()) out.errors.push_back(at(whole(def), "the scenario defines no [[group]]"));
+  std::vector<const MaterialDef*> material;
+  for (const auto& g : def.groups) {
+    w.group(g.name);
+    const MaterialDef* m = findMaterial(def, g.material);
+    if (!m)
+      out.errors.push_back(
+          at(g.at, fmt::format("group '{}' names unknown material '{}'", g.name, g.material)));
+    material.push_back(m);
+  }
+  if (!out.errors.empty()) return material;
+  for (std::int32_t a = 0; a < w.groupCount(); ++a)
+    for (std::int32_t b = 0; b < w.groupCount(); ++b)
+      w.setContactLaw(a, b, combine(*material[std::size_t(a)], *material[std::size_t(b)]));
+  return material;
+}
+
+/// The scenario's [bonds] rules with the world's group ids.
+std::vector<BondRule> bondRulesOf(const ScenarioDef& def, BuildResult& out) {
+  const World& w = out.world;
+  std::vector<BondRule> bondRules;
+  for (const auto& b : def.bonds) {
+    BondRule r;
+    auto groupId = [&](const std::string& name) {
+      if (name == "*") return BondRule::kAnyGroup;
+      for (std::int32_t g = 0; g < w.groupCount(); ++g)
+        if (w.groupNames[std::size_t(g)] == name) return g;
+      out.errors.push_back(at(b.at, fmt::format("bond rule names unknown group '{}'", name)));
+      return BondRule::kAnyGroup;
+    };
+    r.groupA = groupId(b.groupA);
+    r.groupB = groupId(b.groupB);
+    r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
+    r.params = toBondParams(b);
+    if (b.region) r.where = [region = toRegion(*b.region)](Vec2 x) { return region.contains(x); };
+    for (auto& e : validateBondParams(r.params))
+      out.errors.push_back(at(b.at, fmt::format("bond rule '{}': {}", r.kind, e)));
+    bondRules.push_back(r);
+  }
+  return bondRules;
+}
+
+/// Bonds between the pairs closer than the gap tolerance, by the rules.
+void installByGap(const ScenarioDef& def, const std::vector<BondRule>& bondRules,
+                  BuildResult& out) {
+  if (bondRules.empty()) return;
+  const InstallReport rep = installBonds(out.world, bondRules, def.bondGapTolerance);
+  for (std::size_t k = 0; k < bondRules.size(); ++k)
+    out.notes.push_back(fmt::format("bonds {}: {}", bondRules[k].kind, rep.perRule[k]));
+}
+
 /// Area of each group's part of the specimen region (unit: m^2), as
 /// assignGroups shares it out: a group with a region gets what of the
 /// specimen it covers and the groups before it did not (first rule wins), the
@@ -462,36 +526,161 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   return out;
 }
 
+/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (MODELS.md section
+/// 1), where a bond rule's region is tested, as installBonds does.
+Vec2 pairContactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
+  const Vec2 d = P.pos[j] - P.pos[i];
+  const Real L = length(d);
+  const Real overlap = P.radius[i] + P.radius[j] - L;
+  return P.pos[i] + (P.radius[i] - 0.5 * overlap) * (L > 0 ? (1 / L) * d : Vec2{});
+}
+
+/// The bonds of a bond list: each listed pair takes the first rule whose
+/// kind label is the pair's kind, whose groups are the pair's and whose
+/// region (if any) holds its contact point. Broken bonds are left out;
+/// yielded ones start intact (the list carries no plastic history).
+void installListed(const ScenarioDef& def, const std::vector<BondRule>& rules,
+                   const CsvParticles& particles, BuildResult& out) {
+  const CsvBonds bonds = readBondsCsv(def.specimen.bonds, particles);
+  if (!bonds.errors.empty()) {
+    out.errors = bonds.errors;  // each names its file and line
+    return;
+  }
+  World& w = out.world;
+  const ParticleStore& P = w.particles;
+  // Particles were added in the list's tag order: a tag's rank is its index.
+  const auto indexOf = [&](std::uint32_t tag) {
+    const auto it = std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
+                                     [](const CsvParticle& p, std::uint32_t t) { return p.tag < t; });
+    return static_cast<std::uint32_t>(it - particles.rows.begin());
+  };
+  std::vector<std::size_t> perRule(rules.size(), 0);
+  std::size_t broken = 0, yielded = 0;
+  for (const CsvBond& b : bonds.rows) {
+    if (out.errors.size() >= 20) break;
+    if (b.state == "broken") {
+      ++broken;
+      continue;
+    }
+    const std::uint32_t i = indexOf(b.tagI), j = indexOf(b.tagJ);
+    const auto rule = std::find_if(rules.begin(), rules.end(), [&](const BondRule& r) {
+      return r.kind == b.kind && r.matches(P.group[i], P.group[j]) &&
+             (!r.where || r.where(pairContactPoint(P, i, j)));
+    });
+    const std::string groups = fmt::format("'{}' and '{}'", w.groupNames[std::size_t(P.group[i])],
+                                           w.groupNames[std::size_t(P.group[j])]);
+    if (rule == rules.end()) {
+      std::string known;
+      for (const BondRule& r : rules) known += (known.empty() ? "'" : ", '") + r.kind + "'";
+      out.errors.push_back(fmt::format(
+          "{}:{}: column 'kind': no [[bonds.rule]] of kind '{}' bonds groups {}{} (the rules' "
+          "kinds: {})",
+          bonds.source, b.line, b.kind, groups,
+          std::any_of(rules.begin(), rules.end(),
+                      [&](const BondRule& r) { return r.kind == b.kind && r.where; })
+              ? " at this pair's contact point"
+              : "",
+          known.empty() ? "none" : known));
+      continue;
+    }
+    const std::size_t k = std::size_t(rule - rules.begin());
+    if (!b.model.empty() && b.model != def.bonds[k].model) {
+      out.errors.push_back(fmt::format(
+          "{}:{}: column 'model': the list says '{}', but the rule of kind '{}' for groups {} "
+          "gives '{}'",
+          bonds.source, b.line, b.model, b.kind, groups, def.bonds[k].model));
+      continue;
+    }
+    installBond(w, std::min(i, j), std::max(i, j), *rule);
+    ++perRule[k];
+    yielded += b.state == "yielded";
+  }
+  if (!out.errors.empty()) return;
+  for (std::size_t k = 0; k < rules.size(); ++k)
+    out.notes.push_back(fmt::format("bonds {}: {} (listed)", rules[k].kind, perRule[k]));
+  if (broken > 0)
+    out.notes.push_back(fmt::format("bonds: {} listed as broken left out", broken));
+  if (yielded > 0)
+    out.notes.push_back(fmt::format("bonds: {} listed as yielded start intact (the list carries "
+                                    "no plastic history)",
+                                    yielded));
+}
+
+/// A particle list (kind = "csv"), with an optional bond list: the scenario
+/// gives the materials, contact laws and bond rules; without a bond list the
+/// rules bond by the gap tolerance, as for a packed specimen.
+BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
+  World& w = out.world;
+  const std::vector<const MaterialDef*> material = setUpGroups(def, out);
+  if (!out.errors.empty()) return out;
+  for (std::size_t g = 0; g < def.groups.size(); ++g)
+    if (material[g]->bulkDensity > 0)
+      out.errors.push_back(at(
+          def.groups[g].at,
+          fmt::format("group '{}': material '{}' gives bulk_density, which needs the region the "
+                      "specimen was packed in; with specimen.kind = \"csv\" give 'density' "
+                      "(of the discs)",
+                      def.groups[g].name, material[g]->name)));
+  if (!out.errors.empty()) return out;
+  CsvReadOptions options;
+  for (const auto& g : def.groups) options.groups.push_back(g.name);
+  const CsvParticles rows = readParticlesCsv(def.specimen.particles, options);
+  if (!rows.errors.empty()) {
+    out.errors = rows.errors;  // each names its file and line
+    return out;
+  }
+  if (double(rows.rows.size()) > kMaxParticles) {
+    out.errors.push_back(at(def.specimen.particlesAt,
+                            fmt::format("{} lists {} particles, more than the limit of {:g} million",
+                                        rows.source, rows.rows.size(), kMaxParticles / 1e6)));
+    return out;
+  }
+  ParticleStore& P = w.particles;
+  out.groups.resize(def.groups.size());
+  for (const CsvParticle& row : rows.rows) {
+    const std::int32_t g = w.group(row.group);
+    P.add(row.pos, row.radius, material[std::size_t(g)]->density, w.settings.thickness, g);
+    P.vel.back() = row.vel;
+    P.spin.back() = row.spin;
+    ++out.groups[std::size_t(g)].particles;
+  }
+  const Real unknown = std::numeric_limits<Real>::quiet_NaN();
+  for (std::size_t g = 0; g < def.groups.size(); ++g) {
+    GroupDensity& d = out.groups[g];
+    d.name = def.groups[g].name;
+    d.discDensity = material[g]->density;
+    d.solidFraction = unknown;
+    d.bulkDensity = unknown;
+    out.notes.push_back(fmt::format("group {}: {} particles, disc density {:.6g} kg/m^3", d.name,
+                                    d.particles, d.discDensity));
+  }
+  const std::vector<BondRule> rules = bondRulesOf(def, out);
+  if (!out.errors.empty()) return out;
+  if (def.specimen.bonds.empty())
+    installByGap(def, rules, out);
+  else
+    installListed(def, rules, rows, out);
+  if (!out.errors.empty()) return out;
+  out.packing = measureLoadedSpecimen(w);
+  out.specimen = encodeWorld(w);
+  out.notes.push_back(
+      fmt::format("specimen from {}: {} particles", def.specimen.particles, P.size()));
+  applyLoading(def, out);
+  return out;
+}
+
 }  // namespace
 
 BuildResult buildWorld(const ScenarioDef& def) {
   BuildResult out;
   if (def.specimen.kind == SpecimenDef::Kind::File) return buildFromSpecimenFile(def, std::move(out));
+  if (def.specimen.kind == SpecimenDef::Kind::Csv) return buildFromCsv(def, std::move(out));
   World& w = out.world;
   auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
 
-  WorldSettings& s = w.settings;
-  s.thickness = def.thickness;
-  s.gravity = def.gravity;
-  s.localDamping = def.localDamping;
-  s.viscousDamping = def.viscousDamping;
-  s.timeStepSafety = def.timeStepSafety;
-  s.fixedTimeStep = def.fixedTimeStep;
-  s.sortInterval = def.sortInterval;
-
-  // Groups and their materials.
-  if (def.groups.empty()) fail(at(whole(def), "the scenario defines no [[group]]"));
-  std::vector<const MaterialDef*> material;
-  for (const auto& g : def.groups) {
-    w.group(g.name);
-    const MaterialDef* m = findMaterial(def, g.material);
-    if (!m) fail(at(g.at, fmt::format("group '{}' names unknown material '{}'", g.name, g.material)));
-    material.push_back(m);
-  }
+  const WorldSettings& s = w.settings;
+  const std::vector<const MaterialDef*> material = setUpGroups(def, out);
   if (!out.errors.empty()) return out;
-  for (std::int32_t a = 0; a < w.groupCount(); ++a)
-    for (std::int32_t b = 0; b < w.groupCount(); ++b)
-      w.setContactLaw(a, b, combine(*material[std::size_t(a)], *material[std::size_t(b)]));
 
   // Specimen.
   const SpecimenDef& sp = def.specimen;
@@ -577,31 +766,9 @@ BuildResult buildWorld(const ScenarioDef& def) {
                     s.thickness, groupOf[p]);
 
   // Bonds by group pair.
-  std::vector<BondRule> bondRules;
-  for (const auto& b : def.bonds) {
-    BondRule r;
-    auto groupId = [&](const std::string& name) {
-      if (name == "*") return BondRule::kAnyGroup;
-      for (std::int32_t g = 0; g < w.groupCount(); ++g)
-        if (w.groupNames[std::size_t(g)] == name) return g;
-      fail(at(b.at, fmt::format("bond rule names unknown group '{}'", name)));
-      return BondRule::kAnyGroup;
-    };
-    r.groupA = groupId(b.groupA);
-    r.groupB = groupId(b.groupB);
-    r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
-    r.params = toBondParams(b);
-    if (b.region) r.where = [region = toRegion(*b.region)](Vec2 x) { return region.contains(x); };
-    for (auto& e : validateBondParams(r.params))
-      fail(at(b.at, fmt::format("bond rule '{}': {}", r.kind, e)));
-    bondRules.push_back(r);
-  }
+  const std::vector<BondRule> bondRules = bondRulesOf(def, out);
   if (!out.errors.empty()) return out;
-  if (!bondRules.empty()) {
-    const InstallReport rep = installBonds(w, bondRules, def.bondGapTolerance);
-    for (std::size_t k = 0; k < bondRules.size(); ++k)
-      out.notes.push_back(fmt::format("bonds {}: {}", bondRules[k].kind, rep.perRule[k]));
-  }
+  installByGap(def, bondRules, out);
 
   out.specimen = encodeWorld(w);
   applyLoading(def, out);

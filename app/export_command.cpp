@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// `debond export RUN_DIR --format csv [-o OUT_DIR]`: the run's latest state
+// (checkpoint.dbw while a run is stopped part way, final.dbw once it has
+// finished, else specimen.dbw, the specimen before loading) as particles.csv
+// and bonds.csv (docs/exchange.md). An existing file is never overwritten:
+// each file is written whole under a temporary name and then linked to its
+// name, which fails if the name exists.
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <unistd.h>
+
+#include "app/commands.h"
+#include "io/atomic_file.h"
+#include "setup/specimen_export.h"
+#include "world/world_file.h"
+
+namespace debond {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A name the CSV files cannot hold as it is (their fields are split at
+/// commas and trimmed; a `#` would start a comment line).
+bool unsafeName(const std::string& s) {
+  return s.empty() || s.find_first_of(",\n\r\"") != std::string::npos || s.front() == ' ' ||
+         s.front() == '\t' || s.back() == ' ' || s.back() == '\t' || s.front() == '#';
+}
+
+bool taken(const fs::path& p) {
+  std::error_code ec;
+  return fs::symlink_status(p, ec).type() != fs::file_type::not_found;
+}
+
+/// Writes `content` to `path` unless it exists: false (nothing written) if it does.
+bool writeNew(const fs::path& path, const std::string& content) {
+  fs::path tmp = path;
+  tmp += ".partial";
+  writeFileAtomic(tmp, content);
+  const int rc = ::link(tmp.c_str(), path.c_str());
+  const int err = errno;
+  ::unlink(tmp.c_str());
+  if (rc == 0) return true;
+  if (err == EEXIST) return false;
+  throw std::runtime_error(
+      fmt::format("cannot create '{}': {}", path.string(), std::strerror(err)));
+}
+
+}  // namespace
+
+int exportCommand(const ExportOptions& opt) {
+  const fs::path dir(opt.runDir);
+  fs::path source;
+  for (const char* name : {"checkpoint.dbw", "final.dbw", "specimen.dbw"})
+    if (source.empty() && fs::is_regular_file(dir / name)) source = dir / name;
+  if (source.empty()) {
+    fmt::print(stderr,
+               "debond: {} has no checkpoint.dbw, final.dbw or specimen.dbw: not a run folder\n",
+               opt.runDir);
+    return 2;
+  }
+  World w;
+  if (const std::string err = loadWorld(source, w); !err.empty()) {
+    fmt::print(stderr, "debond: {}\n", err);
+    return 2;
+  }
+  const SpecimenRows rows = specimenRows(w);
+  for (const auto* names : {&w.groupNames, &w.bondKindNames})
+    for (const std::string& n : *names)
+      if (unsafeName(n)) {
+        fmt::print(stderr,
+                   "debond: {}: the name '{}' cannot be written to a CSV field (a comma, quote, "
+                   "line break, leading '#' or surrounding blanks)\n",
+                   source.string(), n);
+        return 2;
+      }
+  const fs::path out = opt.outDir.empty() ? dir : fs::path(opt.outDir);
+  fs::create_directories(out);
+  const fs::path particles = out / "particles.csv", bonds = out / "bonds.csv";
+  for (const fs::path& p : {particles, bonds})
+    if (taken(p)) {
+      fmt::print(stderr,
+                 "debond: {} exists; export never overwrites a file: remove it or name another "
+                 "folder with -o\n",
+                 p.string());
+      return 2;
+    }
+  if (!writeNew(particles, formatParticlesCsv(rows.particles)) ||
+      !writeNew(bonds, formatBondsCsv(rows.bonds))) {
+    fmt::print(stderr, "debond: a file appeared in {} while exporting; export never overwrites a "
+                       "file\n", out.string());
+    return 2;
+  }
+  fmt::print("exported {} particles and {} bonds from {} (step {}, t = {:g} s) to {} and {}\n",
+             rows.particles.size(), rows.bonds.size(), source.string(), w.stepCount, w.time,
+             particles.string(), bonds.string());
+  return 0;
+}
+
+}  // namespace debond

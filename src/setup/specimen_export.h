@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// A World as the plain particle and bond lists of specimen/specimen_csv.h
+// (docs/exchange.md): what `debond export` writes and kind = "csv" reads.
+#pragma once
+
+#include <vector>
+
+#include "specimen/specimen_csv.h"
+#include "world/world.h"
+
+namespace debond {
+
+struct SpecimenRows {
+  std::vector<CsvParticle> particles;  ///< in tag order
+  std::vector<CsvBond> bonds;          ///< by model, then in each store's order
+};
+
+/// Every particle (position, radius, group, tag, velocity, spin) and every
+/// bond (its particles' tags, kind label, model, state), broken ones included.
+SpecimenRows specimenRows(const World& w);
+
+}  // namespace debond

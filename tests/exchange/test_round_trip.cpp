@@ -1,0 +1,328 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// A packed, bonded specimen written as particle and bond lists and read back
+// with specimen.kind = "csv" under the same materials and bond rules is the
+// same world: the same particles by tag, the same bonds, and the same forces
+// over the first steps. And what set-up refuses in a list, at its file and line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+#include "scenario/parse.h"
+#include "setup/build_world.h"
+#include "setup/specimen_export.h"
+
+namespace debond {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kMaterials = R"(
+[world]
+thickness = "1 um"
+
+[[material]]
+name = "glass"
+density = "2540 kg/m^3"
+contact_modulus = "75 GPa"
+stiffness_ratio = 2.5
+friction = 0.5
+
+[[material]]
+name = "epoxy"
+density = "1200 kg/m^3"
+contact_modulus = "4.4 GPa"
+stiffness_ratio = 6
+friction = 0.4
+
+[[bonds.rule]]
+groups = ["fibre", "fibre"]
+kind = "fibre"
+model = "parallel_bond"
+modulus = "75 GPa"
+stiffness_ratio = 2.5
+tensile_strength = "2 GPa"
+shear_strength = "2 GPa"
+
+[[bonds.rule]]
+groups = ["matrix", "matrix"]
+kind = "matrix"
+model = "softening_bond"
+modulus = "4.4 GPa"
+stiffness_ratio = 6
+tensile_stress = "85 MPa"
+shear_stress = "85 MPa"
+max_plastic_disp = "2 um"
+
+[[bonds.rule]]
+groups = ["fibre", "matrix"]
+kind = "interface"
+model = "contact_bond"
+modulus = "3.3 GPa"
+tensile_strength = 0.05
+shear_strength = 0.05
+
+[stop]
+steps = 10
+)";
+
+const char* const kPacked = R"(
+name = "packed"
+[[group]]
+name = "fibre"
+material = "glass"
+region = { shape = "rectangle", min = [0, 0], max = ["14 um", "30 um"] }
+
+[[group]]
+name = "matrix"
+material = "epoxy"
+
+[specimen]
+kind = "random"
+region = { shape = "rectangle", min = [0, 0], max = ["30 um", "30 um"] }
+radius_min = "1 um"
+radius_max = "1.5 um"
+porosity = 0.16
+seed = 3
+)";
+
+const char* const kGroups = R"(
+[[group]]
+name = "fibre"
+material = "glass"
+
+[[group]]
+name = "matrix"
+material = "epoxy"
+)";
+
+class Exchange : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() / ("debond-exchange-" + std::to_string(::getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+  }
+
+  /// Parse and build a scenario; empty errors expected unless `mayFail`.
+  BuildResult build(const std::string& name, const std::string& text, bool mayFail = false) {
+    write(name, text);
+    const ParseResult parsed = parseScenario((dir / name).string(), {});
+    if (!parsed.scenario) {
+      BuildResult failed;
+      for (const auto& d : parsed.errors) failed.errors.push_back(formatDiagnostic(d));
+      EXPECT_TRUE(mayFail) << failed.errors.front();
+      return failed;
+    }
+    BuildResult b = buildWorld(*parsed.scenario);
+    if (!mayFail) {
+      EXPECT_TRUE(b.errors.empty()) << b.errors.front();
+    }
+    return b;
+  }
+
+  static std::string csvScenario(const std::string& specimen) {
+    return "name = \"imported\"\n" + std::string(kGroups) + "\n[specimen]\nkind = \"csv\"\n" +
+           specimen + kMaterials;
+  }
+
+  fs::path dir;
+};
+
+// Velocities and spins that differ from particle to particle, so that the
+// first steps move every contact and bond.
+void stir(World& w) {
+  ParticleStore& P = w.particles;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const Real k = Real(P.tag[p]);
+    P.vel[p] = {0.3 * std::sin(1.7 * k), 0.2 * std::cos(2.3 * k)};
+    P.spin[p] = 1e4 * std::sin(0.9 * k);
+  }
+}
+
+TEST_F(Exchange, RoundTripGivesTheSameWorldAndForces) {
+  BuildResult a = build("packed.toml", std::string(kPacked) + kMaterials);
+  ASSERT_TRUE(a.errors.empty());
+  stir(a.world);
+  const SpecimenRows rows = specimenRows(a.world);
+  ASSERT_GT(rows.particles.size(), 100u);
+  ASSERT_GT(rows.bonds.size(), 100u);
+  write("particles.csv", formatParticlesCsv(rows.particles));
+  write("bonds.csv", formatBondsCsv(rows.bonds));
+  BuildResult b = build("imported.toml",
+                        csvScenario("particles = \"particles.csv\"\nbonds = \"bonds.csv\"\n"));
+  ASSERT_TRUE(b.errors.empty());
+
+  const World& A = a.world;
+  const World& B = b.world;
+  ASSERT_EQ(A.particles.size(), B.particles.size());
+  for (std::uint32_t t = 0; t < A.particles.size(); ++t) {
+    const std::uint32_t i = A.particles.indexOf(t), j = B.particles.indexOf(t);
+    ASSERT_EQ(A.particles.pos[i].x, B.particles.pos[j].x) << "tag " << t;
+    ASSERT_EQ(A.particles.pos[i].y, B.particles.pos[j].y) << "tag " << t;
+    ASSERT_EQ(A.particles.radius[i], B.particles.radius[j]) << "tag " << t;
+    ASSERT_EQ(A.particles.mass[i], B.particles.mass[j]) << "tag " << t;
+    ASSERT_EQ(A.particles.vel[i].x, B.particles.vel[j].x) << "tag " << t;
+    ASSERT_EQ(A.particles.spin[i], B.particles.spin[j]) << "tag " << t;
+    ASSERT_EQ(A.groupNames[std::size_t(A.particles.group[i])],
+              B.groupNames[std::size_t(B.particles.group[j])])
+        << "tag " << t;
+  }
+  // The same bonds: pairs, kinds, models, coefficients, in the same order.
+  const SpecimenRows back = specimenRows(B);
+  ASSERT_EQ(rows.bonds.size(), back.bonds.size());
+  std::size_t kinds[3] = {0, 0, 0};
+  for (std::size_t k = 0; k < rows.bonds.size(); ++k) {
+    EXPECT_EQ(rows.bonds[k].tagI, back.bonds[k].tagI);
+    EXPECT_EQ(rows.bonds[k].tagJ, back.bonds[k].tagJ);
+    EXPECT_EQ(rows.bonds[k].kind, back.bonds[k].kind);
+    EXPECT_EQ(rows.bonds[k].model, back.bonds[k].model);
+    kinds[0] += rows.bonds[k].kind == "fibre";
+    kinds[1] += rows.bonds[k].kind == "matrix";
+    kinds[2] += rows.bonds[k].kind == "interface";
+  }
+  EXPECT_GT(kinds[0], 0u);
+  EXPECT_GT(kinds[1], 0u);
+  EXPECT_GT(kinds[2], 0u);
+  forEachStore(A.bonds, [&](const auto& sa) {
+    using S = std::decay_t<decltype(sa)>;
+    const S& sb = std::get<S>(B.bonds);
+    ASSERT_EQ(sa.size(), sb.size());
+    for (std::size_t k = 0; k < sa.size(); ++k) EXPECT_EQ(sa.coeffs[k].kn, sb.coeffs[k].kn);
+  });
+
+  // The first steps: the same forces on every particle, within 1e-12 of the largest.
+  EXPECT_EQ(A.dt, B.dt);
+  resetEnergy(a.world);  // the stirred kinetic energy is the ledger's start, as a run's
+  resetEnergy(b.world);
+  for (int s = 0; s < 5; ++s) {
+    ASSERT_EQ(step(a.world) & kStepFailure, 0u);
+    ASSERT_EQ(step(b.world) & kStepFailure, 0u);
+    Real scale = 0, scaleM = 0;
+    for (std::size_t p = 0; p < A.particles.size(); ++p) {
+      scale = std::max({scale, std::abs(A.particles.force[p].x), std::abs(A.particles.force[p].y)});
+      scaleM = std::max(scaleM, std::abs(A.particles.moment[p]));
+    }
+    ASSERT_GT(scale, 0);
+    ASSERT_GT(scaleM, 0);
+    for (std::uint32_t t = 0; t < A.particles.size(); ++t) {
+      const std::uint32_t i = A.particles.indexOf(t), j = B.particles.indexOf(t);
+      ASSERT_NEAR(A.particles.force[i].x, B.particles.force[j].x, 1e-12 * scale) << "tag " << t;
+      ASSERT_NEAR(A.particles.force[i].y, B.particles.force[j].y, 1e-12 * scale) << "tag " << t;
+      ASSERT_NEAR(A.particles.moment[i], B.particles.moment[j], 1e-12 * scaleM) << "tag " << t;
+      ASSERT_NEAR(A.particles.pos[i].x, B.particles.pos[j].x, 1e-12 * A.particles.radius[i]);
+    }
+  }
+}
+
+TEST_F(Exchange, WithoutBondListTheRulesBondByGap) {
+  BuildResult a = build("packed.toml", std::string(kPacked) + kMaterials);
+  ASSERT_TRUE(a.errors.empty());
+  const SpecimenRows rows = specimenRows(a.world);
+  write("particles.csv", formatParticlesCsv(rows.particles));
+  BuildResult b = build("imported.toml", csvScenario("particles = \"particles.csv\"\n"));
+  ASSERT_TRUE(b.errors.empty());
+  const SpecimenRows back = specimenRows(b.world);
+  ASSERT_EQ(rows.bonds.size(), back.bonds.size());
+  for (std::size_t k = 0; k < rows.bonds.size(); ++k) {
+    EXPECT_EQ(rows.bonds[k].tagI, back.bonds[k].tagI);
+    EXPECT_EQ(rows.bonds[k].tagJ, back.bonds[k].tagJ);
+  }
+}
+
+bool anyHas(const BuildResult& b, const std::string& part) {
+  for (const auto& e : b.errors)
+    if (e.find(part) != std::string::npos) return true;
+  return false;
+}
+
+std::string all(const BuildResult& b) {
+  std::string s;
+  for (const auto& e : b.errors) s += e + "\n";
+  return s;
+}
+
+const char* const kFew =
+    "x,y,radius,group,tag\n"
+    "0,0,1e-6,fibre,0\n"
+    "2e-6,0,1e-6,matrix,1\n"
+    "4e-6,0,1e-6,matrix,2\n";
+
+TEST_F(Exchange, RefusesAListAtItsFileAndLine) {
+  // Bad values come back at the list's file and line, not the scenario's.
+  write("particles.csv", "x,y,radius,group\n0,0,1e-6,fibre\n0,3e-6,-1e-6,matrix\n");
+  BuildResult b = build("s.toml", csvScenario("particles = \"particles.csv\"\n"), true);
+  EXPECT_TRUE(anyHas(b, (dir / "particles.csv").string() + ":3: column 'radius'")) << all(b);
+  // A group that the scenario does not declare.
+  write("particles.csv", "x,y,radius,group\n0,0,1e-6,fibre\n0,3e-6,1e-6,resin\n");
+  b = build("s.toml", csvScenario("particles = \"particles.csv\"\n"), true);
+  EXPECT_TRUE(anyHas(b, "particles.csv:3: column 'group': unknown group 'resin'")) << all(b);
+}
+
+TEST_F(Exchange, RefusesABondThatNoRuleMakes) {
+  write("particles.csv", kFew);
+  // No rule of kind "glue"; a rule of kind "matrix" for fibre-matrix neither.
+  write("bonds.csv", "tag_i,tag_j,kind\n1,2,matrix\n0,1,glue\n2,0,matrix\n");
+  BuildResult b = build("s.toml", csvScenario("particles = \"particles.csv\"\nbonds = "
+                                              "\"bonds.csv\"\n"),
+                        true);
+  EXPECT_TRUE(anyHas(b, "bonds.csv:3: column 'kind': no [[bonds.rule]] of kind 'glue'")) << all(b);
+  EXPECT_TRUE(anyHas(b, "bonds.csv:4: column 'kind': no [[bonds.rule]] of kind 'matrix' bonds "
+                        "groups 'matrix' and 'fibre'"))
+      << all(b);
+  EXPECT_EQ(b.errors.size(), 2u) << all(b);
+  // A model that is not the rule's.
+  write("bonds.csv", "tag_i,tag_j,kind,model\n1,2,matrix,parallel_bond\n");
+  b = build("s.toml", csvScenario("particles = \"particles.csv\"\nbonds = \"bonds.csv\"\n"), true);
+  EXPECT_TRUE(anyHas(b, "bonds.csv:2: column 'model': the list says 'parallel_bond'")) << all(b);
+  // Broken bonds are left out, the others made.
+  write("bonds.csv", "tag_i,tag_j,kind,state\n1,2,matrix,yielded\n0,1,interface,broken\n");
+  b = build("s.toml", csvScenario("particles = \"particles.csv\"\nbonds = \"bonds.csv\"\n"));
+  EXPECT_EQ(specimenRows(b.world).bonds.size(), 1u);
+}
+
+TEST_F(Exchange, ParserRefusesGroupRegionsAndMissingFiles) {
+  write("particles.csv", kFew);
+  std::string text = csvScenario("particles = \"particles.csv\"\n");
+  text.replace(text.find("material = \"glass\"\n"), 19,
+               "material = \"glass\"\nregion = { shape = \"rectangle\", min = [0, 0], max = [1, "
+               "1] }\n");
+  BuildResult b = build("s.toml", text, true);
+  EXPECT_TRUE(anyHas(b, "s.toml:6:")) << all(b);
+  EXPECT_TRUE(anyHas(b, "group[0].region: key 'region' does not apply with specimen.kind = "
+                        "\"csv\""))
+      << all(b);
+  b = build("s.toml", csvScenario("particles = \"none.csv\"\n"), true);
+  EXPECT_TRUE(anyHas(b, "specimen.particles: specimen file")) << all(b);
+  EXPECT_TRUE(anyHas(b, "none.csv' does not exist")) << all(b);
+  b = build("s.toml", csvScenario("particles = \".\"\n"), true);
+  EXPECT_TRUE(anyHas(b, "is not a regular file")) << all(b);
+  b = build("s.toml", csvScenario(""), true);
+  EXPECT_TRUE(anyHas(b, "particles")) << all(b);
+  // Keys of the other kinds do not apply, nor csv keys to them.
+  b = build("s.toml", csvScenario("particles = \"particles.csv\"\nseed = 3\n"), true);
+  EXPECT_TRUE(anyHas(b, "key 'seed' does not apply")) << all(b);
+  b = build("p.toml", std::string(kPacked) + "bonds = \"b.csv\"\n" + kMaterials, true);
+  EXPECT_TRUE(anyHas(b, "key 'bonds' does not apply")) << all(b);
+}
+
+TEST_F(Exchange, RefusesBulkDensity) {
+  write("particles.csv", kFew);
+  std::string text = csvScenario("particles = \"particles.csv\"\n");
+  text.replace(text.find("density = \"1200 kg/m^3\""), 23, "bulk_density = \"1000 kg/m^3\"");
+  BuildResult b = build("s.toml", text, true);
+  EXPECT_TRUE(anyHas(b, "gives bulk_density")) << all(b);
+}
+
+}  // namespace
+}  // namespace debond
