@@ -623,16 +623,11 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
                       def.groups[g].name, material[g]->name)));
   if (!out.errors.empty()) return out;
   CsvReadOptions options;
+  options.maxRows = static_cast<std::size_t>(kMaxParticles);
   for (const auto& g : def.groups) options.groups.push_back(g.name);
   const CsvParticles rows = readParticlesCsv(def.specimen.particles, options);
   if (!rows.errors.empty()) {
     out.errors = rows.errors;  // each names its file and line
-    return out;
-  }
-  if (double(rows.rows.size()) > kMaxParticles) {
-    out.errors.push_back(at(def.specimen.particlesAt,
-                            fmt::format("{} lists {} particles, more than the limit of {:g} million",
-                                        rows.source, rows.rows.size(), kMaxParticles / 1e6)));
     return out;
   }
   ParticleStore& P = w.particles;

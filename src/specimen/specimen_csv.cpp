@@ -13,7 +13,6 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
-#include <numeric>
 #include <optional>
 #include <sstream>
 #include <system_error>
@@ -186,29 +185,51 @@ bool tooLarge(std::size_t size, std::size_t maxBytes, const std::string& source,
   return true;
 }
 
-/// Overlaps beyond the tolerance, by a sweep along x (rows sorted by tag).
+/// Overlaps beyond the tolerance. Cells of side 2 r_max (two overlapping
+/// discs lie in the same or neighbouring cells), found by sorting the
+/// particles by cell: no grid over the bounding box, however sparse.
 void checkOverlaps(Table& t, const std::vector<CsvParticle>& rows, Real tolerance) {
-  std::vector<std::uint32_t> order(rows.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return rows[a].pos.x - rows[a].radius < rows[b].pos.x - rows[b].radius;
+  Real rMax = 0, x0 = rows.front().pos.x, y0 = rows.front().pos.y;
+  for (const CsvParticle& p : rows) {
+    rMax = std::max(rMax, p.radius);
+    x0 = std::min(x0, p.pos.x);
+    y0 = std::min(y0, p.pos.y);
+  }
+  const Real h = 2 * rMax;
+  const auto cellOf = [&](Real v, Real v0) {
+    return static_cast<std::int64_t>(std::min(std::floor((v - v0) / h), Real(1e15)));
+  };
+  struct Entry {
+    std::int64_t cx, cy;
+    std::uint32_t row;
+    bool operator<(const Entry& o) const { return cx != o.cx ? cx < o.cx : cy < o.cy; }
+  };
+  std::vector<Entry> cells(rows.size());
+  for (std::uint32_t k = 0; k < rows.size(); ++k)
+    cells[k] = {cellOf(rows[k].pos.x, x0), cellOf(rows[k].pos.y, y0), k};
+  std::sort(cells.begin(), cells.end(), [](const Entry& a, const Entry& b) {
+    return a < b || (!(b < a) && a.row < b.row);
   });
-  for (std::size_t a = 0; a < order.size() && !t.full(); ++a) {
-    const CsvParticle& p = rows[order[a]];
-    for (std::size_t b = a + 1; b < order.size() && !t.full(); ++b) {
-      const CsvParticle& q = rows[order[b]];
-      if (q.pos.x - q.radius >= p.pos.x + p.radius) break;  // every later one starts further right
-      const Real overlap = p.radius + q.radius - length(q.pos - p.pos);
-      if (overlap > tolerance * std::min(p.radius, q.radius)) {
-        const CsvParticle& first = p.line < q.line ? p : q;
-        const CsvParticle& second = p.line < q.line ? q : p;
-        t.error(second.line, "",
-                fmt::format("particle (tag {}) overlaps particle of line {} (tag {}) by {:.6g} m, "
-                            "{:.3g} of the smaller radius; at most {:g} is allowed",
-                            second.tag, first.line, first.tag, overlap,
-                            overlap / std::min(p.radius, q.radius), tolerance));
+  for (std::size_t a = 0; a < cells.size() && !t.full(); ++a) {
+    const CsvParticle& p = rows[cells[a].row];
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const Entry key{cells[a].cx + dx, cells[a].cy + dy, 0};
+        const auto [lo, hi] = std::equal_range(cells.begin(), cells.end(), key);
+        for (auto it = lo; it != hi && !t.full(); ++it) {
+          if (std::size_t(it - cells.begin()) <= a) continue;  // each pair once
+          const CsvParticle& q = rows[it->row];
+          const Real overlap = p.radius + q.radius - length(q.pos - p.pos);
+          if (!(overlap > tolerance * std::min(p.radius, q.radius))) continue;
+          const CsvParticle& first = p.line < q.line ? p : q;
+          const CsvParticle& second = p.line < q.line ? q : p;
+          t.error(second.line, "",
+                  fmt::format("particle (tag {}) overlaps particle of line {} (tag {}) by "
+                              "{:.6g} m, {:.3g} of the smaller radius; at most {:g} is allowed",
+                              second.tag, first.line, first.tag, overlap,
+                              overlap / std::min(p.radius, q.radius), tolerance));
+        }
       }
-    }
   }
 }
 
@@ -256,6 +277,10 @@ CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
   if (!t.header(columns, at)) return out;
   std::vector<std::string_view> f;
   while (!t.full() && t.row(f)) {
+    if (out.rows.size() == options.maxRows) {
+      t.error(t.line(), "", fmt::format("more than {} particles, the limit", options.maxRows));
+      break;
+    }
     CsvParticle p;
     p.line = t.line();
     p.tag = static_cast<std::uint32_t>(out.rows.size());
@@ -335,7 +360,15 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
   };
   std::vector<std::pair<std::uint64_t, int>> pairs;  // (lo << 32 | hi, line)
   std::vector<std::string_view> f;
+  // A disc has at most six touching neighbours of its size: three bonds a
+  // particle; far more is not a bond list of this specimen.
+  const std::size_t maxRows = 8 * particles.rows.size();
   while (!t.full() && t.row(f)) {
+    if (out.rows.size() == maxRows) {
+      t.error(t.line(), "", fmt::format("more than {} bonds, 8 per particle of {}", maxRows,
+                                        particles.source));
+      break;
+    }
     CsvBond b;
     b.line = t.line();
     const auto ti = tagOf(t, "tag_i", f[std::size_t(at[TagI])]);

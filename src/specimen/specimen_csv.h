@@ -65,6 +65,7 @@ struct CsvBonds {
 struct CsvReadOptions {
   std::vector<std::string> groups;   ///< the known group names; empty = any name
   std::size_t maxBytes = kCsvMaxBytes;
+  std::size_t maxRows = 20'000'000;  ///< the code's particle limit
   Real overlapTolerance = kCsvOverlapTolerance;
 };
 
@@ -74,14 +75,16 @@ struct CsvReadOptions {
 /// with the wrong number of fields, a value that is not a finite number, a
 /// radius <= 0, a tag that is not an integer in [0, 2^32), a repeated tag,
 /// a group not in `groups`, two particles overlapping by more than
-/// overlapTolerance x the smaller radius, an empty file, a text over maxBytes.
+/// overlapTolerance x the smaller radius, an empty file, a text over
+/// maxBytes, more than maxRows particles.
 CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
                                const CsvReadOptions& options = {});
 
 /// Parse the text of a bond file against the particles it joins. Columns
 /// tag_i, tag_j, kind required; model, state optional. Refused besides the
 /// above: a tag no particle has, a bond of a particle with itself, a pair
-/// listed twice (in either order), a state other than intact, yielded, broken.
+/// listed twice (in either order), a state other than intact, yielded, broken,
+/// more than 8 bonds per particle.
 CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
                        const CsvParticles& particles, std::size_t maxBytes = kCsvMaxBytes);
 

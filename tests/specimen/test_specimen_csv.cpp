@@ -144,6 +144,29 @@ TEST(SpecimenCsv, RefusesOverlapBeyondToleranceNamingBothRows) {
   EXPECT_TRUE(has(e, "p.csv:4: particle (tag 2) overlaps particle of line 2 (tag 0)")) << e;
 }
 
+TEST(SpecimenCsv, FindsOverlapsAcrossCellsAndInAColumn) {
+  // Cells are 2 r_max wide: these two lie in neighbouring cells, diagonally.
+  std::string e =
+      onlyError(particles("x,y,radius,group\n0,0,1,a\n1.999,1.999,1,a\n3.41,3.41,1,a\n").errors);
+  EXPECT_TRUE(has(e, "p.csv:4: particle (tag 2) overlaps particle of line 3 (tag 1)")) << e;
+  // A column of touching discs, one pair of them overlapping.
+  std::string text = "x,y,radius,group\n";
+  for (int k = 0; k < 50; ++k) text += "0," + std::to_string(2 * k) + ",1,a\n";
+  EXPECT_TRUE(particles(text).errors.empty());
+  text += "0,98.5,1,a\n";
+  e = onlyError(particles(text).errors);
+  EXPECT_TRUE(has(e, "p.csv:52: particle (tag 50) overlaps particle of line")) << e;
+}
+
+TEST(SpecimenCsv, RefusesMoreRowsThanTheLimit) {
+  CsvReadOptions o;
+  o.maxRows = 2;
+  EXPECT_TRUE(particles("x,y,radius,group\n0,0,1,a\n5,0,1,a\n", o).errors.empty());
+  const std::string e =
+      onlyError(particles("x,y,radius,group\n0,0,1,a\n5,0,1,a\n9,0,1,a\n", o).errors);
+  EXPECT_TRUE(has(e, "p.csv:4: more than 2 particles, the limit")) << e;
+}
+
 TEST(SpecimenCsv, RefusesEmptyFileAndHeaderOnly) {
   std::string e = onlyError(particles("").errors);
   EXPECT_TRUE(has(e, "p.csv:1: the file is empty")) << e;
