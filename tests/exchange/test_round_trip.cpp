@@ -316,6 +316,27 @@ TEST_F(Exchange, ParserRefusesGroupRegionsAndMissingFiles) {
   EXPECT_TRUE(anyHas(b, "key 'bonds' does not apply")) << all(b);
 }
 
+TEST_F(Exchange, ResolvedScenarioReadsBackTheSame) {
+  write("particles.csv", kFew);
+  write("bonds.csv", "tag_i,tag_j,kind\n1,2,matrix\n");
+  write("s.toml", csvScenario("particles = \"particles.csv\"\nbonds = \"bonds.csv\"\n"));
+  const ParseResult first = parseScenario((dir / "s.toml").string(), {});
+  ASSERT_TRUE(first.scenario);
+  EXPECT_EQ(first.scenario->specimen.particles, (dir / "particles.csv").string());
+  EXPECT_EQ(first.scenario->specimen.bonds, (dir / "bonds.csv").string());
+  // The run folder's scenario.toml: elsewhere, naming the lists absolutely.
+  fs::create_directories(dir / "run");
+  write("run/scenario.toml", formatScenario(*first.scenario));
+  const ParseResult again = parseScenario((dir / "run/scenario.toml").string(), {});
+  ASSERT_TRUE(again.scenario) << formatDiagnostic(again.errors.front());
+  EXPECT_EQ(again.scenario->specimen.particles, first.scenario->specimen.particles);
+  EXPECT_EQ(again.scenario->specimen.bonds, first.scenario->specimen.bonds);
+  ScenarioDef a = *first.scenario, b = *again.scenario;
+  a.file = b.file = "";
+  a.name = b.name = "";
+  EXPECT_TRUE(a == b);
+}
+
 TEST_F(Exchange, RefusesBulkDensity) {
   write("particles.csv", kFew);
   std::string text = csvScenario("particles = \"particles.csv\"\n");
