@@ -550,8 +550,9 @@ void installListed(const ScenarioDef& def, const std::vector<BondRule>& rules,
   const ParticleStore& P = w.particles;
   // Particles were added in the list's tag order: a tag's rank is its index.
   const auto indexOf = [&](std::uint32_t tag) {
-    const auto it = std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
-                                     [](const CsvParticle& p, std::uint32_t t) { return p.tag < t; });
+    const auto it =
+        std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
+                         [](const CsvParticle& p, std::uint32_t t) { return p.tag < t; });
     return static_cast<std::uint32_t>(it - particles.rows.begin());
   };
   std::vector<std::size_t> perRule(rules.size(), 0);

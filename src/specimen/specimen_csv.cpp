@@ -27,7 +27,8 @@ constexpr std::size_t kMaxErrors = 20;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -54,9 +55,9 @@ class Table {
 
   void error(int line, std::string_view column, const std::string& message) {
     if (full()) return;
-    m_errors.push_back(column.empty()
-                           ? fmt::format("{}:{}: {}", m_source, line, message)
-                           : fmt::format("{}:{}: column '{}': {}", m_source, line, column, message));
+    m_errors.push_back(
+        column.empty() ? fmt::format("{}:{}: {}", m_source, line, message)
+                       : fmt::format("{}:{}: column '{}': {}", m_source, line, column, message));
     if (full())
       m_errors.push_back(fmt::format("{}: further errors not shown (the first {} are above)",
                                      m_source, kMaxErrors));
@@ -68,7 +69,8 @@ class Table {
     index.assign(columns.size(), -1);
     std::vector<std::string_view> fields;
     if (!nextLine(fields)) {
-      error(std::max(m_line, 1), "", "the file is empty: it needs a header line naming its columns");
+      error(std::max(m_line, 1), "",
+            "the file is empty: it needs a header line naming its columns");
       return false;
     }
     bool fine = true;
@@ -354,8 +356,9 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
   std::vector<int> at;
   if (!t.header(columns, at)) return out;
   const auto known = [&](std::uint32_t tag) {
-    const auto it = std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
-                                     [](const CsvParticle& p, std::uint32_t v) { return p.tag < v; });
+    const auto it =
+        std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
+                         [](const CsvParticle& p, std::uint32_t v) { return p.tag < v; });
     return it != particles.rows.end() && it->tag == tag;
   };
   std::vector<std::pair<std::uint64_t, int>> pairs;  // (lo << 32 | hi, line)

@@ -89,7 +89,8 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
                        const CsvParticles& particles, std::size_t maxBytes = kCsvMaxBytes);
 
 /// Read a file (a regular file of at most maxBytes) and parse it as above.
-CsvParticles readParticlesCsv(const std::filesystem::path& path, const CsvReadOptions& options = {});
+CsvParticles readParticlesCsv(const std::filesystem::path& path,
+                              const CsvReadOptions& options = {});
 CsvBonds readBondsCsv(const std::filesystem::path& path, const CsvParticles& particles,
                       std::size_t maxBytes = kCsvMaxBytes);
 

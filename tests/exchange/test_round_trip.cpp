@@ -104,8 +104,9 @@ material = "epoxy"
 class Exchange : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("debond-exchange-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const char* test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir = fs::temp_directory_path() /
+          ("debond-exchange-" + std::to_string(::getpid()) + "-" + test);
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }

@@ -26,7 +26,9 @@ std::string onlyError(const std::vector<std::string>& errors) {
   return errors.empty() ? std::string() : errors.front();
 }
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 const char* const kTwo =
     "# two touching discs\n"
