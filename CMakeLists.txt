@@ -32,11 +32,14 @@ endif()
 
 # Common compile settings for every target of the project.
 add_library(debond_options INTERFACE)
-target_compile_options(debond_options INTERFACE -Wall -Wextra -pedantic
+# What is marked BUILD_INTERFACE stays in this build; an installed copy's
+# consumers (see install rules below) get the rest.
+target_compile_options(debond_options INTERFACE "$<BUILD_INTERFACE:-Wall;-Wextra;-pedantic>"
   # Results must not depend on whether the compiler fuses a*b+c: bitwise
   # reproducibility across thread counts and builds is a promise we test.
   -ffp-contract=off)
-target_include_directories(debond_options INTERFACE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
+target_include_directories(debond_options INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # The build runs where it is built (make run, make test, CI): let the compiler
 # use the machine's vector instructions. With -ffp-contract=off no FMA is
 # fused: the arithmetic is operation for operation that of a generic build. errno from
@@ -44,12 +47,12 @@ target_include_directories(debond_options INTERFACE ${PROJECT_SOURCE_DIR}/src ${
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native DEBOND_HAS_MARCH_NATIVE)
 if(DEBOND_NATIVE AND DEBOND_HAS_MARCH_NATIVE)
-  target_compile_options(debond_options INTERFACE -march=native)
+  target_compile_options(debond_options INTERFACE $<BUILD_INTERFACE:-march=native>)
 endif()
 # omp simd loops vectorise in every target, with or without the OpenMP runtime.
-target_compile_options(debond_options INTERFACE -fno-math-errno -fopenmp-simd)
+target_compile_options(debond_options INTERFACE $<BUILD_INTERFACE:-fno-math-errno> -fopenmp-simd)
 if(DEBOND_WARNINGS_AS_ERRORS)
-  target_compile_options(debond_options INTERFACE -Werror)
+  target_compile_options(debond_options INTERFACE $<BUILD_INTERFACE:-Werror>)
 endif()
 if(DEBOND_ASSERTS)
   target_compile_definitions(debond_options INTERFACE DEBOND_ASSERTS)
@@ -83,6 +86,7 @@ include(src/calibrate/sources.cmake)
 include(src/dcb/sources.cmake)
 include(app/sources.cmake)
 include(app/dcb.cmake)
+include(cmake/install.cmake)
 
 if(DEBOND_BUILD_TESTS)
   enable_testing()
