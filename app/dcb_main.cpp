@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// `debond_dcb`: the DCB study (SCENARIOS.md section 4, paper Figs. 7-9) in
+// `debond_dcb`: the DCB study (docs/virtual-tests.md section 4, paper Figs. 7-9) in
 // one command. For each scenario given (one per particle radius), it first
 // measures the arms' modulus by a tension test of one arm (dcb/arm_tension.h),
 // then runs the DCB (dcb/dcb_run.h) and compares it with beam theory. A study

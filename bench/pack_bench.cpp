@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // Packing benchmark. Times the random dense packing of (1) the microbond
-// specimen of SCENARIOS.md section 6: the fibre strip 0 <= y <= 14.17 um over
+// specimen of docs/virtual-tests.md section 6: the fibre strip 0 <= y <= 14.17 um over
 // x in [-333.35, 233.35] um united with the upper half of the droplet ellipse
 // (semi-axes 183.35 and 143.3 um), radii uniform in [1, 1.5] um, porosity
 // target 0.16 (the paper has 7618 particles); and (2) a rectangle of about
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   }
   const Region microbond = Region::rectangle({-333.35 * kUm, 0}, {233.35 * kUm, 14.17 * kUm}) |
                            Region::halfEllipse({0, 0}, {183.35 * kUm, 143.3 * kUm}, Axis::Y, 0);
-  run("microbond specimen (SCENARIOS.md section 6; paper: 7618 particles)", microbond, params);
+  run("microbond specimen (docs/virtual-tests.md section 6; paper: 7618 particles)", microbond, params);
   if (!quick) {
     // 100 000 discs of mean area pi * 1.583 um^2 at porosity ~0.17: a square of side ~794 um.
     const Real side = 794 * kUm;

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: debond authors
 #
-# The DCB study of SCENARIOS.md section 4 (paper Figs. 7-9) in one command:
+# The DCB study of docs/virtual-tests.md section 4 (paper Figs. 7-9) in one command:
 # builds debond_dcb (Release, one job) if needed, then runs the four radii
 # R = 0.5, 0.25, 0.125 and 0.0625 mm into a new folder runs/dcb/study[-N]
 # (per run: history.csv, interface.csv, beam_theory.csv, summary.json; for

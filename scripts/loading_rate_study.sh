@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: debond authors
 #
-# Loading-rate convergence (paper Fig. 5, SCENARIOS.md section 2): runs the
+# Loading-rate convergence (paper Fig. 5, docs/virtual-tests.md section 2): runs the
 # virtual tension test of a scenario at the grip speeds 0.02, 0.05, 0.1, 0.2
 # and 1.0 m/s (each grip; --set overrides of the two [[boundary]]
 # velocities) and overlays the five stress-strain curves on one plot with

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: debond authors
 #
-# Plots of a DCB study written by debond_dcb (SCENARIOS.md section 4):
+# Plots of a DCB study written by debond_dcb (docs/virtual-tests.md section 4):
 #   force-opening.png   pulling force against total opening for every run,
 #                       with the beam-theory curve (simple, and the elastic
 #                       line of the corrected theory), the paper's Fig. 8;

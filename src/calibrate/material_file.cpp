@@ -84,7 +84,7 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
 
   line(fmt::format("Material '{}' ({} bonds between {} particles), written by `debond calibrate`",
                    t.name, t.model, t.group));
-  line("from the targets in " + t.file + " (MODELS.md section 6, paper Table 1).");
+  line("from the targets in " + t.file + " (docs/models.md section 6, paper Table 1).");
   line("Command: " + commandLine);
   line("");
   line(fmt::format("Targets and what the virtual tension test with these parameters (test {} of {}) "

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The calibration search (SCENARIOS.md section 5, MODELS.md section 6):
+// The calibration search (docs/virtual-tests.md section 5, docs/models.md section 6):
 // virtual tension tests repeated with adjusted micro-parameters until the
 // targets are met or shown out of reach. It rests on two exact scalings of
 // a quasi-static bonded assembly:

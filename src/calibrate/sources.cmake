@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Virtual tension tests and the automatic calibration of micro-parameters
-# (MODELS.md section 6): the test as a library, the targets file, the search
+# (docs/models.md section 6): the test as a library, the targets file, the search
 # and the material file it writes.
 add_library(debond_calibrate STATIC
   src/calibrate/tension.cpp

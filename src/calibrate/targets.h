@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // The calibration targets file (docs/calibration.md): a material's
-// macroscopic targets (MODELS.md section 6: E, nu and, for softening bonds,
+// macroscopic targets (docs/models.md section 6: E, nu and, for softening bonds,
 // the 0.2 % offset yield stress and the strain at the end of the plastic
 // plateau), the specimen the virtual tension tests run on, the test settings
 // and the starting guesses of the micro-parameters. Parsed with the scenario

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The virtual tension test as a library (SCENARIOS.md sections 1-3, MODELS.md
+// The virtual tension test as a library (docs/virtual-tests.md sections 1-3, docs/models.md
 // section 6): a specimen strip whose end strips ("grips", a few diameters
 // each, given in the scenario as two [[boundary]] entries that fix vx) are
 // pulled apart along x, sampled as it deforms, and the stress-strain curve

@@ -40,7 +40,7 @@ constexpr Real dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 constexpr Real cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 /// w x r for a spin w about z.
 constexpr Vec2 cross(Spin w, Vec2 r) { return {-w * r.y, w * r.x}; }
-/// The tangent of MODELS.md section 1: s = (-n_y, n_x).
+/// The tangent of docs/models.md section 1: s = (-n_y, n_x).
 constexpr Vec2 perp(Vec2 n) { return {-n.y, n.x}; }
 constexpr Real lengthSq(Vec2 a) { return dot(a, a); }
 inline Real length(Vec2 a) { return std::sqrt(dot(a, a)); }

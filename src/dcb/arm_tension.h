@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // The modulus of one DCB arm, measured in the same code before the DCB runs
-// (SCENARIOS.md section 4: "E the arms' modulus measured in the same code").
+// (docs/virtual-tests.md section 4: "E the arms' modulus measured in the same code").
 // The arm is built alone from the DCB scenario: the specimen is the arm
 // group's region, packed the same way, with the bond rules within that group
 // only. Its left-end column is held (vx = vy = 0), its right-end column is

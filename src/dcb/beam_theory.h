@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Beam theory of the symmetric double cantilever beam (SCENARIOS.md section
+// Beam theory of the symmetric double cantilever beam (docs/virtual-tests.md section
 // 4, target b), the analytic curve the DEM runs are compared with. Two arms
 // of modulus E, thickness h and width b (= the out-of-plane thickness t),
 // crack length a measured from the load line, total opening delta (both

@@ -17,7 +17,7 @@ namespace debond {
 
 namespace {
 
-/// Contact point x_c = x_i + (R_i - U^n / 2) n (MODELS.md section 1).
+/// Contact point x_c = x_i + (R_i - U^n / 2) n (docs/models.md section 1).
 Vec2 contactPoint(Vec2 xi, Vec2 xj, Real ri, Real rj) {
   const Vec2 d = xj - xi;
   const Real L = length(d);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// What the DCB test measures on a World (SCENARIOS.md section 4), read-only:
+// What the DCB test measures on a World (docs/virtual-tests.md section 4), read-only:
 // the opening (the separation of the two pulled ends), the pulling force, the
 // crack tip (the first intact interface bond from the left: the smallest x of
 // an unbroken interface bond) and the interface forces ahead of it (Fig. 9).
@@ -65,7 +65,7 @@ Real dcbCrackTip(const World& w, const DcbGeometry& g);
 /// One interface bond at one moment.
 struct InterfaceBondSample {
   Real x = 0;            ///< contact point x in the initial configuration (unit: m)
-  Real normalForce = 0;  ///< F^n (unit: N), > 0 compressive (MODELS.md section 1)
+  Real normalForce = 0;  ///< F^n (unit: N), > 0 compressive (docs/models.md section 1)
   Real shearForce = 0;   ///< F^s (unit: N)
   Real plasticDisp = 0;  ///< Up (unit: m)
   Real area = 0;         ///< (R_i + R_j) t, the interface a bond stands for (unit: m^2)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The DCB test as a library (SCENARIOS.md section 4): step a built DCB world
+// The DCB test as a library (docs/virtual-tests.md section 4): step a built DCB world
 // until the opening reaches its target, sampling opening, pulling force,
 // crack tip and the energy ledger, and taking the interface forces at chosen
 // openings (Fig. 9); then compare the record with beam theory

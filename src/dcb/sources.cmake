@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# The DCB test (SCENARIOS.md section 4): measurements on a DCB world, the
+# The DCB test (docs/virtual-tests.md section 4): measurements on a DCB world, the
 # arms' tension test, the run loop and the comparison with beam theory.
 add_library(debond_dcb_core STATIC
   src/dcb/dcb_probe.cpp

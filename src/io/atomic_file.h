@@ -7,7 +7,7 @@
 // `path` (rename is atomic within one file system), so a run killed mid-write
 // leaves the previous version or nothing, never half a VTU or summary.json.
 // makeRunDirectory creates the folder of a new run and never hands out one
-// that already exists (SCENARIOS.md section 7: "never overwritten silently").
+// that already exists (docs/virtual-tests.md section 7: "never overwritten silently").
 #pragma once
 
 #include <filesystem>

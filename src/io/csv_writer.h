@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The history CSV of a run (SCENARIOS.md section 7): one header line of column
+// The history CSV of a run (docs/virtual-tests.md section 7): one header line of column
 // names that carry their SI unit (`time_s,disp_m,force_x_N`), then one row of
 // doubles per record. Numbers are written with std::to_chars' shortest
 // round-trip form, so parsing a row gives back the exact doubles and the bytes

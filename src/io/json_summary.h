@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// summary.json of a run (SCENARIOS.md section 7): the scenario, the code
+// summary.json of a run (docs/virtual-tests.md section 7): the scenario, the code
 // version, the measured results and the performance figures. The callers
 // build an nlohmann::json; this file only starts it with the fixed part
 // (code name and version, sections) and writes it atomically. Doubles are

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Pictures of a specimen as PNG and SVG, drawn with Cairo (SCENARIOS.md
+// Pictures of a specimen as PNG and SVG, drawn with Cairo (docs/virtual-tests.md
 // sections 6-7: fibre green, matrix blue, yielded bonds black dots, broken
 // bonds red dots, the contact network near the blade). The input is a plain
 // scene (spans of positions, radii and groups, plus markers, lines and wall
@@ -133,7 +133,7 @@ struct ContactNetworkStyle {
   double maxWidthPx = 4;           ///< width of the line carrying `forceForMaxWidth`
   double minWidthPx = 0.25;        ///< thinner lines (small forces) are left out
   double forceForMaxWidth = 0;     ///< (unit: N); 0 = the largest |force| given
-  Rgb compression{0.1, 0.1, 0.1};  ///< colour for force > 0 (MODELS.md: Fn > 0 is compressive)
+  Rgb compression{0.1, 0.1, 0.1};  ///< colour for force > 0 (docs/models.md section 1: Fn > 0 is compressive)
   Rgb tension{0.85, 0.1, 0.75};    ///< colour for force < 0
 };
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// ParaView output (SCENARIOS.md section 7): particles and bonds as VTK XML
+// ParaView output (docs/virtual-tests.md section 7): particles and bonds as VTK XML
 // UnstructuredGrid files (.vtu) and a time index (.pvd) over them. The
 // writers read plain views (spans) that the caller fills from the engine;
 // they never see the engine. Data are inline ASCII: simpler than base64,

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The contact bond of MODELS.md section 4.1 (PFC's point bond): while intact
+// The contact bond of docs/models.md section 4.1 (PFC's point bond): while intact
 // it IS the contact. The linear springs of section 3 act in compression and in
 // tension, there is no slip and no moment, and the bond breaks (brittle) when
 // the tension or the shear force reaches its strength:
@@ -82,7 +82,7 @@ struct ContactBond {
   /// Energy booked as dissipated when the bond breaks during a step: the
   /// strain energy held at the start of the step plus the trapezoidal work of
   /// the step with the zero end force, so that the per-step balance
-  /// work = d(strain energy) + dissipated stays exact (MODELS.md 4.3 item 6).
+  /// work = d(strain energy) + dissipated stays exact (docs/models.md section 4.3, item 6).
   static Real breakRelease(const Coeffs& c, const BondState& s, const ContactFrame& f) {
     const Real work = 0.5 * (s.normal * f.dUn - s.shear * f.dUs);
     return std::max(strainEnergy(c, s) + work, Real(0));

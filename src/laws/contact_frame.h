@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The contact frame of MODELS.md section 1, written once. Every law (linear
+// The contact frame of docs/models.md section 1, written once. Every law (linear
 // contact, every bond model, disc-wall contacts) receives a ContactFrame and
 // returns forces in it (normal, shear, moment); `applyInteraction` turns them
 // into forces and moments on the two bodies. Nothing else in the code computes
 // a normal, a tangent or a relative displacement.
 //
-// Conventions (MODELS.md section 1):
+// Conventions (docs/models.md section 1):
 //   d = x_j - x_i, L = |d|, n = d / L (from i to j), s = (-n_y, n_x)
 //   overlap Un = R_i + R_j - L  (> 0 when the discs overlap)
 //   contact point x_c = x_i + (R_i - Un/2) n
@@ -159,7 +159,7 @@ inline Vec2 forceOnJ(const ContactFrame& f, const FrameForce& q) {
   return q.normal * f.n + q.shear * f.s;
 }
 
-/// Moments of one interaction on i and j (MODELS.md section 1): only the
+/// Moments of one interaction on i and j (docs/models.md section 1): only the
 /// shear force has a lever arm about either centre.
 inline Spin momentOnJ(const ContactFrame& f, const FrameForce& q) {
   return q.moment - f.armJ * q.shear;

@@ -50,7 +50,7 @@ constexpr bool visitBondModel(std::string_view name, F&& f) {
 }
 
 /// Besides BondModel, every model reports its rotational stiffness for the
-/// rotational time-step estimate (MODELS.md section 2).
+/// rotational time-step estimate (docs/models.md section 2).
 template <class M>
 concept RotationalStiffness = requires(const typename M::Coeffs& c) {
   { M::rotStiffness(c) } -> std::convertible_to<Real>;

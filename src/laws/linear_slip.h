@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The unbonded contact of MODELS.md section 3 (paper Eqs. 3-7): a linear
+// The unbonded contact of docs/models.md section 3 (paper Eqs. 3-7): a linear
 // normal spring active only in compression and an incremental linear shear
 // spring capped by Coulomb friction.
 //   Fn = Kn Un            (Un > 0; zero force otherwise, history reset)

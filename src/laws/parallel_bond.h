@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The parallel bond of MODELS.md section 4.2 (Potyondy and Cundall 2004; the
+// The parallel bond of docs/models.md section 4.2 (Potyondy and Cundall 2004; the
 // fibre): a finite elastic beam of cement between two discs that acts beside
 // the linear contact (which the engine keeps evaluating) and carries force and
 // moment. Geometry in 2D for thickness t:

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The contact softening bond of MODELS.md section 4.3 (paper Section 3.2,
+// The contact softening bond of docs/models.md section 4.3 (paper Section 3.2,
 // Eqs. 8-18; matrix and interface). While intact it IS the contact. Bilinear:
 // elastic with Kn, Ks up to the strength, then the strength falls linearly
 // with the accumulated plastic displacement Up and vanishes at Up_max.
@@ -9,7 +9,7 @@
 // paper Fig. 6), so it leaves a permanent opening. Each step:
 //   1. trial  Fn += Kn dUn,  Fs -= Ks dUs          (Fn > 0 compressive)
 //   2. T = max(-Fn, 0),  F = sqrt(T^2 + Fs^2) (Eq. 13),  alpha = atan2(|Fs|, T)
-//      Decision (MODELS): compression never yields, only |Fs| loads the bond.
+//      Decision (docs/models.md section 4.3): compression never yields, only |Fs| loads the bond.
 //   3. F_max = [(1 - 2 alpha/pi) Fnc + (2 alpha/pi) Fsc] (1 - Up/Up_max)  (Eq. 12)
 //   4. if F > F_max (Eq. 14): backward-Euler return. The plastic increment is
 //      parallel to the *final* force, dUp_n = dUp cos(alpha), dUp_s = dUp

@@ -24,7 +24,7 @@ void forEachBond(const World& w, Fn&& fn) {
   });
 }
 
-/// Contact point of a bond (MODELS.md section 1) from the current positions.
+/// Contact point of a bond (docs/models.md section 1) from the current positions.
 Vec2 bondPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
   const Vec2 d = P.pos[j] - P.pos[i];
   const Real L = length(d);

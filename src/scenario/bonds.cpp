@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // [bonds] and its [[bonds.rule]] entries: which pair of groups gets which
-// bond model with which parameters (MODELS.md section 4), optionally only
+// bond model with which parameters (docs/models.md section 4), optionally only
 // where the pair's contact point lies in a region. Each model has its
 // own keys, with the units its law uses: strengths are forces (N) for
 // contact_bond and softening_bond but stresses (Pa) for parallel_bond, and

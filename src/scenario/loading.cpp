@@ -3,7 +3,7 @@
 //
 // The loading sections of a scenario: [[boundary]] (fixity and prescribed
 // velocities on a selection of particles), [[wall]] (rigid polylines) and
-// [blade] (the microbond vise, SCENARIOS.md section 6). A prescribed value
+// [blade] (the microbond vise, docs/virtual-tests.md section 6). A prescribed value
 // for a component that is not fixed is an error, not silently ignored.
 #include <algorithm>
 

@@ -165,7 +165,7 @@ struct WallDef {
   friend bool operator==(const WallDef&, const WallDef&) = default;
 };
 
-/// The microbond vise blade (SCENARIOS.md section 6), turned into a wall.
+/// The microbond vise blade (docs/virtual-tests.md section 6), turned into a wall.
 struct BladeDef {
   bool enabled = false;
   std::string style = "vertical";   ///< "vertical" (face leans away) or "inclined" (leans over)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The microbond vise blade (SCENARIOS.md section 6) as a wall polyline:
+// The microbond vise blade (docs/virtual-tests.md section 6) as a wall polyline:
 // back-top -> tip -> face-top. phi tilts the contact face from the plane
 // perpendicular to the fibre: a vertical vise's face leans away from the
 // droplet (the tip leads), an inclined vise's face leans over it (the top

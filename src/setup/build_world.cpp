@@ -105,7 +105,7 @@ const MaterialDef* findMaterial(const ScenarioDef& def, const std::string& name)
 
 /// Linear contact between two materials: moduli combined as two half-contact
 /// springs in series (harmonic mean), friction the smaller of the two
-/// (MODELS.md section 3, PFC convention), stiffness ratio the mean.
+/// (docs/models.md section 3, PFC convention), stiffness ratio the mean.
 LinearContactParams combine(const MaterialDef& a, const MaterialDef& b) {
   LinearContactParams p;
   auto series = [](Real x, Real y) { return x > 0 && y > 0 ? 2 * x * y / (x + y) : std::max(x, y); };
@@ -272,7 +272,7 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
   }
   if (!out.errors.empty()) return;
 
-  // Density scaling (quasi-static device, MODELS.md section 2).
+  // Density scaling (quasi-static device, docs/models.md section 2).
   if (def.densityScale != 1) w.particles.scaleMass(def.densityScale);
 
   // Walls need the contact stiffness for their default; a first neighbour
@@ -526,7 +526,7 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   return out;
 }
 
-/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (MODELS.md section
+/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (docs/models.md section
 /// 1), where a bond rule's region is tested, as installBonds does.
 Vec2 pairContactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
   const Vec2 d = P.pos[j] - P.pos[i];

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Regular packings of equal discs filling a region (MODELS.md section 5):
+// Regular packings of equal discs filling a region (docs/models.md section 5):
 // square ("cubic" in the paper, used for the DCB test) and hexagonal. Each
 // disc touches its lattice neighbours (4 and 6 of them), and only discs lying
 // wholly inside the region are kept.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Random dense packing of discs in a region (MODELS.md section 5), in two
+// Random dense packing of discs in a region (docs/models.md section 5), in two
 // stages.
 //
 // 1. A constructive advancing front (after Feng, Han and Owen 2003) sweeps the
@@ -141,7 +141,7 @@ struct PackingReport {
   /// and an overestimate of the porosity for any other shape.
   bool overBoundingBox = false;
   Real bondCoordination = 0;  ///< 2 bonds / particles (a loaded specimen; 0 otherwise)
-  /// Problems against MODELS.md section 5 (porosity, coordination >= 3.5, floaters,
+  /// Problems against docs/models.md section 5 (porosity, coordination >= 3.5, floaters,
   /// overlaps, crossings); empty when all criteria are met.
   std::vector<std::string> problems;
   bool ok() const { return problems.empty(); }
@@ -157,7 +157,7 @@ struct Packing {
 /// Throws std::invalid_argument if params.validate() finds problems.
 Packing packDiscs(const Region& region, const PackingParams& params);
 
-/// Measure a packing (any, not only ours) against MODELS.md section 5.
+/// Measure a packing (any, not only ours) against docs/models.md section 5.
 PackingReport measurePacking(const Region& region, const PackingParams& params,
                              const std::vector<Vec2>& pos, const std::vector<Real>& radius);
 

@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // Regions of the plane that specimens are packed into and groups are assigned
-// by (MODELS.md section 5): rectangles, ellipses, half-ellipses (an ellipse cut
+// by (docs/models.md section 5): rectangles, ellipses, half-ellipses (an ellipse cut
 // by an axis-aligned line) and their unions and differences. A Region is a
 // small value type: a tree of nodes stored in one vector in post-order (root
 // last), evaluated by recursion; no virtual calls. The one query everything

@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // Rigid walls: polylines of line segments that translate with a prescribed
-// velocity (MODELS.md section 3), constant, from a table in time, or from a
+// velocity (docs/models.md section 3), constant, from a table in time, or from a
 // servo on the wall's force. A wall is infinitely stiff geometry; the
 // contact springs come from its LinearContactParams. The engine records the
 // total force and moment each wall receives every step (the vise's cutting

@@ -26,7 +26,7 @@ bool alreadyBonded(const World& w, std::uint32_t i, std::uint32_t j) {
   return found;
 }
 
-/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (MODELS.md section 1).
+/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (docs/models.md section 1).
 Vec2 contactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
   const Vec2 d = P.pos[j] - P.pos[i];
   const Real L = length(d);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Bond installation (MODELS.md sections 4 and 5): bonds between all pairs of
+// Bond installation (docs/models.md sections 4 and 5): bonds between all pairs of
 // chosen particles closer than a gap tolerance, or between explicit pairs,
 // with the model and parameters picked by the pair of particle groups (for
 // the microbond specimen: fibre-fibre parallel bond, matrix-matrix and
@@ -49,7 +49,7 @@ struct InstallReport {
 /// Bond every pair of particles in `subset` (all particles when empty) whose
 /// gap |x_j - x_i| - R_i - R_j is below `gapTolerance` (unit: m), with the
 /// first rule that matches its groups and whose `where` accepts the pair's
-/// contact point (MODELS.md section 1). Pairs already bonded are skipped.
+/// contact point (docs/models.md section 1). Pairs already bonded are skipped.
 InstallReport installBonds(World& w, std::span<const BondRule> rules, Real gapTolerance,
                            std::span<const std::uint32_t> subset = {});
 

@@ -470,7 +470,7 @@ struct ParticleStageTotals {
   bool finite = true;
 };
 
-/// Damping force of one component (MODELS.md section 2).
+/// Damping force of one component (docs/models.md section 2).
 inline Real dampingForce(Real force, Real v, Real mass, Real alpha, Real c) {
   // Branch-free sign: the sign of v is random from particle to particle, and
   // a mispredicted branch per component costs more than the whole update.

@@ -4,7 +4,7 @@
 // The virtual tension test against closed forms: a regular hexagonal
 // lattice of equal discs joined by contact bonds (central spring kn and
 // shear spring ks at each contact, no moment) has, in plane stress for
-// thickness t (MODELS.md section 6),
+// thickness t (docs/models.md section 6),
 //   E  = 2 sqrt(3) kn (kn + ks) / (t (3 kn + ks)),
 //   nu = (kn - ks) / (3 kn + ks),
 // with the stress carried by a row pitch of sqrt(3) R per lattice row. The

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The DCB test (SCENARIOS.md section 4) at the coarse radius R = 0.25 mm
+// The DCB test (docs/virtual-tests.md section 4) at the coarse radius R = 0.25 mm
 // (two rows of discs per arm, 320 discs), the shipped scenario run to its
 // 3 mm opening in a few seconds. Checked against physics, not against the
 // code's own earlier output: the initial crack is where the bond rule's

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The microbond test at coarse resolution (SCENARIOS.md section 6): the
+// The microbond test at coarse resolution (docs/virtual-tests.md section 6): the
 // cutting force rises from zero, damage starts in the matrix or at the
 // interface and never in the fibre, the held fibre end carries the
 // reaction to the cutting force once the system is quasi-static, the energy

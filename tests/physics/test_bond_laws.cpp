@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Single bonds driven through prescribed displacement increments (MODELS.md
+// Single bonds driven through prescribed displacement increments (docs/models.md
 // section 4). Every check is against a closed form written out here, never
 // against the law's own output: the elastic slopes, the strengths, the
 // bilinear softening line and its area G A, the permanent opening left by

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Bonded assemblies through the whole engine (MODELS.md sections 2 and 4),
+// Bonded assemblies through the whole engine (docs/models.md sections 2 and 4),
 // each against a closed form written out here: a parallel-bonded cantilever
 // against Euler-Bernoulli (plus the bonds' shear springs), an axial bar
 // against springs in series, the brittle breakage of parallel and contact
@@ -381,7 +381,7 @@ TEST(ContactBondBreakage, BreaksInShearAtFsc) {
 }
 
 // ---------------------------------------------------------------------------
-// After breaking: the pair is an ordinary linear contact (MODELS.md 4, 3).
+// After breaking: the pair is an ordinary linear contact (docs/models.md section 4, 3).
 
 /// Break the bond of a pair in tension, then check the linear contact's
 /// three regimes through the engine's forces on disc 1.
@@ -534,7 +534,7 @@ TEST(SofteningBondBlock, PulledApartBalancesEnergyAndDissipatesGAPerBrokenBond) 
 }
 
 TEST(SofteningBond, CompressionStaysElasticFarBeyondTheTensileStrength) {
-  // MODELS.md 4.3 decision: compression never yields. While intact the bond
+  // docs/models.md section 4.3 decision: compression never yields. While intact the bond
   // replaces the contact, so the pair's linear law (3e9 N/m) must not add.
   SofteningBond::Params sb;
   sb.normalStiffness = 1e10;

@@ -23,7 +23,11 @@ PATH = re.compile(r"(?<![\w$/.{-])((?:\.\./|\./)?(?:[\w.+-]+/)+[\w.+-]+\.(?:" + 
 LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)]*)?\)")
 OUTSIDE = re.compile(r"\.\./shared|\b(?:MODELS|SCENARIOS)(?:-3D)?\.md\b")
 # Folders that runs, builds and tests create; paths under them are outputs.
-CREATED = ("runs/", "build", "out/", "tmp/", "/", "~", "$", "<", "{", "path/", "my-", "mine/")
+CREATED = ("runs/", "build", "out/", "tmp/", "/", "~", "$", "<", "{", "path/", "my-", "mine/",
+           # the layout of an installed copy (cmake --install)
+           "include/debond/", "debond/", "lib/cmake/", "share/debond/")
+# Files whose paths name throwaway trees they build themselves.
+SYNTHETIC = {"tests/layers/test_check_layers.py"}
 
 
 def tracked_files():
@@ -60,7 +64,7 @@ def main():
     known |= {os.path.dirname(f) for f in files}
     problems = []
     for f in files:
-        if f.endswith((".png", ".svg", ".dbw", ".vtu")):
+        if f.endswith((".png", ".svg", ".dbw", ".vtu")) or f in SYNTHETIC:
             continue
         try:
             text = open(os.path.join(root, f), encoding="utf-8").read()

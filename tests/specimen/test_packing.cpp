@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// Random dense packing against MODELS.md section 5, on about 2000 discs for
+// Random dense packing against docs/models.md section 5, on about 2000 discs for
 // every region shape and two radius ranges at the PFC porosity of 0.16:
 // porosity, coordination, no floaters, no overlaps (so no locked-in contact
 // forces), nothing across the boundary, the radii on the asked distribution,

@@ -13,7 +13,7 @@
 namespace debond {
 namespace {
 
-// The microbond specimen of SCENARIOS.md section 6 (unit: um).
+// The microbond specimen of docs/virtual-tests.md section 6 (unit: um).
 constexpr Real kFibreRadius = 14.17;
 constexpr Real kSemiX = 183.35;
 constexpr Real kSemiY = 143.3;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The contact frame conventions of MODELS.md section 1 and the neighbour
+// The contact frame conventions of docs/models.md section 1 and the neighbour
 // search against a brute-force reference.
 #include <gtest/gtest.h>
 
@@ -50,7 +50,7 @@ TEST(ContactFrame, MomentsBalanceAboutAnyPoint) {
 }
 
 TEST(ContactFrame, LeverArmFormsEqualTheDefinitions) {
-  // MODELS.md section 1 written out with the contact point x_c: the code's
+  // docs/models.md section 1 written out with the contact point x_c: the code's
   // lever-arm forms must give the same increments and moments.
   const Vec2 xi{0.1, -0.3}, xj{1.7, 0.4};
   const Real ri = 1.0, rj = 0.9, wi = 0.5, wj = -0.2, dt = 1e-3;
