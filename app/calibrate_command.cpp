@@ -9,14 +9,14 @@
 // (tension.csv, summary.json, pictures at the start and the end, and the
 // stress-strain plot), the tool behind Figs. 4, 5, 10 and 11.
 #include "app/calibrate_command.h"
-#include "app/commands.h"
+
+#include <fmt/format.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
-#include <fmt/format.h>
-
+#include "app/commands.h"
 #include "calibrate/material_file.h"
 #include "calibrate/search.h"
 #include "calibrate/targets.h"
@@ -57,8 +57,10 @@ nlohmann::json resultJson(const TensionResult& r) {
 int tensionCommand(const TensionCommandOptions& opt) {
   const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
   if (!parsed.scenario) return reportScenarioErrors(parsed);
-  if (opt.window.size() == 2 && !(opt.window[0] >= 0 && opt.window[0] < opt.window[1] && opt.window[1] <= 1)) {
-    fmt::print(stderr, "debond: --window LO HI needs 0 <= LO < HI <= 1 (fractions of the peak stress)\n");
+  if (opt.window.size() == 2 &&
+      !(opt.window[0] >= 0 && opt.window[0] < opt.window[1] && opt.window[1] <= 1)) {
+    fmt::print(stderr,
+               "debond: --window LO HI needs 0 <= LO < HI <= 1 (fractions of the peak stress)\n");
     return 2;
   }
   const ScenarioDef& def = *parsed.scenario;
@@ -80,7 +82,8 @@ int tensionCommand(const TensionCommandOptions& opt) {
   topt.targetStrain = opt.strain;
   topt.samples = 1000;
   topt.rampStrain = opt.rampStrain;
-  if (opt.window.size() == 2) topt.window = {TensionWindow::Basis::PeakStress, opt.window[0], opt.window[1]};
+  if (opt.window.size() == 2)
+    topt.window = {TensionWindow::Basis::PeakStress, opt.window[0], opt.window[1]};
   Real lastShown = 0;
   topt.onSample = [&](const TensionSample& s) {
     if (s.strain < lastShown + 0.05 * std::max(topt.targetStrain, Real(1e-3))) return;
@@ -98,17 +101,32 @@ int tensionCommand(const TensionCommandOptions& opt) {
   for (const auto& n : built.notes) fmt::print("  {}\n", n);
 
   // The record: one row per sample.
-  std::vector<std::string> columns = {"time_s",         "step",          "strain",
-                                      "stress_Pa",      "axial_strain_middle", "lateral_strain_middle",
-                                      "force_left_N",   "force_right_N", "kinetic_over_strain",
-                                      "bonds_yielded",  "bonds_broken"};
+  std::vector<std::string> columns = {"time_s",
+                                      "step",
+                                      "strain",
+                                      "stress_Pa",
+                                      "axial_strain_middle",
+                                      "lateral_strain_middle",
+                                      "force_left_N",
+                                      "force_right_N",
+                                      "kinetic_over_strain",
+                                      "bonds_yielded",
+                                      "bonds_broken"};
   for (const std::string& c : energyColumns()) columns.push_back(c);
   {
     CsvWriter csv = CsvWriter::create(dir / "tension.csv", columns);
     for (const TensionSample& s : r.samples) {
-      std::vector<double> row = {s.time, double(s.step), s.strain, s.stress, s.axialStrainMiddle,
-                                 s.lateralStrain, s.forceLeft, s.forceRight, s.kineticOverStrain,
-                                 double(s.yielded), double(s.broken)};
+      std::vector<double> row = {s.time,
+                                 double(s.step),
+                                 s.strain,
+                                 s.stress,
+                                 s.axialStrainMiddle,
+                                 s.lateralStrain,
+                                 s.forceLeft,
+                                 s.forceRight,
+                                 s.kineticOverStrain,
+                                 double(s.yielded),
+                                 double(s.broken)};
       for (double e : energyValues(s.energy)) row.push_back(e);
       csv.writeRow(row);
     }
@@ -150,9 +168,9 @@ int tensionCommand(const TensionCommandOptions& opt) {
 
   fmt::print("  particles {}   steps {}   dt {:.3e} s   wall {:.1f} s\n", r.particleCount, r.steps,
              r.timeStep, r.wallSeconds);
-  fmt::print("  E = {:.4g} GPa (grip strain: {:.4g} GPa)   nu = {:.4f}   peak {:.4g} MPa at {:.4f} %\n",
-             r.modulus * 1e-9, r.gripModulus * 1e-9, r.poisson, r.peakStress * 1e-6,
-             100 * r.peakStrain);
+  fmt::print(
+      "  E = {:.4g} GPa (grip strain: {:.4g} GPa)   nu = {:.4f}   peak {:.4g} MPa at {:.4f} %\n",
+      r.modulus * 1e-9, r.gripModulus * 1e-9, r.poisson, r.peakStress * 1e-6, 100 * r.peakStrain);
   if (r.hasYield)
     fmt::print("  yield (0.2 % offset) {:.4g} MPa at {:.4f} %\n", r.yieldStress * 1e-6,
                100 * r.yieldStrain);
@@ -180,7 +198,8 @@ int calibrateCommand(const CalibrateOptions& opt) {
   if (!opt.output.empty()) {
     const fs::path parent = fs::path(opt.output).parent_path();
     if (!parent.empty() && !fs::is_directory(parent)) {
-      fmt::print(stderr, "debond: folder '{}' of the output file does not exist\n", parent.string());
+      fmt::print(stderr, "debond: folder '{}' of the output file does not exist\n",
+                 parent.string());
       return 2;
     }
   }

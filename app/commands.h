@@ -20,8 +20,8 @@ struct RunOptions {
   std::string outDir;
   std::vector<std::string> overrides;  ///< "key.path=value"
   bool force = false;
-  bool profile = false;                ///< print the time per step stage at the end
-  std::string sourceDir;               ///< where scripts/ lives
+  bool profile = false;   ///< print the time per step stage at the end
+  std::string sourceDir;  ///< where scripts/ lives
 };
 
 /// Exit codes: 0 done, 1 the run failed, 2 bad input.
@@ -33,7 +33,7 @@ int infoCommand(const std::string& runDir);
 struct ExportOptions {
   std::string runDir;
   std::string format = "csv";
-  std::string outDir;                  ///< empty = the run folder
+  std::string outDir;  ///< empty = the run folder
 };
 
 /// Writes the run's latest state as particles.csv and bonds.csv; 2 when the

@@ -8,11 +8,11 @@
 // each file is written whole under a temporary name and then linked to its
 // name, which fails if the name exists.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <unistd.h>
 
 #include "app/commands.h"
 #include "io/atomic_file.h"
@@ -92,8 +92,10 @@ int exportCommand(const ExportOptions& opt) {
     }
   if (!writeNew(particles, formatParticlesCsv(rows.particles)) ||
       !writeNew(bonds, formatBondsCsv(rows.bonds))) {
-    fmt::print(stderr, "debond: a file appeared in {} while exporting; export never overwrites a "
-                       "file\n", out.string());
+    fmt::print(stderr,
+               "debond: a file appeared in {} while exporting; export never overwrites a "
+               "file\n",
+               out.string());
     return 2;
   }
   fmt::print("exported {} particles and {} bonds from {} (step {}, t = {:g} s) to {} and {}\n",

@@ -2,12 +2,12 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // The `debond` command line: run, resume, check, info, export, calibrate, tension.
-#include <CLI/CLI.hpp>
+#include <omp.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <omp.h>
 
 #include "app/calibrate_command.h"
 #include "app/commands.h"
@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
   debond::RunOptions run;
   run.sourceDir = DEBOND_SOURCE_DIR;
   auto* runCmd = app.add_subcommand("run", "run a scenario into a new output folder");
-  runCmd->add_option("scenario", run.scenario, "scenario file (TOML)")->required()->check(CLI::ExistingFile);
+  runCmd->add_option("scenario", run.scenario, "scenario file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   runCmd->add_option("-o,--output", run.outDir, "output folder (default runs/<name>)");
   runCmd->add_option("--set", run.overrides, "override a key, e.g. --set blade.velocity=0.05");
   runCmd->add_flag("--force", run.force, "if the output folder exists, use the next free suffix");
@@ -41,7 +43,9 @@ int main(int argc, char** argv) {
   std::string checkFile;
   std::vector<std::string> checkSet;
   auto* checkCmd = app.add_subcommand("check", "validate a scenario and print it resolved");
-  checkCmd->add_option("scenario", checkFile, "scenario file (TOML)")->required()->check(CLI::ExistingFile);
+  checkCmd->add_option("scenario", checkFile, "scenario file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   checkCmd->add_option("--set", checkSet, "override a key");
 
   std::string infoDir;
@@ -49,26 +53,43 @@ int main(int argc, char** argv) {
   infoCmd->add_option("dir", infoDir, "run folder")->required();
 
   debond::ExportOptions exportOpt;
-  auto* exportCmd = app.add_subcommand("export", "write a run's latest state as particles.csv and bonds.csv");
-  exportCmd->add_option("dir", exportOpt.runDir, "run folder")->required()->check(CLI::ExistingDirectory);
-  exportCmd->add_option("--format", exportOpt.format, "file format (csv)")->required()->check(CLI::IsMember({"csv"}));
-  exportCmd->add_option("-o,--output", exportOpt.outDir, "folder to write to (default: the run folder)");
+  auto* exportCmd =
+      app.add_subcommand("export", "write a run's latest state as particles.csv and bonds.csv");
+  exportCmd->add_option("dir", exportOpt.runDir, "run folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  exportCmd->add_option("--format", exportOpt.format, "file format (csv)")
+      ->required()
+      ->check(CLI::IsMember({"csv"}));
+  exportCmd->add_option("-o,--output", exportOpt.outDir,
+                        "folder to write to (default: the run folder)");
 
   debond::CalibrateOptions calibrate;
-  auto* calibrateCmd = app.add_subcommand("calibrate", "calibrate a material's micro-parameters by virtual tension tests");
-  calibrateCmd->add_option("targets", calibrate.targets, "targets file (TOML, docs/calibration.md)")->required()->check(CLI::ExistingFile);
+  auto* calibrateCmd = app.add_subcommand(
+      "calibrate", "calibrate a material's micro-parameters by virtual tension tests");
+  calibrateCmd->add_option("targets", calibrate.targets, "targets file (TOML, docs/calibration.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
   calibrateCmd->add_option("-o,--output", calibrate.output, "material file to write");
   calibrateCmd->add_flag("-q,--quiet", calibrate.quiet, "no line per virtual test");
   debond::TensionCommandOptions tension;
   tension.sourceDir = DEBOND_SOURCE_DIR;
   auto* tensionCmd = app.add_subcommand("tension", "run one virtual tension test of a scenario");
-  tensionCmd->add_option("scenario", tension.scenario, "scenario file (TOML, type tension)")->required()->check(CLI::ExistingFile);
+  tensionCmd->add_option("scenario", tension.scenario, "scenario file (TOML, type tension)")
+      ->required()
+      ->check(CLI::ExistingFile);
   tensionCmd->add_option("-o,--output", tension.outDir, "output folder (default runs/<name>)");
   tensionCmd->add_option("--set", tension.overrides, "override a key");
-  tensionCmd->add_option("--strain", tension.strain, "target grip strain (default: the scenario's [stop])");
-  tensionCmd->add_option("--window", tension.window, "elastic window: LO HI fractions of the peak stress (default 0.1 0.5)")->expected(2);
-  tensionCmd->add_option("--ramp-strain", tension.rampStrain, "ramp the grip speed up over this strain (default 0)");
-  tensionCmd->add_flag("--force", tension.force, "if the output folder exists, use the next free suffix");
+  tensionCmd->add_option("--strain", tension.strain,
+                         "target grip strain (default: the scenario's [stop])");
+  tensionCmd
+      ->add_option("--window", tension.window,
+                   "elastic window: LO HI fractions of the peak stress (default 0.1 0.5)")
+      ->expected(2);
+  tensionCmd->add_option("--ramp-strain", tension.rampStrain,
+                         "ramp the grip speed up over this strain (default 0)");
+  tensionCmd->add_flag("--force", tension.force,
+                       "if the output folder exists, use the next free suffix");
 
   try {
     app.parse(argc, argv);
@@ -78,8 +99,10 @@ int main(int argc, char** argv) {
   }
   // One thread unless asked: at the paper's 7 600 particles the fork/join of
   // a parallel step costs more than it gains on a 2-core machine (DESIGN.md).
-  if (threads > 0) omp_set_num_threads(threads);
-  else if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
+  if (threads > 0)
+    omp_set_num_threads(threads);
+  else if (!std::getenv("OMP_NUM_THREADS"))
+    omp_set_num_threads(1);
   // Whatever a command could not do (a full disk, a folder that vanished)
   // ends it with a message and exit code 1, never with a signal.
   try {

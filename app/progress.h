@@ -7,6 +7,7 @@
 // Also the small formatting shared by the run driver's printouts.
 #pragma once
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,8 +15,6 @@
 #include <cmath>
 #include <optional>
 #include <string>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -88,8 +87,10 @@ class Progress {
                     rate, eta ? formatSeconds(*eta) : std::string("--"), m_quantity,
                     value + 0.0);  // + 0.0: a negative zero prints as 0
     if (displacement) line += "  d = " + formatLength(*displacement);
-    if (m_tty) fmt::print(stderr, "\r{}\x1b[K", line);
-    else fmt::print(stderr, "{}\n", line);
+    if (m_tty)
+      fmt::print(stderr, "\r{}\x1b[K", line);
+    else
+      fmt::print(stderr, "{}\n", line);
   }
   void finish() {
     if (m_tty) fmt::print(stderr, "\n");

@@ -9,6 +9,7 @@
 // `resume` loads the last checkpoint of a folder, cuts history.csv back to
 // the rows the checkpoint had seen and continues: the result is the same
 // file an uninterrupted run writes.
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,8 +19,6 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "app/commands.h"
 #include "app/progress.h"
@@ -49,7 +48,7 @@ struct RunState {
   int nextPictureAt = 0;
   int vtuFrame = 0;
   bool shotFirstYield = false, shotDebond = false;
-  double wallSeconds = 0;  ///< wall time of the earlier parts of a resumed run
+  double wallSeconds = 0;      ///< wall time of the earlier parts of a resumed run
   double steppingSeconds = 0;  ///< time inside the step itself, all parts of the run
   Loading loading;
   std::vector<Vec2> start;  ///< particle positions at the start, by tag
@@ -59,10 +58,11 @@ struct RunState {
   std::string encode() const {
     std::ostringstream o;
     o.precision(17);
-    o << step << ' ' << estimatedSteps << ' ' << recordEvery << ' ' << historyRows << ' ' << peakForce
-      << ' ' << peakDisp << ' ' << matrixYieldAtFirstInterfaceYield << ' ' << nextPictureAt << ' '
-      << vtuFrame << ' ' << shotFirstYield << ' ' << shotDebond << ' ' << wallSeconds << ' '
-      << loading.bladeWall << ' ' << loading.speed << ' ' << loading.wall << '\n';
+    o << step << ' ' << estimatedSteps << ' ' << recordEvery << ' ' << historyRows << ' '
+      << peakForce << ' ' << peakDisp << ' ' << matrixYieldAtFirstInterfaceYield << ' '
+      << nextPictureAt << ' ' << vtuFrame << ' ' << shotFirstYield << ' ' << shotDebond << ' '
+      << wallSeconds << ' ' << loading.bladeWall << ' ' << loading.speed << ' ' << loading.wall
+      << '\n';
     auto list = [&](const std::vector<std::uint32_t>& v) {
       o << v.size();
       for (auto x : v) o << ' ' << x;
@@ -94,7 +94,8 @@ struct RunState {
       return "a negative step, row or picture count (or a record interval below 1)";
     for (Real x : {peakForce, peakDisp, matrixYieldAtFirstInterfaceYield, loading.speed})
       if (!std::isfinite(x)) return "a peak force, displacement or speed that is not finite";
-    if (!std::isfinite(wallSeconds) || wallSeconds < 0) return "a wall time that is negative or not finite";
+    if (!std::isfinite(wallSeconds) || wallSeconds < 0)
+      return "a wall time that is negative or not finite";
     if (loading.bladeWall < -1 || loading.bladeWall >= int(walls))
       return fmt::format("blade wall {} of a world with {} walls", loading.bladeWall, walls);
     if (loading.wall < -1 || loading.wall >= int(walls))
@@ -105,8 +106,9 @@ struct RunState {
       in >> v;
       if (!in) return fmt::format("the {} count is unreadable", what);
       const auto left = in.eof() ? 0 : std::streamoff(text.size()) - std::streamoff(in.tellg());
-      if ( v < 0 || (v > 0 && std::streamoff(v) > left / 2))
-        return fmt::format("the {} count is unreadable or larger than the rest of the text holds", what);
+      if (v < 0 || (v > 0 && std::streamoff(v) > left / 2))
+        return fmt::format("the {} count is unreadable or larger than the rest of the text holds",
+                           what);
       n = std::size_t(v);
       return {};
     };
@@ -118,7 +120,8 @@ struct RunState {
         long long t = -1;
         in >> t;
         if (!in || t < 0 || std::uint64_t(t) >= particles)
-          return fmt::format("a {} tag is unreadable or not one of the {} particles", what, particles);
+          return fmt::format("a {} tag is unreadable or not one of the {} particles", what,
+                             particles);
         x = std::uint32_t(t);
       }
       return {};
@@ -127,8 +130,7 @@ struct RunState {
     if (std::string e = list(loading.held, "held"); !e.empty()) return e;
     std::size_t n = 0;
     if (std::string e = count(n, "start position"); !e.empty()) return e;
-    if (n != particles)
-      return fmt::format("{} start positions for {} particles", n, particles);
+    if (n != particles) return fmt::format("{} start positions for {} particles", n, particles);
     start.resize(n);
     for (auto& x : start) {
       in >> x.x >> x.y;
@@ -199,13 +201,19 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
   r["matrix_yielded_at_first_interface_yield"] = st.matrixYieldAtFirstInterfaceYield;
   for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
     for (int s = 0; s < 3; ++s)
-      r["bonds"][w.bondKindNames[k]][s == 0 ? "intact" : s == 1 ? "yielded" : "broken"] =
+      r["bonds"][w.bondKindNames[k]][s == 0   ? "intact"
+                                     : s == 1 ? "yielded"
+                                              : "broken"] =
           k < w.bondCounts.byKind.size() ? w.bondCounts.byKind[k][std::size_t(s)] : 0;
   const EnergyLedger& e = w.energy;
-  r["energy"] = {{"wall_work_J", e.wallWork},   {"fixity_work_J", e.fixityWork},
-                 {"body_work_J", e.bodyWork},   {"kinetic_J", e.kinetic},
-                 {"strain_J", e.strain},        {"damping_J", e.damping},
-                 {"friction_J", e.friction},    {"softening_J", e.softening},
+  r["energy"] = {{"wall_work_J", e.wallWork},
+                 {"fixity_work_J", e.fixityWork},
+                 {"body_work_J", e.bodyWork},
+                 {"kinetic_J", e.kinetic},
+                 {"strain_J", e.strain},
+                 {"damping_J", e.damping},
+                 {"friction_J", e.friction},
+                 {"softening_J", e.softening},
                  {"contact_formation_J", e.contactFormation},
                  {"imbalance_J", e.imbalance()}};
   r["kinetic_over_strain_end"] = e.strain > 0 ? e.kinetic / e.strain : 0;
@@ -261,9 +269,10 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     return f;
   };
   for (; fraction(loadingDisplacement(w, load, st.start)) < 1; ++st.step) {
-    if (def.output.checkpointEvery > 0 ? st.step % def.output.checkpointEvery == 0
-                                       : std::chrono::steady_clock::now() - lastCheckpoint >
-                                             std::chrono::duration<double>(60 * def.output.checkpointMinutes)) {
+    if (def.output.checkpointEvery > 0
+            ? st.step % def.output.checkpointEvery == 0
+            : std::chrono::steady_clock::now() - lastCheckpoint >
+                  std::chrono::duration<double>(60 * def.output.checkpointMinutes)) {
       checkpoint();
       lastCheckpoint = std::chrono::steady_clock::now();
     }
@@ -294,7 +303,8 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     }
     if (def.output.vtuEvery > 0 && (st.step + 1) % def.output.vtuEvery == 0)
       writeWorldVtu(w, dir, st.vtuFrame++, pvd);
-    if (!st.shotFirstYield && interfaceKind >= 0 && countOf(w, interfaceKind, BondStatus::Yielded) > 0) {
+    if (!st.shotFirstYield && interfaceKind >= 0 &&
+        countOf(w, interfaceKind, BondStatus::Yielded) > 0) {
       stage("stage1-interface-yields", "first interface yielding");
       st.shotFirstYield = true;
       st.matrixYieldAtFirstInterfaceYield = Real(countOf(w, matrixKind, BondStatus::Yielded));
@@ -309,12 +319,13 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       ++st.nextPictureAt;
     }
     if (def.stop.forceDropFraction > 0 && std::abs(st.peakForce) > 0 &&
-        std::abs(force) < def.stop.forceDropFraction * std::abs(st.peakForce) && disp > 1.5 * st.peakDisp)
+        std::abs(force) < def.stop.forceDropFraction * std::abs(st.peakForce) &&
+        disp > 1.5 * st.peakDisp)
       break;
     progress.update(fraction(disp), st.step + 1, force, false, disp);
   }
-  progress.update(fraction(loadingDisplacement(w, load, st.start)), st.step, loadingForce(w, load).x,
-                  true, loadingDisplacement(w, load, st.start));
+  progress.update(fraction(loadingDisplacement(w, load, st.start)), st.step,
+                  loadingForce(w, load).x, true, loadingDisplacement(w, load, st.start));
   progress.finish();
   // The final state, unless the last step was a record step and wrote it.
   if (w.stepCount != lastRowStep) history.writeRow(historyRow(w, load, st.start));
@@ -357,8 +368,8 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                particleSteps > 0 ? 1e9 * total / particleSteps : 0.0);
     for (int k = 0; k < static_cast<int>(Stage::Count); ++k) {
       const double t = w.profile.seconds[std::size_t(k)];
-      fmt::print("    {:<24} {:10.1f} ms  {:5.1f} %  {:7.2f} ns per particle-step\n", kStageNames[k],
-                 1e3 * t, total > 0 ? 100 * t / total : 0.0,
+      fmt::print("    {:<24} {:10.1f} ms  {:5.1f} %  {:7.2f} ns per particle-step\n",
+                 kStageNames[k], 1e3 * t, total > 0 ? 100 * t / total : 0.0,
                  particleSteps > 0 ? 1e9 * t / particleSteps : 0.0);
     }
   }
@@ -434,10 +445,11 @@ int runCommand(const RunOptions& opt) {
   }
   World& w = built.world;
   if (built.packing.overBoundingBox)
-    fmt::print("  particles: {}   porosity {:.3f} (over the discs' bounding box, {:.4g} um^2)   "
-               "coordination {:.2f} (contacts), {:.2f} (bonds)\n",
-               w.particles.size(), built.packing.porosity, built.packing.regionArea * 1e12,
-               built.packing.meanCoordination, built.packing.bondCoordination);
+    fmt::print(
+        "  particles: {}   porosity {:.3f} (over the discs' bounding box, {:.4g} um^2)   "
+        "coordination {:.2f} (contacts), {:.2f} (bonds)\n",
+        w.particles.size(), built.packing.porosity, built.packing.regionArea * 1e12,
+        built.packing.meanCoordination, built.packing.bondCoordination);
   else
     fmt::print("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
                built.packing.porosity, built.packing.meanCoordination);
@@ -484,11 +496,13 @@ int runCommand(const RunOptions& opt) {
   st.estimatedSteps = def.stop.steps;
   if (st.estimatedSteps == 0 && def.stop.displacement > 0)
     st.estimatedSteps = std::int64_t(std::ceil(def.stop.displacement / speed / w.dt));
-  if (st.estimatedSteps == 0 && def.stop.time > 0) st.estimatedSteps = std::int64_t(std::ceil(def.stop.time / w.dt));
+  if (st.estimatedSteps == 0 && def.stop.time > 0)
+    st.estimatedSteps = std::int64_t(std::ceil(def.stop.time / w.dt));
   st.recordEvery = def.output.recordEvery > 0 ? def.output.recordEvery
                                               : std::max<std::int64_t>(1, st.estimatedSteps / 1000);
   st.start.resize(w.particles.size());
-  for (std::size_t p = 0; p < w.particles.size(); ++p) st.start[w.particles.tag[p]] = w.particles.pos[p];
+  for (std::size_t p = 0; p < w.particles.size(); ++p)
+    st.start[w.particles.tag[p]] = w.particles.pos[p];
 
   CsvWriter history = CsvWriter::create(dir / "history.csv", historyColumns(w));
   history.writeRow(historyRow(w, st.loading, st.start));
@@ -540,17 +554,16 @@ int resumeCommand(const std::string& runDir, const std::string& sourceDir, bool 
     if (def.output.vtuEvery > 0 && fs::exists(dir / "particles.pvd"))
       (void)PvdIndex::read(dir / "particles.pvd");
     if (CsvWriter::countRows(dir / "history.csv") < st.historyRows)
-      throw std::runtime_error(fmt::format("{} has {} complete rows, the checkpoint saw {}",
-                                           (dir / "history.csv").string(),
-                                           CsvWriter::countRows(dir / "history.csv"),
-                                           st.historyRows));
+      throw std::runtime_error(fmt::format(
+          "{} has {} complete rows, the checkpoint saw {}", (dir / "history.csv").string(),
+          CsvWriter::countRows(dir / "history.csv"), st.historyRows));
     history.emplace(CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows));
   } catch (const std::exception& e) {
     fmt::print(stderr, "debond: {}: cannot resume: {}\n", runDir, e.what());
     return 2;
   }
-  fmt::print("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name, st.step,
-             st.estimatedSteps);
+  fmt::print("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name,
+             st.step, st.estimatedSteps);
   return drive(dir, def, (dir / "scenario.toml").string(), w, st, *history, sourceDir, profile);
 }
 

@@ -7,11 +7,11 @@
 //   B2: unbonded discs, radii uniform in [1, 1.5] um, friction 0.5, densely
 //       packed by compression between four walls.
 //   B1: every touching pair parallel-bonded, end strips pulled apart.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

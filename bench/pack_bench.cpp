@@ -38,9 +38,10 @@ void run(const char* name, const Region& region, const PackingParams& params) {
   std::printf("  seconds              %.3f (%d complete packing%s, density knob %.3f)\n", seconds,
               r.attempts, r.attempts == 1 ? "" : "s", r.density);
   if (r.densified) {
-    std::printf("  densified            %zu discs inserted, %zu removed at jamming, %zu steps; "
-                "%zu holes filled, %zu loose discs settled\n",
-                r.inserted, r.removedAtJamming, r.relaxationSteps, r.holesFilled, r.settled);
+    std::printf(
+        "  densified            %zu discs inserted, %zu removed at jamming, %zu steps; "
+        "%zu holes filled, %zu loose discs settled\n",
+        r.inserted, r.removedAtJamming, r.relaxationSteps, r.holesFilled, r.settled);
   }
   std::printf("  region area          %.6g um^2\n", r.regionArea / (kUm * kUm));
   std::printf("  porosity             %.4f (target %.4f; bulk %.4f over %.4g um^2)\n", r.porosity,
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
   }
   const Region microbond = Region::rectangle({-333.35 * kUm, 0}, {233.35 * kUm, 14.17 * kUm}) |
                            Region::halfEllipse({0, 0}, {183.35 * kUm, 143.3 * kUm}, Axis::Y, 0);
-  run("microbond specimen (docs/virtual-tests.md section 6; paper: 7618 particles)", microbond, params);
+  run("microbond specimen (docs/virtual-tests.md section 6; paper: 7618 particles)", microbond,
+      params);
   if (!quick) {
     // 100 000 discs of mean area pi * 1.583 um^2 at porosity ~0.17: a square of side ~794 um.
     const Real side = 794 * kUm;

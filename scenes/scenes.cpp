@@ -4,9 +4,9 @@
 // Scene builders for tests and benchmarks.
 #include "scenes/scenes.h"
 
-#include "world/install.h"
-
 #include <cmath>
+
+#include "world/install.h"
 
 namespace debond::scenes {
 

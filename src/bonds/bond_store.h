@@ -25,9 +25,9 @@ using BondKindId = std::uint8_t;
 template <class M>
 struct BondStore {
   using Model = M;
-  std::vector<std::uint32_t> tagI, tagJ;  ///< stable endpoints
-  std::vector<std::uint32_t> i, j;        ///< current particle indices
-  std::vector<typename M::Coeffs> coeffs; ///< per-bond constants from installation
+  std::vector<std::uint32_t> tagI, tagJ;   ///< stable endpoints
+  std::vector<std::uint32_t> i, j;         ///< current particle indices
+  std::vector<typename M::Coeffs> coeffs;  ///< per-bond constants from installation
   std::vector<BondState> state;
   std::vector<BondKindId> kind;
 

@@ -12,7 +12,8 @@
 
 namespace debond {
 
-using BondStores = std::tuple<BondStore<ContactBond>, BondStore<ParallelBond>, BondStore<SofteningBond>>;
+using BondStores =
+    std::tuple<BondStore<ContactBond>, BondStore<ParallelBond>, BondStore<SofteningBond>>;
 
 /// Calls fn(store) for each bond store.
 template <class Fn>

@@ -6,9 +6,9 @@
 // like the hand-written ones and the rounding moves no result measurably.
 #include "calibrate/material_file.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 namespace debond {
 
@@ -66,9 +66,9 @@ std::string describeTest(const CalibrationTest& test) {
 
 std::string describeCheck(const TargetCheck& c) {
   const std::string verdict = c.met ? "met" : !c.reachable ? "OUT OF REACH" : "NOT MET";
-  std::string line = fmt::format("{:<15} target {:<11} achieved {:<12} error {:<10} (tolerance {}) {}",
-                                 c.name, targetText(c), valueText(c), errorText(c),
-                                 toleranceText(c), verdict);
+  std::string line =
+      fmt::format("{:<15} target {:<11} achieved {:<12} error {:<10} (tolerance {}) {}", c.name,
+                  targetText(c), valueText(c), errorText(c), toleranceText(c), verdict);
   if (!c.note.empty()) line += ": " + c.note;
   return line;
 }
@@ -87,9 +87,10 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
   line("from the targets in " + t.file + " (docs/models.md section 6, paper Table 1).");
   line("Command: " + commandLine);
   line("");
-  line(fmt::format("Targets and what the virtual tension test with these parameters (test {} of {}) "
-                   "reached:",
-                   out.finalTest, out.tests.size()));
+  line(
+      fmt::format("Targets and what the virtual tension test with these parameters (test {} of {}) "
+                  "reached:",
+                  out.finalTest, out.tests.size()));
   for (const TargetCheck& c : out.checks) line("  " + describeCheck(c));
   line(out.allMet() ? "All reachable targets met." : "NOT every target was met: see above.");
   for (const auto& e : out.errors) line("Error: " + e);
@@ -97,24 +98,30 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
   line("2D is read as plane stress: the disc assembly is a sheet of thickness t, stress is the");
   line("grip force / (width x t), and E and nu are the in-plane values, compared directly with");
   line("the 3D targets (a plane-strain reading would compare E/(1 - nu^2) and nu/(1 - nu)).");
-  line(fmt::format("E and nu are least-squares slopes in the elastic window ({:g}-{:g} % of the peak",
-                   100 * t.window.lo, 100 * t.window.hi));
+  line(fmt::format(
+      "E and nu are least-squares slopes in the elastic window ({:g}-{:g} % of the peak",
+      100 * t.window.lo, 100 * t.window.hi));
   line("stress) against the affine strain of the middle third of the gauge (the slope");
-  line(fmt::format("against the grip strain, in the same test: {:.4g} GPa).", r.gripModulus * 1e-9));
+  line(
+      fmt::format("against the grip strain, in the same test: {:.4g} GPa).", r.gripModulus * 1e-9));
   if (soft)
-    line(fmt::format("Yield: 0.2 % offset on the stress-grip strain curve; plateau end: stress "
-                     "below {:g} x its peak.",
-                     t.criteria.plateauFraction));
+    line(
+        fmt::format("Yield: 0.2 % offset on the stress-grip strain curve; plateau end: stress "
+                    "below {:g} x its peak.",
+                    t.criteria.plateauFraction));
   line("");
-  line(fmt::format("Specimen: {:g} x {:g} um rectangle, radii uniform in [{:g}, {:g}] um, porosity "
-                   "target {:g} (reached {:.3f}),",
-                   sp.length * 1e6, sp.width * 1e6, sp.radiusMin * 1e6, sp.radiusMax * 1e6,
-                   sp.porosity, r.porosity));
-  line(fmt::format("seed {}, {} particles, bond gap tolerance {:g} um; grips of {:g} um at each end "
-                   "pulled apart at",
-                   sp.seed, r.particleCount, sp.gapTolerance * 1e6, sp.gripLength * 1e6));
-  line(fmt::format("+-{:g} m/s (speed ramped up over {:g} % strain), local damping {:g}, t = {:g} m.",
-                   sp.velocity, 100 * t.rampStrain, sp.localDamping, sp.thickness));
+  line(
+      fmt::format("Specimen: {:g} x {:g} um rectangle, radii uniform in [{:g}, {:g}] um, porosity "
+                  "target {:g} (reached {:.3f}),",
+                  sp.length * 1e6, sp.width * 1e6, sp.radiusMin * 1e6, sp.radiusMax * 1e6,
+                  sp.porosity, r.porosity));
+  line(
+      fmt::format("seed {}, {} particles, bond gap tolerance {:g} um; grips of {:g} um at each end "
+                  "pulled apart at",
+                  sp.seed, r.particleCount, sp.gapTolerance * 1e6, sp.gripLength * 1e6));
+  line(fmt::format(
+      "+-{:g} m/s (speed ramped up over {:g} % strain), local damping {:g}, t = {:g} m.",
+      sp.velocity, 100 * t.rampStrain, sp.localDamping, sp.thickness));
   int elastic = 0, strength = 0;
   for (const auto& test : out.tests) (test.phase == "elastic" ? elastic : strength) += 1;
   line(fmt::format("Virtual tests: {} ({} elastic to {:g} % strain{}), wall time {:.0f} s.",
@@ -132,11 +139,11 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
   s += fmt::format("name = \"{}\"\n", t.name);
   // The calibration's specimen had discs of this density: the file says so,
   // and what the assembly then weighs.
-  s += fmt::format("# the discs' density; packed at porosity {:.3f} (the calibration specimen) it gives "
-                   "a bulk density of {:.5g} kg/m^3.\n# For an assembly of {:g} kg/m^3 write "
-                   "bulk_density = {} instead (the discs' density then follows from the packing).\n",
-                   r.porosity, t.density * (1 - r.porosity), t.density,
-                   quantity(t.density, 1, "kg/m^3"));
+  s += fmt::format(
+      "# the discs' density; packed at porosity {:.3f} (the calibration specimen) it gives "
+      "a bulk density of {:.5g} kg/m^3.\n# For an assembly of {:g} kg/m^3 write "
+      "bulk_density = {} instead (the discs' density then follows from the packing).\n",
+      r.porosity, t.density * (1 - r.porosity), t.density, quantity(t.density, 1, "kg/m^3"));
   s += fmt::format("density = {}\n", quantity(t.density, 1, "kg/m^3"));
   s += fmt::format("contact_modulus = {}\n", quantity(p.contactRatio * p.bondModulus, 1e9, "GPa"));
   s += fmt::format("stiffness_ratio = {:.7g}\n", p.stiffnessRatio);
@@ -154,7 +161,8 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
   } else {
     s += fmt::format("tensile_strength = {}\n", stress(p.tensile));
     s += fmt::format("shear_strength = {}\n", stress(p.shear));
-    if (p.radiusMultiplier != 1) s += fmt::format("radius_multiplier = {:.7g}\n", p.radiusMultiplier);
+    if (p.radiusMultiplier != 1)
+      s += fmt::format("radius_multiplier = {:.7g}\n", p.radiusMultiplier);
     if (p.momentFactor != 1) s += fmt::format("moment_factor = {:.7g}\n", p.momentFactor);
   }
   return s;

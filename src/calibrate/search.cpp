@@ -8,12 +8,12 @@
 // into the report.
 #include "calibrate/search.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -45,9 +45,8 @@ Real nextX(std::vector<Point> pts, Real target, Real slopeGuess, Real lo, Real h
     return std::clamp(x, lo, hi);
   }
   std::vector<Point> near = pts;
-  std::sort(near.begin(), near.end(), [target](Point a, Point b) {
-    return std::abs(a.y - target) < std::abs(b.y - target);
-  });
+  std::sort(near.begin(), near.end(),
+            [target](Point a, Point b) { return std::abs(a.y - target) < std::abs(b.y - target); });
   const Point& p0 = near[0];
   Real slope = slopeGuess;
   if (near.size() >= 2 && std::abs(near[1].x - p0.x) > 1e-12) {
@@ -62,7 +61,8 @@ Real nextX(std::vector<Point> pts, Real target, Real slopeGuess, Real lo, Real h
 /// (extrapolated from the two nearest beyond the ends; constant with one).
 Real interpolate(std::vector<Point> pts, Real x) {
   if (pts.size() == 1) return pts[0].y;
-  std::sort(pts.begin(), pts.end(), [x](Point a, Point b) { return std::abs(a.x - x) < std::abs(b.x - x); });
+  std::sort(pts.begin(), pts.end(),
+            [x](Point a, Point b) { return std::abs(a.x - x) < std::abs(b.x - x); });
   const Point a = pts[0];
   for (std::size_t k = 1; k < pts.size(); ++k) {
     const Point b = pts[k];
@@ -96,7 +96,8 @@ Real score(const std::vector<TargetCheck>& checks) {
   return s;
 }
 
-std::vector<TargetCheck> checksOf(const CalibrationTargets& t, const TensionResult& r, bool strength) {
+std::vector<TargetCheck> checksOf(const CalibrationTargets& t, const TensionResult& r,
+                                  bool strength) {
   std::vector<TargetCheck> c;
   c.push_back(check("modulus", t.modulus, r.modulus, t.modulusTolerance, true));
   c.push_back(check("poisson", t.poisson, r.poisson, t.poissonTolerance, false));
@@ -111,7 +112,9 @@ std::vector<TargetCheck> checksOf(const CalibrationTargets& t, const TensionResu
 
 /// True when two parameter sets would run the same test.
 bool sameParams(const MicroParams& a, const MicroParams& b) {
-  auto same = [](Real x, Real y) { return std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y)); };
+  auto same = [](Real x, Real y) {
+    return std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y));
+  };
   return same(a.bondModulus, b.bondModulus) && same(a.stiffnessRatio, b.stiffnessRatio) &&
          same(a.tensile, b.tensile) && same(a.shear, b.shear) &&
          same(a.maxPlasticDisp, b.maxPlasticDisp);

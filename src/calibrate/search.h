@@ -36,32 +36,32 @@ namespace debond {
 
 /// One virtual test of the search.
 struct CalibrationTest {
-  int index = 0;               ///< 1-based
-  std::string phase;           ///< "elastic" or "strength"
+  int index = 0;      ///< 1-based
+  std::string phase;  ///< "elastic" or "strength"
   MicroParams params;
-  TensionResult result;        ///< samples dropped after analysis
+  TensionResult result;  ///< samples dropped after analysis
 };
 
 /// One target against what the last test reached.
 struct TargetCheck {
-  std::string name;            ///< "modulus", "poisson", "yield_stress", "plateau_strain"
+  std::string name;  ///< "modulus", "poisson", "yield_stress", "plateau_strain"
   Real target = 0;
-  Real achieved = 0;           ///< NaN when the test did not reach it
-  Real error = 0;              ///< relative (modulus, yield, plateau) or absolute (poisson)
+  Real achieved = 0;  ///< NaN when the test did not reach it
+  Real error = 0;     ///< relative (modulus, yield, plateau) or absolute (poisson)
   bool relative = true;
   Real tolerance = 0;
   bool met = false;
-  bool reachable = true;       ///< false when shown out of reach
-  std::string note;            ///< why not met, if it is not
+  bool reachable = true;  ///< false when shown out of reach
+  std::string note;       ///< why not met, if it is not
 };
 
 struct CalibrationOutcome {
-  MicroParams params;          ///< the parameters of the last test, written out
-  TensionResult final;         ///< the test of those parameters (with its samples)
-  int finalTest = 0;           ///< its 1-based index in `tests`
+  MicroParams params;   ///< the parameters of the last test, written out
+  TensionResult final;  ///< the test of those parameters (with its samples)
+  int finalTest = 0;    ///< its 1-based index in `tests`
   std::vector<TargetCheck> checks;
   std::vector<CalibrationTest> tests;
-  Real wallSeconds = 0;        ///< (unit: s)
+  Real wallSeconds = 0;             ///< (unit: s)
   std::vector<std::string> errors;  ///< a test that could not run or be analysed
   bool allMet() const {
     for (const auto& c : checks)

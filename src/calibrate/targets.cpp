@@ -7,12 +7,12 @@
 // which model it belongs to.
 #include "calibrate/targets.h"
 
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include "scenario/reader.h"
 
@@ -49,7 +49,8 @@ void readTargets(TableReader& top, CalibrationTargets& t) {
     r.real("poisson", t.poisson, quantity::kNumber, Bounds::range(-1, 0.5, true, true),
            Need::Required);
     if (soft) {
-      r.real("yield_stress", t.yieldStress, quantity::kPressure, Bounds::positive(), Need::Required);
+      r.real("yield_stress", t.yieldStress, quantity::kPressure, Bounds::positive(),
+             Need::Required);
       r.real("plateau_strain", t.plateauStrain, quantity::kNumber, Bounds::range(0, 1, true, true),
              Need::Required);
     } else {
@@ -135,7 +136,8 @@ void readStart(TableReader& top, CalibrationTargets& t) {
   const bool soft = t.model == kSoftening;
   r.real("modulus", p.bondModulus, quantity::kPressure, Bounds::positive(), Need::Required);
   r.real("contact_modulus_ratio", p.contactRatio, quantity::kNumber, Bounds::positive());
-  r.real("stiffness_ratio", p.stiffnessRatio, quantity::kNumber, Bounds::positive(), Need::Required);
+  r.real("stiffness_ratio", p.stiffnessRatio, quantity::kNumber, Bounds::positive(),
+         Need::Required);
   const std::string other = soft ? "to model 'softening_bond' (it is a key of parallel_bond)"
                                  : "to model 'parallel_bond' (it is a key of softening_bond)";
   if (soft) {
@@ -143,20 +145,23 @@ void readStart(TableReader& top, CalibrationTargets& t) {
     r.real("shear_stress", p.shear, quantity::kPressure, Bounds::positive(), Need::Required);
     r.real("max_plastic_disp", p.maxPlasticDisp, quantity::kLength, Bounds::positive(),
            Need::Required);
-    for (const char* k : {"tensile_strength", "shear_strength", "radius_multiplier", "moment_factor"})
+    for (const char* k :
+         {"tensile_strength", "shear_strength", "radius_multiplier", "moment_factor"})
       r.notHere(k, other);
   } else {
     r.real("tensile_strength", p.tensile, quantity::kPressure, Bounds::positive(), Need::Required);
     r.real("shear_strength", p.shear, quantity::kPressure, Bounds::positive(), Need::Required);
     r.real("radius_multiplier", p.radiusMultiplier, quantity::kNumber, Bounds::positive());
     r.real("moment_factor", p.momentFactor, quantity::kNumber, Bounds::range(0, 1, false, false));
-    for (const char* k : {"tensile_stress", "shear_stress", "max_plastic_disp"}) r.notHere(k, other);
+    for (const char* k : {"tensile_stress", "shear_stress", "max_plastic_disp"})
+      r.notHere(k, other);
   }
   r.finish();
   if (p.stiffnessRatio < t.stiffnessRatioMin || p.stiffnessRatio > t.stiffnessRatioMax)
-    top.error("start", fmt::format("start.stiffness_ratio {} lies outside test.stiffness_ratio_range "
-                                   "[{}, {}]",
-                                   p.stiffnessRatio, t.stiffnessRatioMin, t.stiffnessRatioMax));
+    top.error("start",
+              fmt::format("start.stiffness_ratio {} lies outside test.stiffness_ratio_range "
+                          "[{}, {}]",
+                          p.stiffnessRatio, t.stiffnessRatioMin, t.stiffnessRatioMax));
 }
 
 }  // namespace

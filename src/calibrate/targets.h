@@ -28,11 +28,11 @@ namespace debond {
 /// random dense packing, grips of `gripLength` at each end pulled apart at
 /// +-velocity.
 struct CalibrationSpecimen {
-  Real length = 1e-3;          ///< (unit: m), > 0
-  Real width = 28.4e-6;        ///< (unit: m), > 0
-  Real radiusMin = 1e-6;       ///< (unit: m), > 0
-  Real radiusMax = 1.5e-6;     ///< (unit: m), >= radiusMin
-  Real porosity = 0.16;        ///< target 2D porosity, in (0, 0.5)
+  Real length = 1e-3;       ///< (unit: m), > 0
+  Real width = 28.4e-6;     ///< (unit: m), > 0
+  Real radiusMin = 1e-6;    ///< (unit: m), > 0
+  Real radiusMax = 1.5e-6;  ///< (unit: m), >= radiusMin
+  Real porosity = 0.16;     ///< target 2D porosity, in (0, 0.5)
   std::uint64_t seed = 1;
   Real gapTolerance = 0.1e-6;  ///< bond installation gap (unit: m), >= 0
   Real gripLength = 0;         ///< (unit: m); 0 = 3 mean diameters
@@ -44,45 +44,45 @@ struct CalibrationSpecimen {
 
 /// The micro-parameters the search adjusts (and those it keeps).
 struct MicroParams {
-  Real bondModulus = 0;      ///< bond modulus Eb or Ec of the bond (unit: Pa)
-  Real contactRatio = 1;     ///< contact modulus / bond modulus, kept fixed
-  Real stiffnessRatio = 1;   ///< kn/ks of the bond and of the contact
-  Real tensile = 0;          ///< parallel: sigma_c; softening: tensile stress sigma_c (unit: Pa)
-  Real shear = 0;            ///< parallel: tau_c; softening: tau_c (unit: Pa)
-  Real maxPlasticDisp = 0;   ///< softening: Up_max (unit: m)
-  Real radiusMultiplier = 1; ///< parallel: lambda, kept
-  Real momentFactor = 1;     ///< parallel: beta, kept
+  Real bondModulus = 0;       ///< bond modulus Eb or Ec of the bond (unit: Pa)
+  Real contactRatio = 1;      ///< contact modulus / bond modulus, kept fixed
+  Real stiffnessRatio = 1;    ///< kn/ks of the bond and of the contact
+  Real tensile = 0;           ///< parallel: sigma_c; softening: tensile stress sigma_c (unit: Pa)
+  Real shear = 0;             ///< parallel: tau_c; softening: tau_c (unit: Pa)
+  Real maxPlasticDisp = 0;    ///< softening: Up_max (unit: m)
+  Real radiusMultiplier = 1;  ///< parallel: lambda, kept
+  Real momentFactor = 1;      ///< parallel: beta, kept
 };
 
 struct CalibrationTargets {
-  std::string file;             ///< path of the targets file
+  std::string file;  ///< path of the targets file
   // [material]
-  std::string name;             ///< material name written ("glass")
-  std::string model;            ///< "parallel_bond" or "softening_bond"
-  std::string group;            ///< bond rule groups [group, group]
-  std::string kind;             ///< bond rule kind label
-  Real density = 2500;          ///< (unit: kg/m^3)
-  Real friction = 0.5;          ///< mu of the linear contact
+  std::string name;     ///< material name written ("glass")
+  std::string model;    ///< "parallel_bond" or "softening_bond"
+  std::string group;    ///< bond rule groups [group, group]
+  std::string kind;     ///< bond rule kind label
+  Real density = 2500;  ///< (unit: kg/m^3)
+  Real friction = 0.5;  ///< mu of the linear contact
   // [targets] and [tolerance]
-  Real modulus = 0;             ///< E (unit: Pa), > 0
-  Real poisson = 0;             ///< nu (no unit)
-  Real yieldStress = 0;         ///< softening: 0.2 % offset yield (unit: Pa)
-  Real plateauStrain = 0;       ///< softening: strain where the plateau ends (no unit)
-  Real modulusTolerance = 0.01;     ///< relative
-  Real poissonTolerance = 0.005;    ///< absolute
-  Real yieldTolerance = 0.02;       ///< relative
-  Real plateauTolerance = 0.05;     ///< relative
+  Real modulus = 0;               ///< E (unit: Pa), > 0
+  Real poisson = 0;               ///< nu (no unit)
+  Real yieldStress = 0;           ///< softening: 0.2 % offset yield (unit: Pa)
+  Real plateauStrain = 0;         ///< softening: strain where the plateau ends (no unit)
+  Real modulusTolerance = 0.01;   ///< relative
+  Real poissonTolerance = 0.005;  ///< absolute
+  Real yieldTolerance = 0.02;     ///< relative
+  Real plateauTolerance = 0.05;   ///< relative
   // [specimen]
   CalibrationSpecimen specimen;
   // [test]
-  Real elasticStrain = 1e-3;    ///< grip strain of the elastic tests
-  Real rampStrain = 3e-4;       ///< grip speed ramp (TensionOptions::rampStrain)
-  Real maxStrain = 0.1;         ///< softening: the strength tests stop here at the latest
-  int maxTests = 20;            ///< virtual tests in all, >= 2
-  int samples = 200;            ///< samples per test
-  TensionWindow window;         ///< elastic window
+  Real elasticStrain = 1e-3;  ///< grip strain of the elastic tests
+  Real rampStrain = 3e-4;     ///< grip speed ramp (TensionOptions::rampStrain)
+  Real maxStrain = 0.1;       ///< softening: the strength tests stop here at the latest
+  int maxTests = 20;          ///< virtual tests in all, >= 2
+  int samples = 200;          ///< samples per test
+  TensionWindow window;       ///< elastic window
   TensionCriteria criteria;
-  Real stiffnessRatioMin = 1;   ///< search range of kn/ks
+  Real stiffnessRatioMin = 1;  ///< search range of kn/ks
   Real stiffnessRatioMax = 20;
   // [start]
   MicroParams start;

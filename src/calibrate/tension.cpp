@@ -8,12 +8,12 @@
 // components never get), so no extra pass over the interactions is needed.
 #include "calibrate/tension.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -72,7 +72,8 @@ TensionGeometry tensionGeometry(const World& w, const Loading& load, Real width)
     g.errors.push_back("the specimen has no particles");
     return g;
   }
-  Real xMin = P.pos[0].x, xMax = P.pos[0].x, yLo = P.pos[0].y - P.radius[0], yHi = P.pos[0].y + P.radius[0];
+  Real xMin = P.pos[0].x, xMax = P.pos[0].x, yLo = P.pos[0].y - P.radius[0],
+       yHi = P.pos[0].y + P.radius[0];
   for (std::size_t p = 0; p < P.size(); ++p) {
     xMin = std::min(xMin, P.pos[p].x);
     xMax = std::max(xMax, P.pos[p].x);
@@ -123,7 +124,8 @@ TensionGeometry tensionGeometry(const World& w, const Loading& load, Real width)
   const Real a = innerLeft + g.gaugeLength / 3, b = innerRight - g.gaugeLength / 3;
   for (std::size_t p = 0; p < P.size(); ++p)
     if (!(P.fixity[p] & kFixVx) && P.pos[p].x >= a && P.pos[p].x <= b) g.middle.push_back(P.tag[p]);
-  if (g.middle.size() < 3) g.errors.push_back("the middle third of the gauge holds fewer than 3 particles");
+  if (g.middle.size() < 3)
+    g.errors.push_back("the middle third of the gauge holds fewer than 3 particles");
   return g;
 }
 
@@ -214,8 +216,8 @@ TensionResult analyseTension(const std::vector<TensionSample>& s, const TensionW
   }
   r.windowSamples = int(stress.size());
   if (stress.size() < 3) {
-    r.errors.push_back(fmt::format("only {} samples in the elastic window; sample more densely",
-                                   stress.size()));
+    r.errors.push_back(
+        fmt::format("only {} samples in the elastic window; sample more densely", stress.size()));
     return r;
   }
   r.windowLo = *std::min_element(strain.begin(), strain.end());
@@ -334,7 +336,8 @@ TensionResult runTension(World& w, const TensionGeometry& g, const TensionOption
   return analysed;
 }
 
-TensionResult runTension(const ScenarioDef& def, const TensionOptions& options, BuildResult& built) {
+TensionResult runTension(const ScenarioDef& def, const TensionOptions& options,
+                         BuildResult& built) {
   built = buildWorld(def);
   TensionResult r;
   if (!built.errors.empty()) {
@@ -360,9 +363,12 @@ TensionResult runTension(const ScenarioDef& def, const TensionOptions& options, 
       speed += std::abs(w.particles.fixedVel[w.particles.indexOf(tag)].x);
     speed = built.loading.driven.empty() ? 0 : speed / Real(built.loading.driven.size());
     Real time = 0;
-    if (def.stop.displacement > 0 && speed > 0) time = def.stop.displacement / speed;
-    else if (def.stop.time > 0) time = def.stop.time;
-    else if (def.stop.steps > 0) time = Real(def.stop.steps) * w.dt;
+    if (def.stop.displacement > 0 && speed > 0)
+      time = def.stop.displacement / speed;
+    else if (def.stop.time > 0)
+      time = def.stop.time;
+    else if (def.stop.steps > 0)
+      time = Real(def.stop.steps) * w.dt;
     if (time > 0) opt.targetStrain = time * g.separationRate / g.gaugeLength;
   }
   if (def.stop.forceDropFraction > 0) opt.criteria.failureFraction = def.stop.forceDropFraction;

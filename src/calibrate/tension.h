@@ -63,7 +63,7 @@ TensionGeometry tensionGeometry(const World& w, const Loading& load, Real width 
 
 /// One sample of the test.
 struct TensionSample {
-  Real time = 0;               ///< (unit: s)
+  Real time = 0;  ///< (unit: s)
   std::int64_t step = 0;
   Real strain = 0;             ///< grip strain (no unit), > 0 in tension
   Real stress = 0;             ///< engineering stress (unit: Pa), > 0 in tension
@@ -93,39 +93,39 @@ struct TensionWindow {
 
 /// How yield, plateau end and failure are read off the curve.
 struct TensionCriteria {
-  Real yieldOffset = 0.002;     ///< offset of the yield line (no unit): 0.2 %
-  Real plateauFraction = 0.9;   ///< plateau ends where the stress falls below this x peak
-  Real failureFraction = 0.1;   ///< failed where the stress falls below this x peak
+  Real yieldOffset = 0.002;    ///< offset of the yield line (no unit): 0.2 %
+  Real plateauFraction = 0.9;  ///< plateau ends where the stress falls below this x peak
+  Real failureFraction = 0.1;  ///< failed where the stress falls below this x peak
 };
 
 /// What one tension test gives. Quantities not reached are NaN, with the
 /// matching `has...` flag false.
 struct TensionResult {
-  Real modulus = 0;            ///< slope of stress vs middle-third strain (unit: Pa)
-  Real gripModulus = 0;        ///< slope of stress vs grip strain (unit: Pa)
-  Real poisson = 0;            ///< -d(lateral)/d(axial), middle third (no unit)
-  Real linearity = 0;          ///< R^2 of the stress fit in the window, in [0, 1]
-  int windowSamples = 0;       ///< samples in the fitted window
+  Real modulus = 0;                 ///< slope of stress vs middle-third strain (unit: Pa)
+  Real gripModulus = 0;             ///< slope of stress vs grip strain (unit: Pa)
+  Real poisson = 0;                 ///< -d(lateral)/d(axial), middle third (no unit)
+  Real linearity = 0;               ///< R^2 of the stress fit in the window, in [0, 1]
+  int windowSamples = 0;            ///< samples in the fitted window
   Real windowLo = 0, windowHi = 0;  ///< grip strains spanned by the window (no unit)
   bool hasYield = false;
-  Real yieldStress = 0;        ///< 0.2 % offset yield (unit: Pa)
-  Real yieldStrain = 0;        ///< grip strain at yield (no unit)
-  Real peakStress = 0;         ///< (unit: Pa)
-  Real peakStrain = 0;         ///< grip strain at the peak (no unit)
+  Real yieldStress = 0;  ///< 0.2 % offset yield (unit: Pa)
+  Real yieldStrain = 0;  ///< grip strain at yield (no unit)
+  Real peakStress = 0;   ///< (unit: Pa)
+  Real peakStrain = 0;   ///< grip strain at the peak (no unit)
   bool hasPlateauEnd = false;
-  Real plateauStrain = 0;      ///< grip strain where the stress drops below plateauFraction x peak
+  Real plateauStrain = 0;  ///< grip strain where the stress drops below plateauFraction x peak
   bool failed = false;
-  Real failureStrain = 0;      ///< grip strain where the stress drops below failureFraction x peak
+  Real failureStrain = 0;  ///< grip strain where the stress drops below failureFraction x peak
   // Filled by runTension only.
   std::vector<TensionSample> samples;
   std::size_t particleCount = 0;
   std::int64_t steps = 0;
-  Real timeStep = 0;           ///< (unit: s)
-  Real wallSeconds = 0;        ///< wall-clock time of the run (unit: s)
-  Real gaugeLength = 0;        ///< (unit: m)
-  Real width = 0;              ///< (unit: m)
-  Real porosity = 0;           ///< packing porosity reached (scenario runs only)
-  Real coordination = 0;       ///< mean coordination of the packing (scenario runs only)
+  Real timeStep = 0;                 ///< (unit: s)
+  Real wallSeconds = 0;              ///< wall-clock time of the run (unit: s)
+  Real gaugeLength = 0;              ///< (unit: m)
+  Real width = 0;                    ///< (unit: m)
+  Real porosity = 0;                 ///< packing porosity reached (scenario runs only)
+  Real coordination = 0;             ///< mean coordination of the packing (scenario runs only)
   std::string status = "completed";  ///< or what stopped the run early
   std::vector<std::string> errors;   ///< empty when the test and its analysis are valid
   bool ok() const { return errors.empty(); }
@@ -137,10 +137,10 @@ TensionResult analyseTension(const std::vector<TensionSample>& samples,
                              const TensionCriteria& criteria = {});
 
 struct TensionOptions {
-  Real targetStrain = 0;       ///< stop at this grip strain; 0 = the scenario's [stop]
-  bool stopAtFailure = true;   ///< stop once the stress has dropped below failureFraction x peak
-  Real maxStrain = 0.5;        ///< never pull beyond this grip strain (no unit)
-  int samples = 200;           ///< samples up to the target (else the maximum) strain, >= 10
+  Real targetStrain = 0;      ///< stop at this grip strain; 0 = the scenario's [stop]
+  bool stopAtFailure = true;  ///< stop once the stress has dropped below failureFraction x peak
+  Real maxStrain = 0.5;       ///< never pull beyond this grip strain (no unit)
+  int samples = 200;          ///< samples up to the target (else the maximum) strain, >= 10
   /// Grip speed ramp: the grips start at rest and reach their prescribed
   /// speed smoothly (half a cosine) over the time the full speed would take
   /// to reach this grip strain (the strain at the ramp's end is half of it).

@@ -56,10 +56,10 @@ class CellGrid {
   Real maxRadius() const { return m_rMax; }
 
  private:
-  Vec2 m_lo{};              // lower corner of the cells
-  Real m_invH = 0;          // 1 / cell size
-  std::uint32_t m_nx = 0;   // cells along x (0: no grid)
-  std::uint32_t m_ny = 0;   // cells along y
+  Vec2 m_lo{};                // lower corner of the cells
+  Real m_invH = 0;            // 1 / cell size
+  std::uint32_t m_nx = 0;     // cells along x (0: no grid)
+  std::uint32_t m_ny = 0;     // cells along y
   std::uint32_t m_count = 0;  // particles of the last findPairs
   Real m_rMax = 0;
   std::vector<std::uint32_t> m_cellStart;  // CSR of particles by cell

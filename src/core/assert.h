@@ -23,8 +23,8 @@ namespace debond::detail {
 }
 }  // namespace debond::detail
 
-#define DEBOND_ASSERT(cond, message)                                             \
-  do {                                                                           \
+#define DEBOND_ASSERT(cond, message)                                                 \
+  do {                                                                               \
     if (!(cond)) ::debond::detail::assertFailed(#cond, message, __FILE__, __LINE__); \
   } while (false)
 #else

@@ -7,10 +7,10 @@
 // result on 1 or N threads (the determinism test relies on this).
 #pragma once
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
-
-#include <omp.h>
 
 namespace debond {
 

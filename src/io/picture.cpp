@@ -66,8 +66,10 @@ bool clipSegment(Vec2& a, Vec2& b, Vec2 lo, Vec2 hi) {
       continue;
     }
     const double t = q[k] / p[k];
-    if (p[k] < 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[k] < 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 > t1) return false;
   }
   const Vec2 a0 = a;

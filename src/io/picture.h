@@ -130,11 +130,12 @@ void writePicture(const PictureScene& scene, const PictureOptions& options,
 
 /// How contactNetworkLines turns forces into lines.
 struct ContactNetworkStyle {
-  double maxWidthPx = 4;           ///< width of the line carrying `forceForMaxWidth`
-  double minWidthPx = 0.25;        ///< thinner lines (small forces) are left out
-  double forceForMaxWidth = 0;     ///< (unit: N); 0 = the largest |force| given
-  Rgb compression{0.1, 0.1, 0.1};  ///< colour for force > 0 (docs/models.md section 1: Fn > 0 is compressive)
-  Rgb tension{0.85, 0.1, 0.75};    ///< colour for force < 0
+  double maxWidthPx = 4;        ///< width of the line carrying `forceForMaxWidth`
+  double minWidthPx = 0.25;     ///< thinner lines (small forces) are left out
+  double forceForMaxWidth = 0;  ///< (unit: N); 0 = the largest |force| given
+  Rgb compression{0.1, 0.1,
+                  0.1};  ///< colour for force > 0 (docs/models.md section 1: Fn > 0 is compressive)
+  Rgb tension{0.85, 0.1, 0.75};  ///< colour for force < 0
 };
 
 /// Lines between the centres of each interacting pair (i[k], j[k]) with a

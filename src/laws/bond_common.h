@@ -36,10 +36,10 @@ struct BondState {
 
 /// What one step of a bond law reports besides updating its state.
 struct BondStepResult {
-  FrameForce force;       ///< forces the bond applies this step (zero once broken)
-  Real dissipated = 0;    ///< plastic work of this step (unit: J), >= 0
-  bool yielded = false;   ///< went from Intact to Yielded during this step
-  bool broke = false;     ///< broke during this step
+  FrameForce force;      ///< forces the bond applies this step (zero once broken)
+  Real dissipated = 0;   ///< plastic work of this step (unit: J), >= 0
+  bool yielded = false;  ///< went from Intact to Yielded during this step
+  bool broke = false;    ///< broke during this step
 };
 
 /// A bond model: plain parameters, per-bond constants derived once at

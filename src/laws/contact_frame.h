@@ -32,16 +32,16 @@
 namespace debond {
 
 struct ContactFrame {
-  Vec2 n;            ///< unit normal from i to j
-  Vec2 s;            ///< unit tangent, perp(n)
-  Vec2 xc;           ///< contact point (unit: m)
-  Real armI;         ///< lever arm a_i: x_c - x_i = a_i n (unit: m)
-  Real armJ;         ///< lever arm a_j: x_c - x_j = -a_j n (unit: m)
-  Real distance;     ///< centre distance L (unit: m)
-  Real overlap;      ///< Un = R_i + R_j - L (unit: m), > 0 when overlapping
-  Real dUn;          ///< normal displacement increment of this step (unit: m), > 0 closing
-  Real dUs;          ///< shear displacement increment of this step (unit: m)
-  Real dTheta;       ///< relative rotation increment w_j - w_i times dt (unit: rad)
+  Vec2 n;         ///< unit normal from i to j
+  Vec2 s;         ///< unit tangent, perp(n)
+  Vec2 xc;        ///< contact point (unit: m)
+  Real armI;      ///< lever arm a_i: x_c - x_i = a_i n (unit: m)
+  Real armJ;      ///< lever arm a_j: x_c - x_j = -a_j n (unit: m)
+  Real distance;  ///< centre distance L (unit: m)
+  Real overlap;   ///< Un = R_i + R_j - L (unit: m), > 0 when overlapping
+  Real dUn;       ///< normal displacement increment of this step (unit: m), > 0 closing
+  Real dUs;       ///< shear displacement increment of this step (unit: m)
+  Real dTheta;    ///< relative rotation increment w_j - w_i times dt (unit: rad)
 };
 
 /// Forces of one interaction in its contact frame.
@@ -136,8 +136,7 @@ void makeFrames(FrameBatch<N>& out, std::size_t count, const std::uint32_t* pi,
 /// Disc-wall frame: the wall plays i (a point `xw` on the wall moving with
 /// velocity `vw`, no radius, no spin) and the disc plays j. The contact point
 /// is the wall point: the disc's overlap is R - |x_j - xw|.
-inline ContactFrame makeWallFrame(Vec2 xw, Vec2 vw, Vec2 xj, Real rj, Vec2 vj, Spin wj,
-                                  Real dt) {
+inline ContactFrame makeWallFrame(Vec2 xw, Vec2 vw, Vec2 xj, Real rj, Vec2 vj, Spin wj, Real dt) {
   ContactFrame f;
   const Vec2 d = xj - xw;
   f.distance = length(d);

@@ -77,13 +77,13 @@ struct ParallelBond {
   ///   sigma >= sigma_c  <=>  -Fn + momentArm |M| >= tensileForce,
   ///   tau >= c - sigma tan(phi) (or tau_c)  <=>  |Fs| >= max(shearForce + shearSlope Fn, 0).
   struct alignas(64) Coeffs {
-    Real kn = 0;           ///< kn_b A (unit: N/m)
-    Real ks = 0;           ///< ks_b A (unit: N/m)
-    Real kRot = 0;         ///< kn_b J (unit: N m/rad), J = (2/3) Rb^3 t
-    Real tensileForce = 0; ///< sigma_c A (unit: N), A = 2 Rb t
-    Real momentArm = 0;    ///< beta Rb A / J (unit: 1/m)
-    Real shearForce = 0;   ///< c A with a cohesion, else tau_c A (unit: N)
-    Real shearSlope = 0;   ///< tan(phi) with a cohesion, else 0
+    Real kn = 0;            ///< kn_b A (unit: N/m)
+    Real ks = 0;            ///< ks_b A (unit: N/m)
+    Real kRot = 0;          ///< kn_b J (unit: N m/rad), J = (2/3) Rb^3 t
+    Real tensileForce = 0;  ///< sigma_c A (unit: N), A = 2 Rb t
+    Real momentArm = 0;     ///< beta Rb A / J (unit: 1/m)
+    Real shearForce = 0;    ///< c A with a cohesion, else tau_c A (unit: N)
+    Real shearSlope = 0;    ///< tan(phi) with a cohesion, else 0
   };
   static_assert(sizeof(Coeffs) == 64);
 

@@ -26,24 +26,25 @@ enum FixBits : std::uint8_t {
 
 struct ParticleStore {
   // Hot state, one entry per particle.
-  std::vector<Vec2> pos;        ///< centre (unit: m)
-  std::vector<Vec2> vel;        ///< velocity at the last half step (unit: m/s)
-  std::vector<Spin> spin;       ///< angular velocity at the last half step (unit: rad/s)
-  std::vector<Real> angle;      ///< accumulated rotation (unit: rad)
-  std::vector<Vec2> force;      ///< force accumulator of the current step (unit: N)
-  std::vector<Spin> moment;     ///< moment accumulator of the current step (unit: N m)
-  std::vector<Real> radius;     ///< (unit: m), > 0
-  std::vector<Real> mass;       ///< (unit: kg), includes density scaling
-  std::vector<Real> inertia;    ///< m R^2 / 2 (unit: kg m^2)
-  std::vector<Real> invMass;    ///< 1/mass, 0 for an infinitely heavy particle
-  std::vector<Real> invInertia; ///< 1/inertia
+  std::vector<Vec2> pos;             ///< centre (unit: m)
+  std::vector<Vec2> vel;             ///< velocity at the last half step (unit: m/s)
+  std::vector<Spin> spin;            ///< angular velocity at the last half step (unit: rad/s)
+  std::vector<Real> angle;           ///< accumulated rotation (unit: rad)
+  std::vector<Vec2> force;           ///< force accumulator of the current step (unit: N)
+  std::vector<Spin> moment;          ///< moment accumulator of the current step (unit: N m)
+  std::vector<Real> radius;          ///< (unit: m), > 0
+  std::vector<Real> mass;            ///< (unit: kg), includes density scaling
+  std::vector<Real> inertia;         ///< m R^2 / 2 (unit: kg m^2)
+  std::vector<Real> invMass;         ///< 1/mass, 0 for an infinitely heavy particle
+  std::vector<Real> invInertia;      ///< 1/inertia
   std::vector<std::uint8_t> fixity;  ///< FixBits
-  std::vector<Vec2> fixedVel;   ///< prescribed velocity for fixed components (unit: m/s)
-  std::vector<Spin> fixedSpin;  ///< prescribed spin (unit: rad/s)
-  std::vector<Vec2> appliedForce;   ///< external force added every step, PFC's applied force (unit: N)
+  std::vector<Vec2> fixedVel;        ///< prescribed velocity for fixed components (unit: m/s)
+  std::vector<Spin> fixedSpin;       ///< prescribed spin (unit: rad/s)
+  std::vector<Vec2>
+      appliedForce;  ///< external force added every step, PFC's applied force (unit: N)
   std::vector<Spin> appliedMoment;  ///< external moment added every step (unit: N m)
-  std::vector<std::int32_t> group;   ///< group id (fibre, matrix, ...), index into World::groupNames
-  std::vector<std::uint32_t> tag;    ///< stable identity
+  std::vector<std::int32_t> group;  ///< group id (fibre, matrix, ...), index into World::groupNames
+  std::vector<std::uint32_t> tag;   ///< stable identity
   std::vector<std::uint32_t> tagToIndex;  ///< inverse of tag
 
   std::size_t size() const { return pos.size(); }

@@ -4,10 +4,10 @@
 // World -> history rows, pictures and ParaView frames.
 #include "report/world_report.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -51,27 +51,32 @@ bool drivenDirection(const World& w, std::uint32_t tag, Vec2& along) {
 }  // namespace
 
 std::vector<std::string> energyColumns() {
-  return {"kinetic_J", "strain_J",  "wall_work_J",  "fixity_work_J",       "body_work_J",
+  return {"kinetic_J", "strain_J",   "wall_work_J", "fixity_work_J",       "body_work_J",
           "damping_J", "friction_J", "softening_J", "contact_formation_J", "imbalance_J"};
 }
 
 std::vector<double> energyValues(const EnergyLedger& e) {
-  return {e.kinetic,  e.strain,   e.wallWork,  e.fixityWork,       e.bodyWork,
-          e.damping,  e.friction, e.softening, e.contactFormation, e.imbalance()};
+  return {e.kinetic, e.strain,   e.wallWork,  e.fixityWork,       e.bodyWork,
+          e.damping, e.friction, e.softening, e.contactFormation, e.imbalance()};
 }
 
 std::vector<std::string> historyColumns(const World& w) {
-  std::vector<std::string> c = {"time_s",        "step",          "disp_m",        "force_x_N",
-                                "force_y_N",     "kinetic_J",     "strain_J",      "wall_work_J",
-                                "fixity_work_J", "body_work_J",   "damping_J",     "friction_J",
-                                "softening_J",   "contact_formation_J", "imbalance_J", "kinetic_over_strain"};
+  std::vector<std::string> c = {"time_s",        "step",
+                                "disp_m",        "force_x_N",
+                                "force_y_N",     "kinetic_J",
+                                "strain_J",      "wall_work_J",
+                                "fixity_work_J", "body_work_J",
+                                "damping_J",     "friction_J",
+                                "softening_J",   "contact_formation_J",
+                                "imbalance_J",   "kinetic_over_strain"};
   for (const auto& kind : w.bondKindNames)
     for (const char* s : kStatusName) c.push_back(fmt::format("{}_{}", kind, s));
   c.push_back("debonded_length_m");
   c.push_back("contacts");
   c.push_back("wall_contacts");
   for (const Wall& wall : w.walls)
-    for (const char* q : {"fx_N", "fy_N", "disp_m"}) c.push_back(fmt::format("wall_{}_{}", wall.name, q));
+    for (const char* q : {"fx_N", "fy_N", "disp_m"})
+      c.push_back(fmt::format("wall_{}_{}", wall.name, q));
   return c;
 }
 
@@ -163,7 +168,8 @@ TouchingContacts touchingContacts(const World& w) {
   for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
     const std::uint32_t p = w.wallContacts.particle[c];
     Vec2 xw;
-    if (wallContactPoint(w, c, xw) && lengthSq(P.pos[p] - xw) < P.radius[p] * P.radius[p]) ++n.walls;
+    if (wallContactPoint(w, c, xw) && lengthSq(P.pos[p] - xw) < P.radius[p] * P.radius[p])
+      ++n.walls;
   }
   return n;
 }
@@ -222,8 +228,8 @@ void writeWorldPicture(const World& w, const std::filesystem::path& pngPath,
   }
   forEachBond(w, [&](std::uint32_t i, std::uint32_t j, const BondState& s, BondKindId) {
     if (s.status == BondStatus::Intact) return;
-    scene.markers.push_back({bondPoint(P, i, j),
-                             s.status == BondStatus::Broken ? kColorRed : kColorBlack});
+    scene.markers.push_back(
+        {bondPoint(P, i, j), s.status == BondStatus::Broken ? kColorRed : kColorBlack});
   });
   for (const Wall& wall : w.walls) {
     PicturePolyline line;

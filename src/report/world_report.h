@@ -40,11 +40,10 @@ Real loadingDisplacement(const World& w, const Loading& load, const std::vector<
 
 /// Loading force (unit: N): the force the loading wall exerts on the
 /// specimen along (x) and across (y) its motion; else the force the blade
-/// exerts on the specimen (the cutting force is its x component), else the sum of the reactions that
-/// keep the driven particles at their prescribed velocity, each resolved
-/// along (x) and across (y) its own direction of motion: the force whose
-/// product with the rate of loadingDisplacement is the power put in. One
-/// grip pulled against a held end gives the grip force; two grips pulled
+/// exerts on the specimen (the cutting force is its x component), else the sum of the reactions
+/// that keep the driven particles at their prescribed velocity, each resolved along (x) and across
+/// (y) its own direction of motion: the force whose product with the rate of loadingDisplacement is
+/// the power put in. One grip pulled against a held end gives the grip force; two grips pulled
 /// apart give the sum of both (twice the force in the specimen).
 Vec2 loadingForce(const World& w, const Loading& load);
 

@@ -11,9 +11,9 @@
 // take in one of two forms (modulus or stiffness, strength or stress,
 // max_plastic_disp or fracture_energy) must be given exactly once; a value of
 // 0 counts as not given, as in the laws' own validate().
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "laws/law_table.h"
 #include "scenario/sections.h"
@@ -65,7 +65,8 @@ void readRule(TableReader& r, const std::vector<std::string>& groups, BondDef& d
   std::vector<std::string> pair;
   if (r.stringList("groups", pair, Need::Required)) {
     if (pair.size() != 2)
-      r.error("groups", fmt::format("expected two group names [\"a\", \"b\"], got {}", pair.size()));
+      r.error("groups",
+              fmt::format("expected two group names [\"a\", \"b\"], got {}", pair.size()));
     else if (checkNames(r, "groups", pair, groups, "group", true)) {
       d.groupA = pair[0];
       d.groupB = pair[1];
@@ -80,8 +81,8 @@ void readRule(TableReader& r, const std::vector<std::string>& groups, BondDef& d
     if (d.kind.empty()) r.error("kind", "kind must not be empty");
   } else if (!d.groupA.empty()) {
     d.kind = d.groupA == d.groupB && d.groupA != "*" ? d.groupA
-             : d.groupA == "*" || d.groupB == "*"     ? "bond"
-                                                       : "interface";
+             : d.groupA == "*" || d.groupB == "*"    ? "bond"
+                                                     : "interface";
   }
   if (!hasModel) {
     // Without a model the keys cannot be judged; accept them quietly.
@@ -121,8 +122,9 @@ void readRule(TableReader& r, const std::vector<std::string>& groups, BondDef& d
     if (r.real("friction_angle_deg", d.frictionAngle, quantity::kAngleDeg,
                Bounds::range(0, kPi / 2, false, true)) &&
         !(d.cohesion > 0))
-      r.error("friction_angle_deg", "friction_angle_deg needs 'cohesion' (it sets tau_c = c - "
-                                    "sigma_n tan(phi))");
+      r.error("friction_angle_deg",
+              "friction_angle_deg needs 'cohesion' (it sets tau_c = c - "
+              "sigma_n tan(phi))");
     r.real("radius_multiplier", d.radiusMultiplier, quantity::kNumber, Bounds::positive());
     r.real("moment_factor", d.momentFactor, quantity::kNumber, Bounds::range(0, 1, false, false));
   } else {
@@ -158,8 +160,8 @@ void readBonds(TableReader& top, const std::vector<std::string>& groups, Scenari
     q.finish();
     if (!d.groupA.empty()) {
       const std::string id = std::min(d.groupA, d.groupB) + "|" + std::max(d.groupA, d.groupB);
-      const auto prev = std::find_if(seen.begin(), seen.end(),
-                                     [&](const auto& e) { return e.first == id; });
+      const auto prev =
+          std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == id; });
       if (prev != seen.end())
         q.error("groups", fmt::format("a rule for groups ('{}', '{}') is already given at {}",
                                       d.groupA, d.groupB, positionOf(*prev->second)));

@@ -9,9 +9,9 @@
 // conversion gives back the same radians (else as a "... rad" string).
 // Keys of other variants (another specimen kind or bond model) are left out;
 // alternatives that are 0 (not given) are left out too.
-#include <cstdlib>
-
 #include <fmt/format.h>
+
+#include <cstdlib>
 
 #include "scenario/parse.h"
 
@@ -40,7 +40,8 @@ std::string vec(Vec2 v) { return fmt::format("[{}, {}]", num(v.x), num(v.y)); }
 
 std::string degrees(Real rad) {
   for (int digits = 1; digits <= 17; ++digits) {
-    const double deg = std::strtod(fmt::format("{:.{}g}", rad * 180 / kPi, digits).c_str(), nullptr);
+    const double deg =
+        std::strtod(fmt::format("{:.{}g}", rad * 180 / kPi, digits).c_str(), nullptr);
     if (deg * (kPi / 180) == rad) return num(deg);
   }
   return fmt::format("\"{} rad\"", num(rad));
@@ -50,11 +51,21 @@ std::string quote(std::string_view s) {
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
           out += fmt::format("\\u{:04X}", static_cast<unsigned char>(c));
@@ -79,12 +90,14 @@ std::string region(const RegionDef& r) {
       return fmt::format("{{ shape = \"ellipse\", center = {}, semi_axes = {} }}", vec(r.center),
                          vec(r.semiAxes));
     case RegionDef::Shape::HalfEllipse:
-      return fmt::format("{{ shape = \"half_ellipse\", center = {}, semi_axes = {}, half = \"{}\" }}",
-                         vec(r.center), vec(r.semiAxes), r.upperHalf ? "upper" : "lower");
+      return fmt::format(
+          "{{ shape = \"half_ellipse\", center = {}, semi_axes = {}, half = \"{}\" }}",
+          vec(r.center), vec(r.semiAxes), r.upperHalf ? "upper" : "lower");
     case RegionDef::Shape::Union:
     case RegionDef::Shape::Difference: {
       std::string parts;
-      for (std::size_t i = 0; i < r.parts.size(); ++i) parts += (i ? ", " : "") + region(r.parts[i]);
+      for (std::size_t i = 0; i < r.parts.size(); ++i)
+        parts += (i ? ", " : "") + region(r.parts[i]);
       return fmt::format("{{ shape = \"{}\", parts = [{}] }}",
                          r.shape == RegionDef::Shape::Union ? "union" : "difference", parts);
     }
@@ -228,7 +241,8 @@ std::string formatScenario(const ScenarioDef& s) {
     std::string select = "{";
     if (!b.select.groups.empty()) select += " groups = " + stringArray(b.select.groups);
     if (b.select.region)
-      select += std::string(b.select.groups.empty() ? "" : ",") + " region = " + region(*b.select.region);
+      select +=
+          std::string(b.select.groups.empty() ? "" : ",") + " region = " + region(*b.select.region);
     w.line("select", select + (select.size() > 1 ? " }" : "}"));
     std::vector<std::string> fix;
     if (b.fixVx) fix.push_back("vx");
@@ -242,15 +256,17 @@ std::string formatScenario(const ScenarioDef& s) {
     w.header("[[wall]]");
     w.line("name", quote(wall.name));
     std::string points = "[";
-    for (std::size_t i = 0; i < wall.points.size(); ++i) points += (i ? ", " : "") + vec(wall.points[i]);
+    for (std::size_t i = 0; i < wall.points.size(); ++i)
+      points += (i ? ", " : "") + vec(wall.points[i]);
     w.line("points", points + "]", "m");
     if (wall.servo.enabled) {
       const ServoDef& sv = wall.servo;
-      w.line("servo", fmt::format("{{ {} = {}, direction = {}, gain = {}, max_speed = {} }}",
-                                  sv.stress > 0 ? "stress" : "force",
-                                  num(sv.stress > 0 ? sv.stress : sv.force), vec(sv.direction),
-                                  num(sv.gain), num(sv.maxSpeed)),
-             "N or Pa, m/(N s), m/s");
+      w.line(
+          "servo",
+          fmt::format("{{ {} = {}, direction = {}, gain = {}, max_speed = {} }}",
+                      sv.stress > 0 ? "stress" : "force", num(sv.stress > 0 ? sv.stress : sv.force),
+                      vec(sv.direction), num(sv.gain), num(sv.maxSpeed)),
+          "N or Pa, m/(N s), m/s");
     } else {
       writeVelocity(w, wall.velocity, wall.velocityTable, wall.rampTime);
     }
@@ -292,7 +308,8 @@ std::string formatScenario(const ScenarioDef& s) {
   w.line("checkpoint_every", fmt::format("{}", o.checkpointEvery), "steps; 0 = by time");
   w.line("checkpoint_minutes", num(o.checkpointMinutes), "minutes");
   std::string pictures = "[";
-  for (std::size_t i = 0; i < o.pictureAt.size(); ++i) pictures += (i ? ", " : "") + num(o.pictureAt[i]);
+  for (std::size_t i = 0; i < o.pictureAt.size(); ++i)
+    pictures += (i ? ", " : "") + num(o.pictureAt[i]);
   w.line("picture_at", pictures + "]", "m of loading displacement");
   w.line("contact_network", o.contactNetwork ? "true" : "false");
   return w.out;

@@ -5,10 +5,10 @@
 // velocities on a selection of particles), [[wall]] (rigid polylines) and
 // [blade] (the microbond vise, docs/virtual-tests.md section 6). A prescribed value
 // for a component that is not fixed is an error, not silently ignored.
-#include <algorithm>
-
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+
+#include <algorithm>
 
 #include "scenario/sections.h"
 
@@ -84,9 +84,9 @@ bool readVelocityTable(TableReader& r, std::vector<VelocityPoint>& out) {
     const std::string path = indexPath(r.keyPath("velocity_table"), i);
     const auto* row = p.as_array();
     if (!row || row->size() != 3) {
-      r.sink().add(p.source(), path, fmt::format("expected a point [t, vx, vy], got {}",
-                                                 row ? fmt::format("{} elements", row->size())
-                                                     : typeName(p)));
+      r.sink().add(p.source(), path,
+                   fmt::format("expected a point [t, vx, vy], got {}",
+                               row ? fmt::format("{} elements", row->size()) : typeName(p)));
       ok = false;
       continue;
     }
@@ -124,8 +124,9 @@ void readVelocity(TableReader& r, Vec2& velocity, std::vector<VelocityPoint>& ta
   if (readVelocityTable(r, table) && constant)
     r.error("velocity_table", "give either velocity or velocity_table, not both");
   if (r.real("ramp_time", rampTime, quantity::kTime, Bounds::positive()) && !table.empty())
-    r.error("ramp_time", "ramp_time ramps up the constant velocity; a velocity_table sets its "
-                         "own start (begin it at [0, 0, 0])");
+    r.error("ramp_time",
+            "ramp_time ramps up the constant velocity; a velocity_table sets its "
+            "own start (begin it at [0, 0, 0])");
 }
 
 // servo = { force | stress, direction, gain, max_speed }.
@@ -142,14 +143,17 @@ void readServo(TableReader& r, WallDef& w) {
     r.error("servo", "the servo needs a target: force (N) or stress (Pa)");
   if (q.vec2("direction", s.direction, quantity::kNumber, Need::Required)) {
     const Real n = length(s.direction);
-    if (n > 0) s.direction = (1 / n) * s.direction;
-    else q.error("direction", "direction [0, 0] has no direction");
+    if (n > 0)
+      s.direction = (1 / n) * s.direction;
+    else
+      q.error("direction", "direction [0, 0] has no direction");
   }
   q.real("gain", s.gain, quantity::kNumber, Bounds::positive(), Need::Required);
   q.real("max_speed", s.maxSpeed, quantity::kVelocity, Bounds::positive(), Need::Required);
   q.finish();
   if (w.velocity != Vec2{} || !w.velocityTable.empty() || w.rampTime > 0)
-    r.error("servo", "a servo wall moves by its force: drop velocity, velocity_table and ramp_time");
+    r.error("servo",
+            "a servo wall moves by its force: drop velocity, velocity_table and ramp_time");
 }
 
 // A polyline: an array of [x, y] points (lengths), at least two, no repeats in a row.
@@ -163,9 +167,9 @@ bool readPoints(TableReader& r, std::string_view key, std::vector<Vec2>& out) {
     const std::string path = indexPath(r.keyPath(key), i);
     const auto* xy = p.as_array();
     if (!xy || xy->size() != 2) {
-      r.sink().add(p.source(), path, fmt::format("expected a point [x, y], got {}",
-                                                 xy ? fmt::format("{} elements", xy->size())
-                                                    : typeName(p)));
+      r.sink().add(p.source(), path,
+                   fmt::format("expected a point [x, y], got {}",
+                               xy ? fmt::format("{} elements", xy->size()) : typeName(p)));
       ok = false;
       continue;
     }
@@ -196,8 +200,8 @@ void uniqueName(TableReader& q, std::vector<std::pair<std::string, const toml::n
   const auto prev =
       std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == name; });
   if (prev != seen.end())
-    q.error("name", fmt::format("{} '{}' is already defined at {}", what, name,
-                                positionOf(*prev->second)));
+    q.error("name",
+            fmt::format("{} '{}' is already defined at {}", what, name, positionOf(*prev->second)));
   else
     seen.emplace_back(name, q.table().get("name"));
 }
@@ -211,7 +215,8 @@ void checkWallName(TableReader& q, const std::string& name) {
   });
   if (!plain)
     q.error("name", fmt::format("wall name '{}' must be letters, digits, '_' or '-' (it names "
-                                "history.csv columns)", name));
+                                "history.csv columns)",
+                                name));
   else if (name == "blade")
     q.error("name", "wall name 'blade' is reserved for the [blade]");
 }
@@ -259,7 +264,8 @@ void readBlade(TableReader& r, BladeDef& b) {
   b.enabled = true;
   q.boolean("enabled", b.enabled);
   q.choice("style", b.style, {{"vertical", "vertical"}, {"inclined", "inclined"}});
-  q.real("face_angle_deg", b.faceAngle, quantity::kAngleDeg, Bounds::range(0, kPi / 2, false, true));
+  q.real("face_angle_deg", b.faceAngle, quantity::kAngleDeg,
+         Bounds::range(0, kPi / 2, false, true));
   q.real("wedge_angle_deg", b.wedgeAngle, quantity::kAngleDeg, Bounds::range(0, kPi, true, true));
   q.real("tip_gap", b.tipGap, quantity::kLength, Bounds::nonNegative());
   q.real("height", b.height, quantity::kLength, Bounds::nonNegative());
@@ -291,14 +297,15 @@ void readLoading(TableReader& r, ScenarioDef& s) {
     } else if (colon != std::string::npos && (kind == "wall" || kind == "boundary")) {
       defined = kind == "wall" ? names(s.walls) : names(s.boundaries);
       if (std::find(defined.begin(), defined.end(), name) == defined.end())
-        q.error("source", fmt::format("source '{}' names unknown {} '{}'{}", source, kind, name,
-                                      defined.empty() ? fmt::format(" (the scenario has no [[{}]])",
-                                                                    kind)
-                                                      : fmt::format(" (defined: {})",
-                                                                    fmt::join(defined, ", "))));
+        q.error(
+            "source",
+            fmt::format("source '{}' names unknown {} '{}'{}", source, kind, name,
+                        defined.empty() ? fmt::format(" (the scenario has no [[{}]])", kind)
+                                        : fmt::format(" (defined: {})", fmt::join(defined, ", "))));
     } else {
       q.error("source", fmt::format("source '{}' must be \"blade\", \"wall:<name>\" or "
-                                    "\"boundary:<name>\"", source));
+                                    "\"boundary:<name>\"",
+                                    source));
     }
     s.loading.source = source;
   }

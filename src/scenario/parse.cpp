@@ -11,10 +11,10 @@
 // diagnostic, never thrown to the caller.
 #include "scenario/parse.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include "scenario/sections.h"
 #include "scenario/suggest.h"
@@ -161,13 +161,14 @@ void readMaterials(TableReader& top, ScenarioDef& s, std::vector<std::string>& n
     q.real("density", m.density, quantity::kDensity, Bounds::positive());
     q.real("bulk_density", m.bulkDensity, quantity::kDensity, Bounds::positive());
     if (q.has("density") && q.has("bulk_density"))
-      q.error("bulk_density", "give 'density' (of the discs) or 'bulk_density' (of the packed "
-                              "assembly), not both");
+      q.error("bulk_density",
+              "give 'density' (of the discs) or 'bulk_density' (of the packed "
+              "assembly), not both");
     const bool modulusFine =
         q.real("contact_modulus", m.contactModulus, quantity::kPressure, Bounds::nonNegative()) ||
         !q.has("contact_modulus");
-    const bool stiffnessFine = q.real("contact_stiffness", m.contactStiffness,
-                                      quantity::kStiffness, Bounds::nonNegative()) ||
+    const bool stiffnessFine = q.real("contact_stiffness", m.contactStiffness, quantity::kStiffness,
+                                      Bounds::nonNegative()) ||
                                !q.has("contact_stiffness");
     if (modulusFine && stiffnessFine) {
       if (m.contactModulus > 0 && m.contactStiffness > 0)
@@ -203,8 +204,9 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
       checkNames(q, "material", {g.material}, materials, "material", false);
     RegionDef region;
     if (fromCsv)
-      q.notHere("region", "with specimen.kind = \"csv\" (the particle list gives each "
-                          "particle's group)");
+      q.notHere("region",
+                "with specimen.kind = \"csv\" (the particle list gives each "
+                "particle's group)");
     else if (readRegion(q, "region", region, Need::Optional))
       g.region = std::move(region);
     if (!q.has("region") && !fromCsv) {
@@ -318,8 +320,9 @@ void readStop(TableReader& top, StopDef& st, bool bladeTravelStops) {
   const toml::table* t = top.subtable("stop");
   if (!t) {
     if (!top.has("stop") && !bladeTravelStops)
-      top.error("stop", "missing [stop]: give at least one of time, steps, displacement or "
-                        "force_drop_fraction");
+      top.error("stop",
+                "missing [stop]: give at least one of time, steps, displacement or "
+                "force_drop_fraction");
     return;
   }
   TableReader r(top.sink(), *t, "stop");
@@ -333,8 +336,9 @@ void readStop(TableReader& top, StopDef& st, bool bladeTravelStops) {
           !r.has("force_drop_fraction");
   if (fine && !(st.time > 0) && st.steps <= 0 && !(st.displacement > 0) &&
       !(st.forceDropFraction > 0) && !bladeTravelStops)
-    top.error("stop", "[stop] has no condition: give at least one of time, steps, displacement "
-                      "or force_drop_fraction (> 0)");
+    top.error("stop",
+              "[stop] has no condition: give at least one of time, steps, displacement "
+              "or force_drop_fraction (> 0)");
   r.finish();
 }
 
@@ -372,13 +376,12 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
   // The loader consumed every file's include list; one left is a --set.
   r.notHere("include", "in a --set override (includes are merged before overrides)");
   s.name = fs::path(s.file).stem().string();
-  if (r.text("name", s.name) &&
-      (s.name.empty() || s.name == "." || s.name == ".." ||
-       s.name.find_first_of("/\\") != std::string::npos))
+  if (r.text("name", s.name) && (s.name.empty() || s.name == "." || s.name == ".." ||
+                                 s.name.find_first_of("/\\") != std::string::npos))
     r.error("name", fmt::format("name '{}' must be a plain folder name (no '/' or '\\')", s.name));
-  r.choice("type", s.type,
-           {{"generic", "generic"}, {"tension", "tension"}, {"microbond", "microbond"},
-            {"dcb", "dcb"}});
+  r.choice(
+      "type", s.type,
+      {{"generic", "generic"}, {"tension", "tension"}, {"microbond", "microbond"}, {"dcb", "dcb"}});
   // The specimen first: a saved one (kind "file") brings its own particles,
   // materials, groups, bonds and thickness, and the scenario may not give them.
   readSpecimen(r, s.specimen);

@@ -24,7 +24,7 @@ namespace debond {
 struct Diagnostic {
   std::string file;
   int line = 0, column = 0;
-  std::string key;       ///< key path, e.g. "specimen.radius_min", "bonds.rule[1].model"
+  std::string key;  ///< key path, e.g. "specimen.radius_min", "bonds.rule[1].model"
   std::string message;
 };
 

@@ -7,10 +7,10 @@
 // key accepts numbers only.
 #include "scenario/reader.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "scenario/suggest.h"
 
@@ -49,16 +49,26 @@ std::string Bounds::describe() const {
 
 std::string typeName(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    default: return "nothing";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::date:
+      return "a date";
+    case toml::node_type::time:
+      return "a time";
+    case toml::node_type::date_time:
+      return "a date-time";
+    default:
+      return "nothing";
   }
 }
 
@@ -84,10 +94,10 @@ bool toReal(const toml::node& n, const QuantityKind& kind, Real& out, std::strin
   if (kind.unit.empty())
     error = fmt::format("expected a number, got {}", typeName(n));
   else
-    error = fmt::format("expected {} {} (a number in {}, or a string such as '1 {}'), got {}",
-                        std::string_view("aeiou").find(kind.name.front()) != std::string_view::npos
-                            ? "an" : "a",
-                        kind.name, kind.unit, kind.unit, typeName(n));
+    error = fmt::format(
+        "expected {} {} (a number in {}, or a string such as '1 {}'), got {}",
+        std::string_view("aeiou").find(kind.name.front()) != std::string_view::npos ? "an" : "a",
+        kind.name, kind.unit, kind.unit, typeName(n));
   return false;
 }
 
@@ -111,8 +121,7 @@ SourcePos TableReader::position(std::string_view key) const {
 }
 
 const toml::node* TableReader::node(std::string_view key) {
-  if (std::find(m_known.begin(), m_known.end(), key) == m_known.end())
-    m_known.emplace_back(key);
+  if (std::find(m_known.begin(), m_known.end(), key) == m_known.end()) m_known.emplace_back(key);
   return m_table.get(key);
 }
 
@@ -306,8 +315,9 @@ void TableReader::finish() {
                  fmt::format("key '{}' does not apply {}", name, other->second));
       continue;
     }
-    m_sink.add(k.source(), keyPath(shown(name)),
-               fmt::format("unknown key '{}' {}{}", shown(name), where(), didYouMean(name, m_known)));
+    m_sink.add(
+        k.source(), keyPath(shown(name)),
+        fmt::format("unknown key '{}' {}{}", shown(name), where(), didYouMean(name, m_known)));
   }
 }
 

@@ -12,14 +12,14 @@
 // combinations of keys. Nothing here throws on user input.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "scenario/parse.h"
 #include "scenario/units.h"
@@ -105,8 +105,8 @@ class TableReader {
 
   /// A string that must be one of `options`; unknown values get a suggestion.
   template <class E>
-  bool choice(std::string_view key, E& out,
-              const std::vector<std::pair<std::string, E>>& options, Need need = Need::Optional) {
+  bool choice(std::string_view key, E& out, const std::vector<std::pair<std::string, E>>& options,
+              Need need = Need::Optional) {
     std::string value;
     if (!text(key, value, need)) return false;
     for (const auto& [name, e] : options)
@@ -126,7 +126,8 @@ class TableReader {
   /// Reports the keys that no getter asked for.
   void finish();
 
-  static std::string badChoiceMessage(const std::string& value, const std::vector<std::string>& names);
+  static std::string badChoiceMessage(const std::string& value,
+                                      const std::vector<std::string>& names);
 
  private:
   DiagnosticSink& m_sink;

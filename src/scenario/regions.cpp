@@ -17,18 +17,24 @@ namespace {
 constexpr int kMaxRegionDepth = 32;
 
 const std::vector<std::pair<std::string, RegionDef::Shape>> kShapes = {
-    {"rectangle", RegionDef::Shape::Rectangle}, {"ellipse", RegionDef::Shape::Ellipse},
-    {"half_ellipse", RegionDef::Shape::HalfEllipse}, {"union", RegionDef::Shape::Union},
+    {"rectangle", RegionDef::Shape::Rectangle},
+    {"ellipse", RegionDef::Shape::Ellipse},
+    {"half_ellipse", RegionDef::Shape::HalfEllipse},
+    {"union", RegionDef::Shape::Union},
     {"difference", RegionDef::Shape::Difference}};
 
 // The keys of each shape, for "does not apply" messages.
 std::vector<std::string_view> keysOf(RegionDef::Shape s) {
   switch (s) {
-    case RegionDef::Shape::Rectangle: return {"min", "max"};
-    case RegionDef::Shape::Ellipse: return {"center", "semi_axes"};
-    case RegionDef::Shape::HalfEllipse: return {"center", "semi_axes", "half"};
+    case RegionDef::Shape::Rectangle:
+      return {"min", "max"};
+    case RegionDef::Shape::Ellipse:
+      return {"center", "semi_axes"};
+    case RegionDef::Shape::HalfEllipse:
+      return {"center", "semi_axes", "half"};
     case RegionDef::Shape::Union:
-    case RegionDef::Shape::Difference: return {"parts"};
+    case RegionDef::Shape::Difference:
+      return {"parts"};
   }
   return {};
 }
@@ -68,8 +74,8 @@ bool readRegionTable(DiagnosticSink& sink, const toml::table& t, const std::stri
       ok &= q.vec2("center", d.center, quantity::kLength, Need::Required);
       if (q.vec2("semi_axes", d.semiAxes, quantity::kLength, Need::Required)) {
         if (!(d.semiAxes.x > 0 && d.semiAxes.y > 0)) {
-          q.error("semi_axes", fmt::format("semi_axes must both be > 0, got [{}, {}]",
-                                           d.semiAxes.x, d.semiAxes.y));
+          q.error("semi_axes", fmt::format("semi_axes must both be > 0, got [{}, {}]", d.semiAxes.x,
+                                           d.semiAxes.y));
           ok = false;
         }
       } else {
@@ -91,8 +97,8 @@ bool readRegionTable(DiagnosticSink& sink, const toml::table& t, const std::stri
         break;
       }
       if (parts->size() < 2) {
-        q.error("parts", fmt::format("a {} needs at least 2 parts, got {}", shapeName,
-                                     parts->size()));
+        q.error("parts",
+                fmt::format("a {} needs at least 2 parts, got {}", shapeName, parts->size()));
         ok = false;
       }
       if (depth >= kMaxRegionDepth) {

@@ -23,9 +23,9 @@ namespace debond {
 /// and key. Not part of the scenario's meaning: any two compare equal, so
 /// that a scenario and its formatted text are still the same ScenarioDef.
 struct SourcePos {
-  std::string file;             ///< empty when the def was not read from a file
+  std::string file;  ///< empty when the def was not read from a file
   int line = 0, column = 0;
-  std::string key;              ///< key path, e.g. "group[1].region"
+  std::string key;  ///< key path, e.g. "group[1].region"
 
   friend bool operator==(const SourcePos&, const SourcePos&) { return true; }
 };
@@ -34,10 +34,10 @@ struct SourcePos {
 struct RegionDef {
   enum class Shape { Rectangle, Ellipse, HalfEllipse, Union, Difference };
   Shape shape = Shape::Rectangle;
-  Vec2 min, max;           ///< rectangle corners (unit: m)
-  Vec2 center;             ///< ellipse centre (unit: m)
-  Vec2 semiAxes;           ///< ellipse semi-axes a (x), b (y) (unit: m)
-  bool upperHalf = true;   ///< half-ellipse: keep y >= center.y (else y <= center.y)
+  Vec2 min, max;                 ///< rectangle corners (unit: m)
+  Vec2 center;                   ///< ellipse centre (unit: m)
+  Vec2 semiAxes;                 ///< ellipse semi-axes a (x), b (y) (unit: m)
+  bool upperHalf = true;         ///< half-ellipse: keep y >= center.y (else y <= center.y)
   std::vector<RegionDef> parts;  ///< union: all parts; difference: parts[0] minus the rest
 
   friend bool operator==(const RegionDef&, const RegionDef&) = default;
@@ -53,19 +53,19 @@ struct MaterialDef {
   /// `density`: each group's discs then get bulkDensity / (1 - n_group), n_group
   /// the group's porosity measured after packing. 0 = not given.
   Real bulkDensity = 0;
-  Real contactModulus = 0;      ///< Ec of the linear contact (unit: Pa); or contactStiffness
-  Real contactStiffness = 0;    ///< Kn (unit: N/m)
-  Real stiffnessRatio = 1;      ///< Kn / Ks
-  Real friction = 0.5;          ///< mu
+  Real contactModulus = 0;    ///< Ec of the linear contact (unit: Pa); or contactStiffness
+  Real contactStiffness = 0;  ///< Kn (unit: N/m)
+  Real stiffnessRatio = 1;    ///< Kn / Ks
+  Real friction = 0.5;        ///< mu
 
   friend bool operator==(const MaterialDef&, const MaterialDef&) = default;
 };
 
 struct GroupDef {
   std::string name;
-  std::string material;         ///< a MaterialDef name
+  std::string material;             ///< a MaterialDef name
   std::optional<RegionDef> region;  ///< particles whose centre lies here; none = the rest
-  SourcePos at{}, regionAt{};   ///< the [[group]] entry; its region (the entry when none)
+  SourcePos at{}, regionAt{};       ///< the [[group]] entry; its region (the entry when none)
 
   friend bool operator==(const GroupDef&, const GroupDef&) = default;
 };
@@ -74,14 +74,14 @@ struct SpecimenDef {
   enum class Kind { Random, Hexagonal, Square, File, Csv };
   Kind kind = Kind::Random;
   RegionDef region;
-  Real radiusMin = 1e-6;        ///< (unit: m)
-  Real radiusMax = 1.5e-6;      ///< (unit: m)
-  Real porosity = 0.16;         ///< target 2D porosity
+  Real radiusMin = 1e-6;    ///< (unit: m)
+  Real radiusMax = 1.5e-6;  ///< (unit: m)
+  Real porosity = 0.16;     ///< target 2D porosity
   std::uint64_t seed = 1;
-  Real radius = 0;              ///< lattice radius (unit: m)
-  std::string file;             ///< saved specimen (kind File)
-  std::string particles;        ///< particle list (kind Csv), absolute path
-  std::string bonds;            ///< bond list (kind Csv); empty = bonds by the gap tolerance
+  Real radius = 0;                 ///< lattice radius (unit: m)
+  std::string file;                ///< saved specimen (kind File)
+  std::string particles;           ///< particle list (kind Csv), absolute path
+  std::string bonds;               ///< bond list (kind Csv); empty = bonds by the gap tolerance
   SourcePos at, regionAt, fileAt;  ///< [specimen], its region, its file
   SourcePos particlesAt, bondsAt;  ///< its particle and bond lists
 
@@ -91,27 +91,27 @@ struct SpecimenDef {
 /// One bond rule: which groups, which model, its parameters (SI units).
 /// Only the fields of the chosen model are used; the parser rejects others.
 struct BondDef {
-  std::string groupA, groupB;   ///< group names ("*" = any)
-  std::string kind;             ///< label for counts and pictures (e.g. "interface")
-  std::string model;            ///< "contact_bond", "parallel_bond" or "softening_bond"
-  Real modulus = 0;             ///< (unit: Pa)
-  Real stiffness = 0;           ///< Kn (N/m) or kn_b (Pa/m) when no modulus
-  Real shearStiffness = 0;      ///< Ks (N/m) or ks_b (Pa/m); 0 = stiffness / stiffnessRatio
+  std::string groupA, groupB;  ///< group names ("*" = any)
+  std::string kind;            ///< label for counts and pictures (e.g. "interface")
+  std::string model;           ///< "contact_bond", "parallel_bond" or "softening_bond"
+  Real modulus = 0;            ///< (unit: Pa)
+  Real stiffness = 0;          ///< Kn (N/m) or kn_b (Pa/m) when no modulus
+  Real shearStiffness = 0;     ///< Ks (N/m) or ks_b (Pa/m); 0 = stiffness / stiffnessRatio
   Real stiffnessRatio = 1;
-  Real tensileStrength = 0;     ///< force (N) for contact/softening, stress (Pa) for parallel
-  Real shearStrength = 0;       ///< as above
-  Real tensileStress = 0;       ///< softening: sigma_c (unit: Pa)
-  Real shearStress = 0;         ///< softening: tau_c (unit: Pa)
-  Real maxPlasticDisp = 0;      ///< softening: Up_max (unit: m)
-  Real fractureEnergy = 0;      ///< softening: G (unit: J/m^2)
-  Real radiusMultiplier = 1;    ///< parallel: lambda
-  Real momentFactor = 1;        ///< parallel: beta
-  Real cohesion = 0;            ///< parallel: c (unit: Pa); > 0 replaces shearStrength
-  Real frictionAngle = 0;       ///< parallel: phi with cohesion (unit: rad)
+  Real tensileStrength = 0;   ///< force (N) for contact/softening, stress (Pa) for parallel
+  Real shearStrength = 0;     ///< as above
+  Real tensileStress = 0;     ///< softening: sigma_c (unit: Pa)
+  Real shearStress = 0;       ///< softening: tau_c (unit: Pa)
+  Real maxPlasticDisp = 0;    ///< softening: Up_max (unit: m)
+  Real fractureEnergy = 0;    ///< softening: G (unit: J/m^2)
+  Real radiusMultiplier = 1;  ///< parallel: lambda
+  Real momentFactor = 1;      ///< parallel: beta
+  Real cohesion = 0;          ///< parallel: c (unit: Pa); > 0 replaces shearStrength
+  Real frictionAngle = 0;     ///< parallel: phi with cohesion (unit: rad)
   /// Bond only the pairs whose contact point lies inside (e.g. the DCB's
   /// initial crack leaves part of the interface unbonded); none = anywhere.
   std::optional<RegionDef> region;
-  SourcePos at;                 ///< the [[bonds.rule]] entry
+  SourcePos at;  ///< the [[bonds.rule]] entry
 
   friend bool operator==(const BondDef&, const BondDef&) = default;
 };
@@ -129,11 +129,11 @@ struct BoundaryDef {
   std::string name;
   SelectionDef select;
   bool fixVx = false, fixVy = false, fixSpin = false;
-  Vec2 velocity;                ///< prescribed value of fixed components (unit: m/s)
-  Real spin = 0;                ///< (unit: rad/s)
+  Vec2 velocity;                             ///< prescribed value of fixed components (unit: m/s)
+  Real spin = 0;                             ///< (unit: rad/s)
   std::vector<VelocityPoint> velocityTable;  ///< non-empty: velocity in time instead of `velocity`
-  Real rampTime = 0;            ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
-  SourcePos at;                 ///< its `select`
+  Real rampTime = 0;  ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
+  SourcePos at;       ///< its `select`
 
   friend bool operator==(const BoundaryDef&, const BoundaryDef&) = default;
 };
@@ -141,25 +141,25 @@ struct BoundaryDef {
 /// A servo-controlled wall: speed gain x (target - force) along `direction`.
 struct ServoDef {
   bool enabled = false;
-  Vec2 direction;               ///< the wall presses harder moving along this (normalised)
-  Real force = 0;               ///< target force (unit: N); or
-  Real stress = 0;              ///< target stress over the wall's length x thickness (unit: Pa)
-  Real gain = 0;                ///< (unit: m/(N s))
-  Real maxSpeed = 0;            ///< (unit: m/s)
+  Vec2 direction;     ///< the wall presses harder moving along this (normalised)
+  Real force = 0;     ///< target force (unit: N); or
+  Real stress = 0;    ///< target stress over the wall's length x thickness (unit: Pa)
+  Real gain = 0;      ///< (unit: m/(N s))
+  Real maxSpeed = 0;  ///< (unit: m/s)
 
   friend bool operator==(const ServoDef&, const ServoDef&) = default;
 };
 
 struct WallDef {
   std::string name;
-  std::vector<Vec2> points;     ///< polyline (unit: m)
-  Vec2 velocity;                ///< (unit: m/s)
-  Real stiffness = 0;           ///< Kn (unit: N/m); 0 = stiffnessFactor x stiffest contact
+  std::vector<Vec2> points;  ///< polyline (unit: m)
+  Vec2 velocity;             ///< (unit: m/s)
+  Real stiffness = 0;        ///< Kn (unit: N/m); 0 = stiffnessFactor x stiffest contact
   Real stiffnessFactor = 10;
   Real stiffnessRatio = 1;
   Real friction = 0.2;
   std::vector<VelocityPoint> velocityTable;  ///< non-empty: velocity in time instead of `velocity`
-  Real rampTime = 0;            ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
+  Real rampTime = 0;  ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
   ServoDef servo;
 
   friend bool operator==(const WallDef&, const WallDef&) = default;
@@ -168,17 +168,17 @@ struct WallDef {
 /// The microbond vise blade (docs/virtual-tests.md section 6), turned into a wall.
 struct BladeDef {
   bool enabled = false;
-  std::string style = "vertical";   ///< "vertical" (face leans away) or "inclined" (leans over)
-  Real faceAngle = 7 * kPi / 180;   ///< phi (unit: rad)
-  Real wedgeAngle = 30 * kPi / 180; ///< angle between face and back (unit: rad)
-  Real tipGap = 2.5e-6;             ///< tip height above the fibre surface (unit: m)
-  Real height = 0;                  ///< face length above the tip; 0 = to the droplet top (unit: m)
-  Real clearance = 0.5e-6;          ///< start clear of the droplet by this (unit: m)
-  Real velocity = 0.1;              ///< along +x (unit: m/s)
-  Real travel = 50e-6;              ///< (unit: m)
-  Real stiffnessFactor = 10;        ///< x the stiffest particle contact
+  std::string style = "vertical";    ///< "vertical" (face leans away) or "inclined" (leans over)
+  Real faceAngle = 7 * kPi / 180;    ///< phi (unit: rad)
+  Real wedgeAngle = 30 * kPi / 180;  ///< angle between face and back (unit: rad)
+  Real tipGap = 2.5e-6;              ///< tip height above the fibre surface (unit: m)
+  Real height = 0;            ///< face length above the tip; 0 = to the droplet top (unit: m)
+  Real clearance = 0.5e-6;    ///< start clear of the droplet by this (unit: m)
+  Real velocity = 0.1;        ///< along +x (unit: m/s)
+  Real travel = 50e-6;        ///< (unit: m)
+  Real stiffnessFactor = 10;  ///< x the stiffest particle contact
   Real friction = 0.2;
-  SourcePos at;                 ///< [blade]
+  SourcePos at;  ///< [blade]
 
   friend bool operator==(const BladeDef&, const BladeDef&) = default;
 };
@@ -193,10 +193,10 @@ struct LoadingDef {
 };
 
 struct StopDef {
-  Real time = 0;                ///< simulated time (unit: s); 0 = none
-  std::int64_t steps = 0;       ///< 0 = none
-  Real displacement = 0;        ///< loading displacement (unit: m); 0 = none
-  Real forceDropFraction = 0;   ///< stop when the force falls below this x its peak (after peak)
+  Real time = 0;               ///< simulated time (unit: s); 0 = none
+  std::int64_t steps = 0;      ///< 0 = none
+  Real displacement = 0;       ///< loading displacement (unit: m); 0 = none
+  Real forceDropFraction = 0;  ///< stop when the force falls below this x its peak (after peak)
 
   friend bool operator==(const StopDef&, const StopDef&) = default;
 };
@@ -206,16 +206,16 @@ struct OutputDef {
   std::int64_t vtuEvery = 0;         ///< VTU frames every N steps; 0 = none
   std::int64_t checkpointEvery = 0;  ///< steps; 0 = every checkpointMinutes
   Real checkpointMinutes = 5;
-  std::vector<Real> pictureAt;       ///< loading displacements for pictures (unit: m)
-  bool contactNetwork = true;        ///< close-up of the contact network near the blade
+  std::vector<Real> pictureAt;  ///< loading displacements for pictures (unit: m)
+  bool contactNetwork = true;   ///< close-up of the contact network near the blade
 
   friend bool operator==(const OutputDef&, const OutputDef&) = default;
 };
 
 struct ScenarioDef {
-  std::string name;                  ///< run folder name
-  std::string file;                  ///< path of the top scenario file
-  std::string type = "generic";      ///< "generic", "tension", "microbond", "dcb"
+  std::string name;              ///< run folder name
+  std::string file;              ///< path of the top scenario file
+  std::string type = "generic";  ///< "generic", "tension", "microbond", "dcb"
   // World settings.
   Real thickness = 1;
   Vec2 gravity;
@@ -224,11 +224,11 @@ struct ScenarioDef {
   Real timeStepSafety = 0.5;
   Real fixedTimeStep = 0;
   Real densityScale = 1;
-  std::int64_t sortInterval = 0;     ///< Hilbert re-sort every N neighbour rebuilds; 0 = never
+  std::int64_t sortInterval = 0;  ///< Hilbert re-sort every N neighbour rebuilds; 0 = never
   std::vector<MaterialDef> materials;
   std::vector<GroupDef> groups;
   SpecimenDef specimen;
-  Real bondGapTolerance = 0.1e-6;    ///< (unit: m)
+  Real bondGapTolerance = 0.1e-6;  ///< (unit: m)
   std::vector<BondDef> bonds;
   std::vector<BoundaryDef> boundaries;
   std::vector<WallDef> walls;

@@ -31,7 +31,8 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
   int bestDistance = kMaxEdits + 1;
   if (word.size() > kMaxSuggestLength) return best;
   for (const std::string& c : candidates) {
-    const std::size_t gap = c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+    const std::size_t gap =
+        c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
     if (c.size() > kMaxSuggestLength || gap > static_cast<std::size_t>(kMaxEdits)) continue;
     const int d = editDistance(word, c);
     if (d < bestDistance && d < static_cast<int>(word.size())) {

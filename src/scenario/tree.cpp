@@ -8,14 +8,14 @@
 // an override points at the argument the user typed.
 #include "scenario/tree.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -37,7 +37,8 @@ std::string identity(const toml::node& entry) {
   if (const auto* groups = t->get_as<toml::array>("groups"); groups && groups->size() == 2) {
     const auto* a = groups->get_as<std::string>(0);
     const auto* b = groups->get_as<std::string>(1);
-    if (a && b) return "groups:" + std::min(a->get(), b->get()) + "|" + std::max(a->get(), b->get());
+    if (a && b)
+      return "groups:" + std::min(a->get(), b->get()) + "|" + std::max(a->get(), b->get());
   }
   return {};
 }
@@ -66,7 +67,9 @@ void joinArrays(toml::array& dst, toml::array& src) {
       }
     }
     if (!merged) {
-      moveNode(entry, [&](auto&& n) { dst.insert(dst.cbegin() + static_cast<std::ptrdiff_t>(inserted), std::move(n)); });
+      moveNode(entry, [&](auto&& n) {
+        dst.insert(dst.cbegin() + static_cast<std::ptrdiff_t>(inserted), std::move(n));
+      });
       ++inserted;
     }
   }
@@ -91,8 +94,8 @@ void fillMissing(toml::table& dst, toml::table& src) {
 // Limits on the shape of a scenario's text, checked before toml++ sees it:
 // toml++ recurses once per part of a dotted key and per nested value, and a
 // hostile file of tens of thousands of parts would overflow the stack.
-constexpr int kMaxKeyParts = 64;   // "a.b.c" has 3
-constexpr int kMaxNesting = 128;   // tables, inline tables and arrays, dotted keys included
+constexpr int kMaxKeyParts = 64;  // "a.b.c" has 3
+constexpr int kMaxNesting = 128;  // tables, inline tables and arrays, dotted keys included
 constexpr std::size_t kMaxScenarioBytes = std::size_t(16) << 20;  // per file
 
 struct TextProblem {
@@ -111,7 +114,7 @@ std::optional<TextProblem> checkTextShape(std::string_view text) {
   bool inChain = false;       // a chain of bare or quoted key parts is open
   int keyParts = 0;           // parts of the key before the last '=' at this level
   int depth = 0;
-  std::vector<int> opened;    // what each open [ or { added to depth
+  std::vector<int> opened;  // what each open [ or { added to depth
   const auto problem = [&](std::size_t i, std::string message) {
     return TextProblem{line, static_cast<int>(i - lineStart) + 1, std::move(message)};
   };
@@ -232,8 +235,10 @@ std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>&
   else if (fs::is_directory(status))
     message = fmt::format("'{}' is a folder, not a scenario file", path.string());
   else if (!fs::is_regular_file(status))
-    message = fmt::format("{} '{}' is not a regular file (a device, pipe or socket); only plain "
-                          "files are read", what, path.string());
+    message = fmt::format(
+        "{} '{}' is not a regular file (a device, pipe or socket); only plain "
+        "files are read",
+        what, path.string());
   else if (const auto size = fs::file_size(path, ec); !ec && size > kMaxScenarioBytes)
     message = fmt::format("{} '{}' has {} bytes; a scenario file may have at most {} MiB", what,
                           path.string(), size, kMaxScenarioBytes >> 20);
@@ -275,9 +280,9 @@ std::optional<toml::table> loadFile(const fs::path& path, std::vector<fs::path>&
                    fmt::format("expected a file name (string), got {}", typeName(*a->get(i))));
       }
     } else {
-      sink.add(inc->source(), "include",
-               fmt::format("expected a file name or an array of file names, got {}",
-                           typeName(*inc)));
+      sink.add(
+          inc->source(), "include",
+          fmt::format("expected a file name or an array of file names, got {}", typeName(*inc)));
     }
     table.erase("include");
   }
@@ -379,14 +384,15 @@ void applyOne(toml::table& root, const std::string& text, int ordinal, Diagnosti
     sink.add(Diagnostic{kCommandLine, ordinal, column, std::move(key), std::move(message)});
   };
   const std::size_t eq = text.find('=');
-  std::string_view keyText = eq == std::string::npos ? std::string_view(text)
-                                                      : std::string_view(text).substr(0, eq);
+  std::string_view keyText =
+      eq == std::string::npos ? std::string_view(text) : std::string_view(text).substr(0, eq);
   while (!keyText.empty() && keyText.back() == ' ') keyText.remove_suffix(1);
   std::vector<PathStep> steps;
   if (eq == std::string::npos || !splitKeyPath(keyText, steps)) {
     fail(1, std::string(keyText),
          fmt::format("--set expects key=value (key like 'specimen.seed' or "
-                     "'bonds.rule[0].modulus'), got '{}'", text));
+                     "'bonds.rule[0].modulus'), got '{}'",
+                     text));
     return;
   }
   std::size_t valueStart = eq + 1;
@@ -399,8 +405,8 @@ void applyOne(toml::table& root, const std::string& text, int ordinal, Diagnosti
   std::string error;
   toml::source_region errorAt;
   std::optional<toml::table> doc = parseAt(ordinal, column, valueText, error, errorAt);
-  const bool looksLikeToml =
-      !valueText.empty() && std::string_view("[{\"'").find(valueText.front()) != std::string_view::npos;
+  const bool looksLikeToml = !valueText.empty() && std::string_view("[{\"'").find(
+                                                       valueText.front()) != std::string_view::npos;
   if (!doc && !looksLikeToml) doc = parseAt(ordinal, column, quoteBasic(valueText), error, errorAt);
   if (!doc) {
     sink.add(errorAt, key, "bad value: " + error);
@@ -427,8 +433,10 @@ void applyOne(toml::table& root, const std::string& text, int ordinal, Diagnosti
     if (step.index) {
       toml::array* a = n ? n->as_array() : nullptr;
       if (!a || *step.index >= a->size() || !a->get(*step.index)->is_table()) {
-        fail(1, key, a ? fmt::format("'{}' has {} entries; there is no [{}]", walked, a->size(), *step.index)
-                       : fmt::format("'{}' is not an array of tables", walked));
+        fail(
+            1, key,
+            a ? fmt::format("'{}' has {} entries; there is no [{}]", walked, a->size(), *step.index)
+              : fmt::format("'{}' is not an array of tables", walked));
         return;
       }
       walked += fmt::format("[{}]", *step.index);
@@ -444,10 +452,13 @@ void applyOne(toml::table& root, const std::string& text, int ordinal, Diagnosti
   if (last.index) {
     toml::array* a = cur->get_as<toml::array>(last.name);
     if (!a || *last.index >= a->size()) {
-      fail(1, key, fmt::format("'{}' has no element [{}]", key.substr(0, key.rfind('[')), *last.index));
+      fail(1, key,
+           fmt::format("'{}' has no element [{}]", key.substr(0, key.rfind('[')), *last.index));
       return;
     }
-    moveNode(value, [&](auto&& n) { a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(*last.index), std::move(n)); });
+    moveNode(value, [&](auto&& n) {
+      a->replace(a->cbegin() + static_cast<std::ptrdiff_t>(*last.index), std::move(n));
+    });
   } else {
     cur->erase(last.name);
     moveNode(value, [&](auto&& n) { cur->insert(valueKey, std::move(n)); });

@@ -18,11 +18,11 @@
 // `groups`) is merged into it instead. Any other value is replaced whole.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "scenario/reader.h"
 

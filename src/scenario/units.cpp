@@ -8,10 +8,10 @@
 // not "Mm").
 #include "scenario/units.h"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -34,7 +34,8 @@ std::string_view dimensionName(Dimension d) {
 
 // "a length", "an angle".
 std::string withArticle(std::string_view name) {
-  const bool vowel = !name.empty() && std::string_view("aeiou").find(name.front()) != std::string_view::npos;
+  const bool vowel =
+      !name.empty() && std::string_view("aeiou").find(name.front()) != std::string_view::npos;
   return fmt::format("{} {}", vowel ? "an" : "a", name);
 }
 
@@ -64,14 +65,37 @@ std::string_view trim(std::string_view s) {
 const std::vector<UnitInfo>& unitTable() {
   // Micro is accepted as "u", as the micro sign U+00B5 and as Greek mu U+03BC.
   static const std::vector<UnitInfo> table = {
-      {"m", 0, kL},       {"mm", -3, kL},       {"um", -6, kL},       {"\u00b5m", -6, kL},
-      {"\u03bcm", -6, kL}, {"nm", -9, kL},       {"s", 0, kT},         {"ms", -3, kT},
-      {"us", -6, kT},     {"\u00b5s", -6, kT},   {"ns", -9, kT},       {"m/s", 0, kV},
-      {"mm/s", -3, kV},   {"m/s^2", 0, kAcc},   {"Pa", 0, kP},        {"kPa", 3, kP},
-      {"MPa", 6, kP},     {"GPa", 9, kP},       {"N", 0, kF},         {"mN", -3, kF},
-      {"uN", -6, kF},     {"\u00b5N", -6, kF},   {"kN", 3, kF},        {"N/m", 0, kK},
-      {"J/m^2", 0, kK},   {"Pa/m", 0, kKa},     {"kg/m^3", 0, kRho},  {"1/s", 0, kRate},
-      {"deg", 0, kAng, kPi / 180}, {"rad", 0, kAng}, {"rad/s", 0, kSpin},
+      {"m", 0, kL},
+      {"mm", -3, kL},
+      {"um", -6, kL},
+      {"\u00b5m", -6, kL},
+      {"\u03bcm", -6, kL},
+      {"nm", -9, kL},
+      {"s", 0, kT},
+      {"ms", -3, kT},
+      {"us", -6, kT},
+      {"\u00b5s", -6, kT},
+      {"ns", -9, kT},
+      {"m/s", 0, kV},
+      {"mm/s", -3, kV},
+      {"m/s^2", 0, kAcc},
+      {"Pa", 0, kP},
+      {"kPa", 3, kP},
+      {"MPa", 6, kP},
+      {"GPa", 9, kP},
+      {"N", 0, kF},
+      {"mN", -3, kF},
+      {"uN", -6, kF},
+      {"\u00b5N", -6, kF},
+      {"kN", 3, kF},
+      {"N/m", 0, kK},
+      {"J/m^2", 0, kK},
+      {"Pa/m", 0, kKa},
+      {"kg/m^3", 0, kRho},
+      {"1/s", 0, kRate},
+      {"deg", 0, kAng, kPi / 180},
+      {"rad", 0, kAng},
+      {"rad/s", 0, kSpin},
   };
   return table;
 }
@@ -105,8 +129,8 @@ std::variant<Real, std::string> parseQuantity(std::string_view text, const Quant
   }
   const std::string example = fmt::format(" such as '1 {}'", kind.unit);
   if (ec != std::errc() || end == number.data())
-    return fmt::format("'{}' is not a quantity: write a number, or a number and a unit{}",
-                       text, example);
+    return fmt::format("'{}' is not a quantity: write a number, or a number and a unit{}", text,
+                       example);
   if (!std::isfinite(value)) return fmt::format("'{}' is not a finite number", text);
   const std::string_view unit = trim(number.substr(static_cast<std::size_t>(end - number.data())));
   if (unit.empty())
@@ -116,14 +140,14 @@ std::variant<Real, std::string> parseQuantity(std::string_view text, const Quant
     if (u.symbol != unit) continue;
     if (!(u.dimension == kind.dimension))
       return fmt::format("'{}' is {}, but this key takes {} ({}): use {}", text,
-                         withArticle(dimensionName(u.dimension)), withArticle(kind.name),
-                         kind.unit, unitsOf(kind.dimension));
+                         withArticle(dimensionName(u.dimension)), withArticle(kind.name), kind.unit,
+                         unitsOf(kind.dimension));
     if (u.pow10 == 0) return value * u.factor;
     return shiftDecimal(number.substr(0, static_cast<std::size_t>(end - number.data())), u.pow10) *
            u.factor;
   }
-  return fmt::format("unknown unit '{}' in '{}': for {} use {}", unit, text,
-                     withArticle(kind.name), unitsOf(kind.dimension));
+  return fmt::format("unknown unit '{}' in '{}': for {} use {}", unit, text, withArticle(kind.name),
+                     unitsOf(kind.dimension));
 }
 
 }  // namespace debond

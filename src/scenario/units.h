@@ -29,10 +29,10 @@ struct Dimension {
 /// What a scenario key holds: its name for messages, its SI unit, its
 /// dimension, and the factor that turns a plain number into SI.
 struct QuantityKind {
-  std::string_view name;     ///< "length", "pressure", ... ("number" when dimensionless)
-  std::string_view unit;     ///< SI unit written in docs and messages ("" when none)
+  std::string_view name;  ///< "length", "pressure", ... ("number" when dimensionless)
+  std::string_view unit;  ///< SI unit written in docs and messages ("" when none)
   Dimension dimension;
-  Real plainScale = 1;       ///< a plain number times this is SI (pi/180 for degrees)
+  Real plainScale = 1;  ///< a plain number times this is SI (pi/180 for degrees)
 };
 
 namespace quantity {
@@ -56,10 +56,10 @@ inline constexpr QuantityKind kAngularVelocity{"angular velocity", "rad/s", {0, 
 /// exponent before it is converted to binary, so "50 um" is exactly the
 /// double nearest 5e-5 (50 * 1e-6 would not be); others multiply.
 struct UnitInfo {
-  std::string_view symbol;   ///< as written after the number ("um", "GPa")
-  int pow10;                 ///< value in SI = number x 10^pow10 x factor
+  std::string_view symbol;  ///< as written after the number ("um", "GPa")
+  int pow10;                ///< value in SI = number x 10^pow10 x factor
   Dimension dimension;
-  Real factor = 1;           ///< non-decimal factor (degrees: pi/180)
+  Real factor = 1;  ///< non-decimal factor (degrees: pi/180)
 };
 
 /// The whole unit table, in the order the docs list it.

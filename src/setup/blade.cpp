@@ -55,8 +55,10 @@ BladeGeometry placeBlade(const World& w, const BladeDef& def) {
   Real top = fibreTop, left = std::numeric_limits<Real>::infinity();
   for (std::size_t p = 0; p < P.size(); ++p) {
     top = std::max(top, P.pos[p].y + P.radius[p]);
-    if (P.group[p] == fibre) fibreTop = std::max(fibreTop, P.pos[p].y + P.radius[p]);
-    else left = std::min(left, P.pos[p].x - P.radius[p]);
+    if (P.group[p] == fibre)
+      fibreTop = std::max(fibreTop, P.pos[p].y + P.radius[p]);
+    else
+      left = std::min(left, P.pos[p].x - P.radius[p]);
   }
   if (!std::isfinite(left)) {
     none.error = "the blade needs particles outside the fibre (the droplet) to push";

@@ -7,18 +7,18 @@
 // just clear of the specimen it will cut.
 #include "setup/build_world.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 
-#include <fmt/format.h>
-
 #include "setup/blade.h"
 #include "specimen/groups.h"
 #include "specimen/lattice.h"
-#include "world/install.h"
 #include "specimen/specimen_csv.h"
+#include "world/install.h"
 #include "world/world_file.h"
 
 namespace debond {
@@ -80,8 +80,9 @@ std::string tooManyParticles(const SpecimenDef& sp, const Region& region) {
     count = area * (1 - sp.porosity) / (kPi * (a * a + a * b + b * b) / 3);  // E[pi r^2]
     radius = a;
   } else {
-    const Real cell = sp.kind == SpecimenDef::Kind::Square ? 4 * radius * radius
-                                                           : 2 * std::sqrt(Real(3)) * radius * radius;
+    const Real cell = sp.kind == SpecimenDef::Kind::Square
+                          ? 4 * radius * radius
+                          : 2 * std::sqrt(Real(3)) * radius * radius;
     count = area / cell;
   }
   if (!(count > kMaxParticles)) return {};
@@ -108,7 +109,9 @@ const MaterialDef* findMaterial(const ScenarioDef& def, const std::string& name)
 /// (docs/models.md section 3, PFC convention), stiffness ratio the mean.
 LinearContactParams combine(const MaterialDef& a, const MaterialDef& b) {
   LinearContactParams p;
-  auto series = [](Real x, Real y) { return x > 0 && y > 0 ? 2 * x * y / (x + y) : std::max(x, y); };
+  auto series = [](Real x, Real y) {
+    return x > 0 && y > 0 ? 2 * x * y / (x + y) : std::max(x, y);
+  };
   p.modulus = series(a.contactModulus, b.contactModulus);
   p.normalStiffness = p.modulus > 0 ? 0 : series(a.contactStiffness, b.contactStiffness);
   p.stiffnessRatio = 0.5 * (a.stiffnessRatio + b.stiffnessRatio);
@@ -206,19 +209,22 @@ void chooseLoadingSource(const ScenarioDef& def, std::vector<std::uint32_t> sour
     }
     const Wall& wall = out.world.walls[std::size_t(out.loading.wall)];
     if (wall.direction() == Vec2{}) {
-      out.errors.push_back(fmt::format("[loading] source: wall '{}' does not move; the loading "
-                                       "wall needs a velocity, a velocity_table or a servo",
-                                       name));
+      out.errors.push_back(
+          fmt::format("[loading] source: wall '{}' does not move; the loading "
+                      "wall needs a velocity, a velocity_table or a servo",
+                      name));
       return;
     }
-    out.loading.speed = wall.servo.enabled          ? wall.servo.maxSpeed
+    out.loading.speed = wall.servo.enabled            ? wall.servo.maxSpeed
                         : !wall.velocityTable.empty() ? tableMaxSpeed(wall.velocityTable)
                                                       : length(wall.velocity);
     out.notes.push_back(fmt::format("loading: wall {}", name));
   } else if (source.rfind("boundary:", 0) == 0) {
     if (sourceDriven.empty()) {
-      out.errors.push_back(fmt::format("[loading] source: boundary '{}' prescribes no velocity; "
-                                       "the loading boundary must move", source.substr(9)));
+      out.errors.push_back(
+          fmt::format("[loading] source: boundary '{}' prescribes no velocity; "
+                      "the loading boundary must move",
+                      source.substr(9)));
       return;
     }
     std::sort(sourceDriven.begin(), sourceDriven.end());
@@ -292,8 +298,8 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
         length += debond::length(wd.points[k + 1] - wd.points[k]);
       wall.servo.enabled = true;
       wall.servo.direction = wd.servo.direction;
-      wall.servo.target = wd.servo.stress > 0 ? wd.servo.stress * length * w.settings.thickness
-                                              : wd.servo.force;
+      wall.servo.target =
+          wd.servo.stress > 0 ? wd.servo.stress * length * w.settings.thickness : wd.servo.force;
       wall.servo.gain = wd.servo.gain;
       wall.servo.maxSpeed = wd.servo.maxSpeed;
     }
@@ -336,9 +342,9 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     w.walls.push_back(wall);
     out.loading.bladeWall = static_cast<int>(w.walls.size() - 1);
     out.loading.speed = def.blade.velocity;
-    out.notes.push_back(fmt::format("blade: {} vise, face angle {:.1f} deg, tip at ({:.2f}, {:.2f}) um",
-                                    def.blade.style, def.blade.faceAngle * 180 / kPi,
-                                    blade.tip.x * 1e6, blade.tip.y * 1e6));
+    out.notes.push_back(fmt::format(
+        "blade: {} vise, face angle {:.1f} deg, tip at ({:.2f}, {:.2f}) um", def.blade.style,
+        def.blade.faceAngle * 180 / kPi, blade.tip.x * 1e6, blade.tip.y * 1e6));
   }
   chooseLoadingSource(def, std::move(sourceDriven), out);
   if (!out.errors.empty()) return;
@@ -520,8 +526,8 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   s.timeStepSafety = def.timeStepSafety;
   s.fixedTimeStep = def.fixedTimeStep;
   s.sortInterval = def.sortInterval;
-  out.notes.push_back(fmt::format("specimen from {}: {} particles", def.specimen.file,
-                                  out.world.particles.size()));
+  out.notes.push_back(
+      fmt::format("specimen from {}: {} particles", def.specimen.file, out.world.particles.size()));
   applyLoading(def, out);
   return out;
 }
@@ -599,12 +605,12 @@ void installListed(const ScenarioDef& def, const std::vector<BondRule>& rules,
   if (!out.errors.empty()) return;
   for (std::size_t k = 0; k < rules.size(); ++k)
     out.notes.push_back(fmt::format("bonds {}: {} (listed)", rules[k].kind, perRule[k]));
-  if (broken > 0)
-    out.notes.push_back(fmt::format("bonds: {} listed as broken left out", broken));
+  if (broken > 0) out.notes.push_back(fmt::format("bonds: {} listed as broken left out", broken));
   if (yielded > 0)
-    out.notes.push_back(fmt::format("bonds: {} listed as yielded start intact (the list carries "
-                                    "no plastic history)",
-                                    yielded));
+    out.notes.push_back(
+        fmt::format("bonds: {} listed as yielded start intact (the list carries "
+                    "no plastic history)",
+                    yielded));
 }
 
 /// A particle list (kind = "csv"), with an optional bond list: the scenario
@@ -616,12 +622,12 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
   if (!out.errors.empty()) return out;
   for (std::size_t g = 0; g < def.groups.size(); ++g)
     if (material[g]->bulkDensity > 0)
-      out.errors.push_back(at(
-          def.groups[g].at,
-          fmt::format("group '{}': material '{}' gives bulk_density, which needs the region the "
-                      "specimen was packed in; with specimen.kind = \"csv\" give 'density' "
-                      "(of the discs)",
-                      def.groups[g].name, material[g]->name)));
+      out.errors.push_back(
+          at(def.groups[g].at,
+             fmt::format("group '{}': material '{}' gives bulk_density, which needs the region the "
+                         "specimen was packed in; with specimen.kind = \"csv\" give 'density' "
+                         "(of the discs)",
+                         def.groups[g].name, material[g]->name)));
   if (!out.errors.empty()) return out;
   CsvReadOptions options;
   options.maxRows = static_cast<std::size_t>(kMaxParticles);
@@ -669,7 +675,8 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
 
 BuildResult buildWorld(const ScenarioDef& def) {
   BuildResult out;
-  if (def.specimen.kind == SpecimenDef::Kind::File) return buildFromSpecimenFile(def, std::move(out));
+  if (def.specimen.kind == SpecimenDef::Kind::File)
+    return buildFromSpecimenFile(def, std::move(out));
   if (def.specimen.kind == SpecimenDef::Kind::Csv) return buildFromCsv(def, std::move(out));
   World& w = out.world;
   auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
@@ -718,8 +725,10 @@ BuildResult buildWorld(const ScenarioDef& def) {
   std::int32_t defaultGroup = 0;
   for (std::int32_t g = 0; g < w.groupCount(); ++g) {
     const GroupDef& gd = def.groups[std::size_t(g)];
-    if (gd.region) rules.push_back({g, toRegion(*gd.region)});
-    else defaultGroup = g;
+    if (gd.region)
+      rules.push_back({g, toRegion(*gd.region)});
+    else
+      defaultGroup = g;
   }
   const std::vector<std::int32_t> groupOf = assignGroups(pos, rules, defaultGroup);
   // Densities: a material's `density` is its discs'; its `bulk_density` sets
@@ -745,9 +754,10 @@ BuildResult buildWorld(const ScenarioDef& def) {
                           def.groups[g].region ? ": no particle centre lies in its region"
                                                : ": the other groups' regions take them all")));
     } else if (d.fromBulk && !(d.solidFraction > 0 && d.solidFraction <= 1)) {
-      fail(at(def.groups[g].at, fmt::format("group '{}': material '{}' gives bulk_density, but the group's solid "
-                       "fraction {} (disc area / area {} m^2) is not in (0, 1]",
-                       d.name, m.name, d.solidFraction, area[g])));
+      fail(at(def.groups[g].at,
+              fmt::format("group '{}': material '{}' gives bulk_density, but the group's solid "
+                          "fraction {} (disc area / area {} m^2) is not in (0, 1]",
+                          d.name, m.name, d.solidFraction, area[g])));
     } else {
       out.notes.push_back(fmt::format(
           "group {}: {} particles, solid fraction {:.4f}, disc density {:.6g} kg/m^3, bulk "
@@ -758,8 +768,8 @@ BuildResult buildWorld(const ScenarioDef& def) {
   }
   if (!out.errors.empty()) return out;
   for (std::size_t p = 0; p < pos.size(); ++p)
-    w.particles.add(pos[p], radius[p], out.groups[std::size_t(groupOf[p])].discDensity,
-                    s.thickness, groupOf[p]);
+    w.particles.add(pos[p], radius[p], out.groups[std::size_t(groupOf[p])].discDensity, s.thickness,
+                    groupOf[p]);
 
   // Bonds by group pair.
   const std::vector<BondRule> bondRules = bondRulesOf(def, out);

@@ -36,19 +36,19 @@ struct GroupDensity {
   /// Disc area / the group's area of the specimen region (2D), 1 - its
   /// porosity; NaN where the region is not known.
   Real solidFraction = 0;
-  Real discDensity = 0;       ///< (unit: kg/m^3), before density scaling
-  Real bulkDensity = 0;       ///< discDensity x solidFraction (unit: kg/m^3); NaN where not known
-  bool fromBulk = false;      ///< `bulk_density` was given: the disc density follows from it
+  Real discDensity = 0;   ///< (unit: kg/m^3), before density scaling
+  Real bulkDensity = 0;   ///< discDensity x solidFraction (unit: kg/m^3); NaN where not known
+  bool fromBulk = false;  ///< `bulk_density` was given: the disc density follows from it
 };
 
 struct BuildResult {
   World world;
   Loading loading;
   PackingReport packing;
-  std::vector<GroupDensity> groups;   ///< one per group, in the scenario's order
-  std::string specimen;               ///< the specimen before loading, as a world file
-  std::vector<std::string> errors;    ///< empty on success
-  std::vector<std::string> notes;     ///< facts worth printing (counts, speed-ups)
+  std::vector<GroupDensity> groups;  ///< one per group, in the scenario's order
+  std::string specimen;              ///< the specimen before loading, as a world file
+  std::vector<std::string> errors;   ///< empty on success
+  std::vector<std::string> notes;    ///< facts worth printing (counts, speed-ups)
 };
 
 /// Region of the scenario as a specimen Region.

@@ -32,9 +32,15 @@ SpecimenRows specimenRows(const World& w) {
       row.kind = w.bondKindNames.at(store.kind[b]);
       row.model = std::string(M::kName);
       switch (store.state[b].status) {
-        case BondStatus::Intact: row.state = "intact"; break;
-        case BondStatus::Yielded: row.state = "yielded"; break;
-        case BondStatus::Broken: row.state = "broken"; break;
+        case BondStatus::Intact:
+          row.state = "intact";
+          break;
+        case BondStatus::Yielded:
+          row.state = "yielded";
+          break;
+        case BondStatus::Broken:
+          row.state = "broken";
+          break;
       }
       out.bonds.push_back(std::move(row));
     }

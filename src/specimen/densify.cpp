@@ -119,10 +119,8 @@ class Densifier {
       const Vec2 x = m_pos[p];
       if (band > 0 && distance(x, band) < -band) continue;
       const Real lim = band > 0 ? 2 * band : Region::kNoLimit;
-      const Vec2 grad{distance(x + Vec2{h, 0}, lim) -
-                          distance(x - Vec2{h, 0}, lim),
-                      distance(x + Vec2{0, h}, lim) -
-                          distance(x - Vec2{0, h}, lim)};
+      const Vec2 grad{distance(x + Vec2{h, 0}, lim) - distance(x - Vec2{h, 0}, lim),
+                      distance(x + Vec2{0, h}, lim) - distance(x - Vec2{0, h}, lim)};
       const Real len = length(grad);
       m_body[p] = len > 0 ? (-g / len) * grad : Vec2{};
     }
@@ -384,8 +382,8 @@ class Densifier {
       const Real reach = m_rad[p] + m_skin;
       const WallModel& w = m_model[p];
       // The signed distance is 1-Lipschitz: a model, even a stale one, bounds it.
-      const Real bound = w.valid >= 0 ? w.distance + length(m_pos[p] - w.at)
-                                      : distance(m_pos[p], reach);
+      const Real bound =
+          w.valid >= 0 ? w.distance + length(m_pos[p] - w.at) : distance(m_pos[p], reach);
       if (bound > -reach) m_wall.push_back(static_cast<std::uint32_t>(p));
     }
   }
@@ -684,9 +682,8 @@ DensePacking densify(const Region& region, const PackingParams& params,
     // less some discs from where it jammed.
     if (removals == kMaxRemovals) break;
     ++removals;
-    out.removed +=
-        removeWhereJammed(fire.pressures(), s, removalMargin, params.sizes, rng, savedPos,
-                          savedNominal);
+    out.removed += removeWhereJammed(fire.pressures(), s, removalMargin, params.sizes, rng,
+                                     savedPos, savedNominal);
     fire.reset(savedPos, savedNominal);
     ok = fire.relax(s, kStageTolerance, kMaxRelax, false);
   }
@@ -740,8 +737,8 @@ bool press(const Region& region, const PackingParams& params, std::vector<Vec2>&
   // brings the discs back in.
   fire.reset(saved, fire.nominal());
   fire.setShrink(1);
-  const bool ok = fire.exactMaxRelative() < 0.5 * kMargin ||
-                  fire.relax(top, kStageTolerance, kMaxRelax, true);
+  const bool ok =
+      fire.exactMaxRelative() < 0.5 * kMargin || fire.relax(top, kStageTolerance, kMaxRelax, true);
   iterations += fire.iterations;
   if (!ok || accepted == 0) return false;
   pos = fire.positions();

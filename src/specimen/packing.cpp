@@ -237,8 +237,7 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
   attempts.reserve(static_cast<std::size_t>(params.maxAttempts) + 2);
   const Real interiorDepth = 2 * params.sizes.maxRadius();
   auto clean = [&](Attempt& a) {
-    a.removed =
-        removeFloaters(region, interiorDepth, tolerance, a.packing.pos, a.packing.radius);
+    a.removed = removeFloaters(region, interiorDepth, tolerance, a.packing.pos, a.packing.radius);
     a.porosity = porosity(a.packing.radius, area);
   };
   auto pack = [&](Real density) -> const Attempt& {
@@ -286,8 +285,8 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
         // Rattlers come to rest against their cages, floaters go, the holes
         // left get a disc each, and those come to rest too.
         auto settle = [&] {
-          return settleLooseDiscs(region, tolerance, interiorDepth,
-                                  0.5 * params.sizes.minRadius(), a.packing.pos, a.packing.radius);
+          return settleLooseDiscs(region, tolerance, interiorDepth, 0.5 * params.sizes.minRadius(),
+                                  a.packing.pos, a.packing.radius);
         };
         auto finish = [&] {
           a.settled += settle();
@@ -333,11 +332,12 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
         return std::abs(attempts.back().porosity - target) > params.porosityTolerance;
       };
       if (densifyFront(kRemovalMargin) && misses() && attempts.back().removedAtJamming > 0 &&
-          std::abs(attempts.back().porosity - target) <
-              params.porosityTolerance + kRetryReach) {
+          std::abs(attempts.back().porosity - target) < params.porosityTolerance + kRetryReach) {
         const std::string note = densifyNote;
-        if (!densifyFront(0.25 * kRemovalMargin)) densifyNote = note;
-        else if (misses()) attempts.pop_back();
+        if (!densifyFront(0.25 * kRemovalMargin))
+          densifyNote = note;
+        else if (misses())
+          attempts.pop_back();
       }
     } else if (target > densest + good && params.maxAttempts > 1) {
       const Attempt& plain = pack(0);
@@ -388,9 +388,8 @@ Packing packDiscs(const Region& region, const PackingParams& params) {
   out.report.densifyNote = densifyNote;
   if (!out.report.problems.empty() && best->density == 1 && out.report.porosity > target &&
       out.report.problems.front().starts_with("porosity")) {
-    out.report.problems.front() +=
-        best->densified ? ": the densest this method packs here (jammed)"
-                        : ": the densest this method packs here";
+    out.report.problems.front() += best->densified ? ": the densest this method packs here (jammed)"
+                                                   : ": the densest this method packs here";
   }
   return out;
 }

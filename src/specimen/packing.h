@@ -83,7 +83,7 @@ struct SizeDistribution {
 
 struct PackingParams {
   SizeDistribution sizes = SizeDistribution::uniform(1e-6, 1.5e-6);
-  Real porosity = 0.16;           ///< target region porosity, in [0.05, 0.4]
+  Real porosity = 0.16;            ///< target region porosity, in [0.05, 0.4]
   Real porosityTolerance = 0.005;  ///< accepted |achieved - target|
   /// Gap below which two discs count as touching (unit: m); 0 means 1e-3 r_min.
   Real contactTolerance = 0;
@@ -109,12 +109,12 @@ struct PackingReport {
   /// assigned by centre): the material's own porosity, free of the boundary
   /// layer and the layering next to it; 0 where that part is empty.
   Real bulkPorosity = 0;
-  Real bulkArea = 0;          ///< area the bulk porosity is measured on (unit: m^2)
-  Real density = 0;           ///< the density knob used, in [-1, 1]
-  int attempts = 0;           ///< complete packings made by the porosity search
-  bool densified = false;     ///< the front packing was densified (densify.h)
-  bool pressed = false;       ///< and then pressed together (densify.h, press())
-  std::size_t inserted = 0;   ///< discs the densification inserted
+  Real bulkArea = 0;                 ///< area the bulk porosity is measured on (unit: m^2)
+  Real density = 0;                  ///< the density knob used, in [-1, 1]
+  int attempts = 0;                  ///< complete packings made by the porosity search
+  bool densified = false;            ///< the front packing was densified (densify.h)
+  bool pressed = false;              ///< and then pressed together (densify.h, press())
+  std::size_t inserted = 0;          ///< discs the densification inserted
   std::size_t removedAtJamming = 0;  ///< discs it removed again where the growth jammed
   std::size_t relaxationSteps = 0;   ///< its FIRE and dynamics steps
   std::size_t holesFilled = 0;       ///< discs added into holes left after it

@@ -8,6 +8,8 @@
 // million lines.
 #include "specimen/specimen_csv.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -16,8 +18,6 @@
 #include <optional>
 #include <sstream>
 #include <system_error>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -86,8 +86,9 @@ class Table {
               fmt::format("unknown column (field {}; the columns are: {})", f + 1, known));
         fine = false;
       } else if (index[std::size_t(c - columns.begin())] >= 0) {
-        error(m_line, name, fmt::format("column given twice (fields {} and {})",
-                                        index[std::size_t(c - columns.begin())] + 1, f + 1));
+        error(m_line, name,
+              fmt::format("column given twice (fields {} and {})",
+                          index[std::size_t(c - columns.begin())] + 1, f + 1));
         fine = false;
       } else {
         index[std::size_t(c - columns.begin())] = static_cast<int>(f);
@@ -106,8 +107,9 @@ class Table {
   bool row(std::vector<std::string_view>& fields) {
     while (nextLine(fields)) {
       if (fields.size() == m_width) return true;
-      error(m_line, "", fmt::format("{} fields where the header (line {}) names {}",
-                                    fields.size(), m_headerLine, m_width));
+      error(m_line, "",
+            fmt::format("{} fields where the header (line {}) names {}", fields.size(),
+                        m_headerLine, m_width));
       if (full()) return false;
     }
     return false;
@@ -130,9 +132,8 @@ class Table {
       std::size_t start = 0;
       while (true) {
         const std::size_t comma = line.find(',', start);
-        fields.push_back(trim(line.substr(start, comma == std::string_view::npos
-                                                     ? std::string_view::npos
-                                                     : comma - start)));
+        fields.push_back(trim(line.substr(
+            start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
         if (comma == std::string_view::npos) break;
         start = comma + 1;
       }
@@ -209,9 +210,8 @@ void checkOverlaps(Table& t, const std::vector<CsvParticle>& rows, Real toleranc
   std::vector<Entry> cells(rows.size());
   for (std::uint32_t k = 0; k < rows.size(); ++k)
     cells[k] = {cellOf(rows[k].pos.x, x0), cellOf(rows[k].pos.y, y0), k};
-  std::sort(cells.begin(), cells.end(), [](const Entry& a, const Entry& b) {
-    return a < b || (!(b < a) && a.row < b.row);
-  });
+  std::sort(cells.begin(), cells.end(),
+            [](const Entry& a, const Entry& b) { return a < b || (!(b < a) && a.row < b.row); });
   for (std::size_t a = 0; a < cells.size() && !t.full(); ++a) {
     const CsvParticle& p = rows[cells[a].row];
     for (std::int64_t dx = -1; dx <= 1; ++dx)
@@ -272,7 +272,7 @@ CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
   if (tooLarge(text.size(), options.maxBytes, source, out.errors)) return out;
   Table t(text, source, out.errors);
   enum { X, Y, Radius, Group, Tag, Vx, Vy, SpinColumn };
-  const std::vector<Column> columns = {{"x", true},     {"y", true},   {"radius", true},
+  const std::vector<Column> columns = {{"x", true},     {"y", true},    {"radius", true},
                                        {"group", true}, {"tag", false}, {"vx", false},
                                        {"vy", false},   {"spin", false}};
   std::vector<int> at;
@@ -307,9 +307,8 @@ CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
     if (p.group.empty()) {
       t.error(p.line, "group", "the group name is empty");
       fine = false;
-    } else if (!options.groups.empty() &&
-               std::find(options.groups.begin(), options.groups.end(), p.group) ==
-                   options.groups.end()) {
+    } else if (!options.groups.empty() && std::find(options.groups.begin(), options.groups.end(),
+                                                    p.group) == options.groups.end()) {
       std::string known;
       for (const auto& g : options.groups) known += (known.empty() ? "'" : ", '") + g + "'";
       t.error(p.line, "group",
@@ -368,8 +367,8 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
   const std::size_t maxRows = 8 * particles.rows.size();
   while (!t.full() && t.row(f)) {
     if (out.rows.size() == maxRows) {
-      t.error(t.line(), "", fmt::format("more than {} bonds, 8 per particle of {}", maxRows,
-                                        particles.source));
+      t.error(t.line(), "",
+              fmt::format("more than {} bonds, 8 per particle of {}", maxRows, particles.source));
       break;
     }
     CsvBond b;
@@ -382,8 +381,7 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
     bool fine = true;
     for (const auto& [tag, column] : {std::pair{b.tagI, "tag_i"}, std::pair{b.tagJ, "tag_j"}})
       if (!known(tag)) {
-        t.error(b.line, column,
-                fmt::format("no particle of {} has tag {}", particles.source, tag));
+        t.error(b.line, column, fmt::format("no particle of {} has tag {}", particles.source, tag));
         fine = false;
       }
     if (fine && b.tagI == b.tagJ) {

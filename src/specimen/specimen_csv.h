@@ -37,7 +37,7 @@ struct CsvParticle {
   std::uint32_t tag = 0;  ///< the file's tag; its row position (from 0) when there is no tag column
   Vec2 vel;
   Real spin = 0;
-  int line = 0;           ///< line of the file it came from (1 = the header)
+  int line = 0;  ///< line of the file it came from (1 = the header)
 };
 
 /// One bond row: the pair by the particles' tags, its kind label; `model`
@@ -46,24 +46,24 @@ struct CsvBond {
   std::uint32_t tagI = 0, tagJ = 0;
   std::string kind;
   std::string model;
-  std::string state;      ///< "intact", "yielded" or "broken"
+  std::string state;  ///< "intact", "yielded" or "broken"
   int line = 0;
 };
 
 struct CsvParticles {
-  std::string source;                ///< the file named in the messages
-  std::vector<CsvParticle> rows;     ///< sorted by tag
-  std::vector<std::string> errors;   ///< "file:line: column 'x': message"; empty on success
+  std::string source;               ///< the file named in the messages
+  std::vector<CsvParticle> rows;    ///< sorted by tag
+  std::vector<std::string> errors;  ///< "file:line: column 'x': message"; empty on success
 };
 
 struct CsvBonds {
   std::string source;
-  std::vector<CsvBond> rows;         ///< in the file's order
+  std::vector<CsvBond> rows;  ///< in the file's order
   std::vector<std::string> errors;
 };
 
 struct CsvReadOptions {
-  std::vector<std::string> groups;   ///< the known group names; empty = any name
+  std::vector<std::string> groups;  ///< the known group names; empty = any name
   std::size_t maxBytes = kCsvMaxBytes;
   std::size_t maxRows = 20'000'000;  ///< the code's particle limit
   Real overlapTolerance = kCsvOverlapTolerance;

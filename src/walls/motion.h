@@ -78,10 +78,10 @@ inline Real tableMaxSpeed(const std::vector<VelocityPoint>& table) {
 /// force the wall exerts on the specimen along `direction`.
 struct WallServo {
   bool enabled = false;
-  Vec2 direction;      ///< unit vector the wall advances along to press harder
-  Real target = 0;     ///< target force (unit: N)
-  Real gain = 0;       ///< (unit: m/(N s))
-  Real maxSpeed = 0;   ///< (unit: m/s)
+  Vec2 direction;     ///< unit vector the wall advances along to press harder
+  Real target = 0;    ///< target force (unit: N)
+  Real gain = 0;      ///< (unit: m/(N s))
+  Real maxSpeed = 0;  ///< (unit: m/s)
 };
 
 /// Particles of a boundary whose prescribed velocity follows a table: every

@@ -21,17 +21,17 @@ namespace debond {
 
 struct Wall {
   std::string name;
-  std::vector<Vec2> points;      ///< polyline vertices at the start (unit: m), >= 2
-  Vec2 displacement;             ///< translation since the start (unit: m)
-  Vec2 velocity;                 ///< (unit: m/s) prescribed; of the last step for a table or servo
+  std::vector<Vec2> points;  ///< polyline vertices at the start (unit: m), >= 2
+  Vec2 displacement;         ///< translation since the start (unit: m)
+  Vec2 velocity;             ///< (unit: m/s) prescribed; of the last step for a table or servo
   std::vector<VelocityPoint> velocityTable;  ///< non-empty: the velocity in time (motion.h)
-  WallServo servo;               ///< enabled: the velocity follows the force (motion.h)
-  LinearContactParams contact;   ///< springs and friction of disc-wall contacts
-  Vec2 reference;                ///< point about which the moment is recorded (unit: m)
+  WallServo servo;                           ///< enabled: the velocity follows the force (motion.h)
+  LinearContactParams contact;               ///< springs and friction of disc-wall contacts
+  Vec2 reference;                            ///< point about which the moment is recorded (unit: m)
 
   // Recorded each step (what the particles push on the wall):
-  Vec2 force;                    ///< (unit: N)
-  Real moment = 0;               ///< about reference + displacement (unit: N m)
+  Vec2 force;       ///< (unit: N)
+  Real moment = 0;  ///< about reference + displacement (unit: N m)
 
   /// Unit vector along which the wall moves ({0, 0} for a wall at rest): the
   /// direction its loading displacement and force are measured in.

@@ -28,14 +28,16 @@ struct BondRule {
   static constexpr std::int32_t kAnyGroup = -1;
   std::int32_t groupA = kAnyGroup;
   std::int32_t groupB = kAnyGroup;
-  std::string kind;   ///< label for counts and pictures (e.g. "interface")
+  std::string kind;  ///< label for counts and pictures (e.g. "interface")
   BondParams params;
   /// Where the rule applies: true for the contact points (unit: m) it bonds;
   /// empty = everywhere. A pair it rejects is left to the next rule.
   std::function<bool(Vec2)> where = {};
 
   bool matches(std::int32_t a, std::int32_t b) const {
-    const auto ok = [](std::int32_t want, std::int32_t g) { return want == kAnyGroup || want == g; };
+    const auto ok = [](std::int32_t want, std::int32_t g) {
+      return want == kAnyGroup || want == g;
+    };
     return (ok(groupA, a) && ok(groupB, b)) || (ok(groupA, b) && ok(groupB, a));
   }
 };

@@ -18,8 +18,8 @@ void checkInvariants(const World& w) {
     DEBOND_ASSERT(P.tagToIndex[P.tag[k]] == k, "tagToIndex is the inverse of tag");
     DEBOND_ASSERT(P.group[k] >= 0 && P.group[k] < w.groupCount(), "particle group in range");
   }
-  DEBOND_ASSERT(w.contactLaw.size() ==
-                    static_cast<std::size_t>(w.groupCount()) * static_cast<std::size_t>(w.groupCount()),
+  DEBOND_ASSERT(w.contactLaw.size() == static_cast<std::size_t>(w.groupCount()) *
+                                           static_cast<std::size_t>(w.groupCount()),
                 "one contact law per group pair");
 
   const ContactStore& C = w.contacts;
@@ -35,9 +35,9 @@ void checkInvariants(const World& w) {
   }
 
   forEachStore(w.bonds, [&](const auto& B) {
-    DEBOND_ASSERT(B.tagI.size() == B.size() && B.tagJ.size() == B.size() && B.j.size() == B.size() &&
-                      B.coeffs.size() == B.size() && B.state.size() == B.size() &&
-                      B.kind.size() == B.size(),
+    DEBOND_ASSERT(B.tagI.size() == B.size() && B.tagJ.size() == B.size() &&
+                      B.j.size() == B.size() && B.coeffs.size() == B.size() &&
+                      B.state.size() == B.size() && B.kind.size() == B.size(),
                   "bond arrays of one length");
     for (std::size_t b = 0; b < B.size(); ++b) {
       DEBOND_ASSERT(B.tagI[b] < n && B.tagJ[b] < n, "bond endpoint tags in range");
@@ -52,7 +52,8 @@ void checkInvariants(const World& w) {
     DEBOND_ASSERT(WC.segment[c] < w.segments.size(), "wall contact segment in range");
     DEBOND_ASSERT(WC.particle[c] < n, "wall contact particle in range");
   }
-  for (const SegmentRef& s : w.segments) DEBOND_ASSERT(s.wall < w.walls.size(), "segment's wall in range");
+  for (const SegmentRef& s : w.segments)
+    DEBOND_ASSERT(s.wall < w.walls.size(), "segment's wall in range");
   DEBOND_ASSERT(std::isfinite(w.dt) && w.dt > 0, "time step finite and positive");
 }
 #endif

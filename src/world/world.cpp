@@ -11,17 +11,16 @@
 // only its own records or its own block's partial sums; sums are reduced in
 // block order. The result is bitwise the same for any thread count.
 #include "world/world.h"
-#include "world/invariants.h"
+
+#include <fmt/format.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include <fmt/format.h>
-
-#include <omp.h>
-
 #include "core/parallel.h"
+#include "world/invariants.h"
 
 namespace debond {
 
@@ -141,8 +140,8 @@ void rebuildWallContacts(World& w, Real skin) {
       next.segment.push_back(s);
       next.particle.push_back(p);
       next.shear.push_back(carried ? old.shear[o] : 0);
-      const Real kn = contactNormalStiffness(wall.contact, P.radius[p], P.radius[p],
-                                             w.settings.thickness);
+      const Real kn =
+          contactNormalStiffness(wall.contact, P.radius[p], P.radius[p], w.settings.thickness);
       next.kn.push_back(kn);
       next.ks.push_back(kn / wall.contact.stiffnessRatio);
       next.mu.push_back(wall.contact.friction);
@@ -409,8 +408,8 @@ Real evaluateWallContacts(World& w, std::size_t offset, bool scatter) {
         if (!scatter) w.records[offset + c] = {};
         continue;
       }
-      const ContactFrame f = makeWallFrame(xw, wall.velocity, P.pos[p], P.radius[p], P.vel[p],
-                                           P.spin[p], w.dt);
+      const ContactFrame f =
+          makeWallFrame(xw, wall.velocity, P.pos[p], P.radius[p], P.vel[p], P.spin[p], w.dt);
       const LinearSlipResult r = linearSlip(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
       sums[3 * walls] += r.frictionWork;
       const Vec2 fj = forceOnJ(f, r.force);
@@ -542,8 +541,8 @@ void advanceParticles(ParticleStore& P, const Vec2* posAtRebuild, std::size_t be
       const std::uint64_t fixed = fixBits[p - chunk];
       const Real vxOld = vel[2 * p], vyOld = vel[2 * p + 1];
       const Spin wOld = spin[p];
-      const Real vx = advance(vxOld, fx, mass, invMass[p], (fixed & kFixVx) != 0,
-                              fixedVel[2 * p], alpha, c, dt, damp, fix);
+      const Real vx = advance(vxOld, fx, mass, invMass[p], (fixed & kFixVx) != 0, fixedVel[2 * p],
+                              alpha, c, dt, damp, fix);
       const Real vy = advance(vyOld, fy, mass, invMass[p], (fixed & kFixVy) != 0,
                               fixedVel[2 * p + 1], alpha, c, dt, damp, fix);
       const Spin wNew = advance(wOld, m, inertiaOf[p], invInertia[p], (fixed & kFixSpin) != 0,
@@ -731,13 +730,15 @@ std::vector<std::string> initialize(World& w) {
   std::vector<std::string> problems;
   const WorldSettings& s = w.settings;
   if (!(s.thickness > 0)) problems.push_back("thickness must be > 0");
-  if (s.localDamping < 0 || s.localDamping >= 1) problems.push_back("local damping must be in [0, 1)");
+  if (s.localDamping < 0 || s.localDamping >= 1)
+    problems.push_back("local damping must be in [0, 1)");
   if (s.viscousDamping < 0) problems.push_back("viscous damping must be >= 0");
   if (!(s.timeStepSafety > 0 && s.timeStepSafety <= 1))
     problems.push_back("time step safety must be in (0, 1]");
   if (w.groupNames.empty()) w.group("default");
   for (std::size_t p = 0; p < w.particles.size(); ++p) {
-    if (!(w.particles.radius[p] > 0)) problems.push_back(fmt::format("particle {} has radius <= 0", p));
+    if (!(w.particles.radius[p] > 0))
+      problems.push_back(fmt::format("particle {} has radius <= 0", p));
     if (w.particles.group[p] < 0 || w.particles.group[p] >= w.groupCount())
       problems.push_back(fmt::format("particle {} has an unknown group", p));
     if (!problems.empty()) break;
@@ -747,8 +748,10 @@ std::vector<std::string> initialize(World& w) {
   w.segments.clear();
   for (std::uint32_t k = 0; k < w.walls.size(); ++k) {
     const Wall& wall = w.walls[k];
-    if (wall.points.size() < 2) problems.push_back(fmt::format("wall '{}' needs at least 2 points", wall.name));
-    for (auto& e : wall.contact.validate()) problems.push_back(fmt::format("wall '{}': {}", wall.name, e));
+    if (wall.points.size() < 2)
+      problems.push_back(fmt::format("wall '{}' needs at least 2 points", wall.name));
+    for (auto& e : wall.contact.validate())
+      problems.push_back(fmt::format("wall '{}': {}", wall.name, e));
     for (std::uint32_t v = 0; v < wall.segmentCount(); ++v)
       w.segments.push_back({k, v, v > 0, v + 1 < wall.segmentCount()});
   }
@@ -911,7 +914,8 @@ void updateStrainEnergy(World& w) {
   forEachStore(w.bonds, [&](const auto& store) {
     using M = typename std::decay_t<decltype(store)>::Model;
     for (std::size_t b = 0; b < store.size(); ++b)
-      if (store.state[b].status != BondStatus::Broken) e += M::strainEnergy(store.coeffs[b], store.state[b]);
+      if (store.state[b].status != BondStatus::Broken)
+        e += M::strainEnergy(store.coeffs[b], store.state[b]);
   });
   for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
     const std::uint32_t p = w.wallContacts.particle[c];
@@ -968,27 +972,29 @@ std::string describeStatus(const World& w, std::uint32_t status) {
   std::string msg;
   if (status & kStepNaN) msg += "a position or velocity became NaN or infinite; ";
   if ((status & kStepRunaway) && w.home.set && worst < P.size())
-    msg += fmt::format("particle tag {} is {:.3g} m outside the specimen's starting box, more "
-                       "than {:g} times its size {:.3g} m; ",
-                       P.tag[worst], outsideHome(w.home, P.pos[worst]), kRunawayFactor,
-                       w.home.size);
+    msg += fmt::format(
+        "particle tag {} is {:.3g} m outside the specimen's starting box, more "
+        "than {:g} times its size {:.3g} m; ",
+        P.tag[worst], outsideHome(w.home, P.pos[worst]), kRunawayFactor, w.home.size);
   if (status & kStepEnergyBlowUp)
     msg += fmt::format("kinetic energy {:.3e} J exceeds {} x the work put in ({:.3e} J); ",
                        w.energy.kinetic, w.settings.blowUpRatio,
                        std::abs(w.energy.input()) + std::abs(w.energy.initial));
   if (status & kStepDtUnstable)
-    msg += fmt::format("the interactions stiffened: world.time_step.fixed = {:.3e} s is now above "
-                       "the stability limit {:.3e} s of the leapfrog at step {} (t = {:.6e} s); "
-                       "lower it or leave the step to the estimate",
-                       w.settings.fixedTimeStep, 2 * w.dtEstimate, w.stepCount, w.time);
+    msg += fmt::format(
+        "the interactions stiffened: world.time_step.fixed = {:.3e} s is now above "
+        "the stability limit {:.3e} s of the leapfrog at step {} (t = {:.6e} s); "
+        "lower it or leave the step to the estimate",
+        w.settings.fixedTimeStep, 2 * w.dtEstimate, w.stepCount, w.time);
   else if (status & kStepDtAboveEstimate)
     msg += fmt::format("the fixed time step {:.3e} s exceeds the stability estimate {:.3e} s; ",
                        w.settings.fixedTimeStep, w.dtEstimate);
   if (status & (kStepNaN | kStepEnergyBlowUp | kStepRunaway))
-    msg += fmt::format("the system blew up at step {} (t = {:.6e} s), worst particle tag {} at "
-                       "({:.4e}, {:.4e}) m. Reduce the time step (time_step.safety or "
-                       "time_step.fixed) or check stiffnesses and masses.",
-                       w.stepCount, w.time, P.tag[worst], P.pos[worst].x, P.pos[worst].y);
+    msg += fmt::format(
+        "the system blew up at step {} (t = {:.6e} s), worst particle tag {} at "
+        "({:.4e}, {:.4e}) m. Reduce the time step (time_step.safety or "
+        "time_step.fixed) or check stiffnesses and masses.",
+        w.stepCount, w.time, P.tag[worst], P.pos[worst].x, P.pos[worst].y);
   return msg;
 }
 

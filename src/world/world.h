@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "bonds/bond_store.h"
+#include "bonds/bond_stores.h"
 #include "collide/cell_grid.h"
 #include "energy/energy_ledger.h"
-#include "bonds/bond_stores.h"
 #include "laws/linear_slip.h"
 #include "particles/particle_store.h"
 #include "walls/wall.h"
@@ -30,9 +30,10 @@ struct WorldSettings {
   Real localDamping = 0;      ///< PFC local damping alpha, in [0, 1)
   Real viscousDamping = 0;    ///< mass-proportional rate c: F = -c m v (unit: 1/s), >= 0
   Real timeStepSafety = 0.5;  ///< dt = safety * min sqrt(m/k), in (0, 1]
-  Real fixedTimeStep = 0;     ///< > 0: use this dt (unit: s); warns above the estimate, fails above 2x it
-  Real skin = 0;              ///< Verlet skin (unit: m); 0 = 0.4 R_min
-  Real blowUpRatio = 10;      ///< kinetic energy above ratio * (energy put in) is a blow-up
+  Real fixedTimeStep =
+      0;          ///< > 0: use this dt (unit: s); warns above the estimate, fails above 2x it
+  Real skin = 0;  ///< Verlet skin (unit: m); 0 = 0.4 R_min
+  Real blowUpRatio = 10;  ///< kinetic energy above ratio * (energy put in) is a blow-up
   /// Re-sort the particles along a Hilbert curve (and the bonds and contacts
   /// by their first particle) every this many neighbour rebuilds, the first
   /// one included; 0 = never. Indices change, tags stay.
@@ -42,11 +43,11 @@ struct WorldSettings {
 /// Status bits returned by World::step.
 enum StepStatus : std::uint32_t {
   kStepOk = 0,
-  kStepNaN = 1u << 0,           ///< a position or velocity is not finite
-  kStepEnergyBlowUp = 1u << 1,  ///< kinetic energy grows far beyond the work put in
+  kStepNaN = 1u << 0,              ///< a position or velocity is not finite
+  kStepEnergyBlowUp = 1u << 1,     ///< kinetic energy grows far beyond the work put in
   kStepDtAboveEstimate = 1u << 2,  ///< fixed dt exceeds the stability estimate (warning)
-  kStepDtUnstable = 1u << 3,  ///< fixed dt exceeds the critical step 2 sqrt(m/k) (failure)
-  kStepRunaway = 1u << 4,     ///< a particle is absurdly far from the specimen (blow-up)
+  kStepDtUnstable = 1u << 3,       ///< fixed dt exceeds the critical step 2 sqrt(m/k) (failure)
+  kStepRunaway = 1u << 4,          ///< a particle is absurdly far from the specimen (blow-up)
 };
 
 /// The bits that end a run.
@@ -103,9 +104,9 @@ struct BondCounts {
 
 /// The stages of a step, for the built-in profile (`debond --profile`).
 enum class Stage : int { Rebuild, Contacts, Bonds, Walls, Integrate, Bookkeeping, Count };
-inline constexpr const char* kStageNames[] = {"neighbour rebuild", "contacts", "bonds",
-                                              "wall contacts", "gather + integrate",
-                                              "walls, energy, events"};
+inline constexpr const char* kStageNames[] = {
+    "neighbour rebuild", "contacts",           "bonds",
+    "wall contacts",     "gather + integrate", "walls, energy, events"};
 
 /// Wall time per stage, summed over steps; off unless `enabled`.
 struct StageProfile {
@@ -134,12 +135,12 @@ class StageClock {
 struct World {
   WorldSettings settings;
   ParticleStore particles;
-  std::vector<std::string> groupNames;      ///< group id -> name
+  std::vector<std::string> groupNames;          ///< group id -> name
   std::vector<LinearContactParams> contactLaw;  ///< [groupA * groupCount + groupB]
   std::vector<Wall> walls;
   std::vector<BoundaryMotion> boundaryMotions;  ///< boundaries driven by a velocity table
   BondStores bonds;
-  std::vector<std::string> bondKindNames;   ///< kind label -> name (e.g. "interface")
+  std::vector<std::string> bondKindNames;  ///< kind label -> name (e.g. "interface")
   ContactStore contacts;
   WallContactStore wallContacts;
   EnergyLedger energy;
@@ -159,9 +160,9 @@ struct World {
   std::vector<Vec2> wallDispAtRebuild;
   std::vector<SegmentRef> segments;
   CellGrid grid;
-  std::vector<ForceRecord> records;          ///< all interactions of the step
-  std::vector<std::uint32_t> incidenceStart; ///< CSR: records touching particle p
-  std::vector<std::uint32_t> incidence;      ///< (record << 1) | isJ
+  std::vector<ForceRecord> records;           ///< all interactions of the step
+  std::vector<std::uint32_t> incidenceStart;  ///< CSR: records touching particle p
+  std::vector<std::uint32_t> incidence;       ///< (record << 1) | isJ
   std::vector<Real> blockScratch;
   Real maxDispSq = 0;
   /// Box of the particles at the first step of this process (derived, not

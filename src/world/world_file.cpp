@@ -8,17 +8,17 @@
 // different layout refuses the file instead of misreading it).
 #include "world/world_file.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
 #include <type_traits>
-
-#include <fmt/format.h>
 
 namespace debond {
 
@@ -31,7 +31,8 @@ constexpr std::uint64_t kMaxBondKinds = 256;  // BondKindId is one byte
 
 std::uint64_t fnv1a(const char* data, std::size_t n) {
   std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<unsigned char>(data[k])) * 1099511628211ull;
+  for (std::size_t k = 0; k < n; ++k)
+    h = (h ^ static_cast<unsigned char>(data[k])) * 1099511628211ull;
   return h;
 }
 
@@ -68,8 +69,8 @@ void image(const LinearContactParams& v, char* out) {
 }
 void image(const EnergyLedger& v, char* out) {
   using E = EnergyLedger;
-  imageOf(v, out, &E::kinetic, &E::strain, &E::wallWork, &E::fixityWork, &E::bodyWork,
-          &E::damping, &E::friction, &E::softening, &E::initial, &E::contactFormation);
+  imageOf(v, out, &E::kinetic, &E::strain, &E::wallWork, &E::fixityWork, &E::bodyWork, &E::damping,
+          &E::friction, &E::softening, &E::initial, &E::contactFormation);
 }
 void image(const BondState& v, char* out) {
   using B = BondState;
@@ -150,7 +151,8 @@ class Reader {
       return;
     }
     a.resize(n);
-    if (n && take(n * sizeof(T))) std::memcpy(a.data(), m_in.data() + m_pos - n * sizeof(T), n * sizeof(T));
+    if (n && take(n * sizeof(T)))
+      std::memcpy(a.data(), m_in.data() + m_pos - n * sizeof(T), n * sizeof(T));
   }
   void text(std::string& s) {
     std::uint64_t n = 0;
@@ -169,8 +171,10 @@ class Reader {
     pod(n);
     if (!m_error.empty()) return;
     if (n > limit || n > (m_end - m_pos) / std::max<std::size_t>(minBytes, 1)) {
-      m_error = fmt::format("the {} count {} is impossible (at most {}, and the file holds at most "
-                            "{} more bytes)", what, n, limit, m_end - m_pos);
+      m_error = fmt::format(
+          "the {} count {} is impossible (at most {}, and the file holds at most "
+          "{} more bytes)",
+          what, n, limit, m_end - m_pos);
       n = 0;
     }
   }
@@ -292,9 +296,10 @@ void fields(IO& io, W& w) {
 /// Record sizes that must match between the writing and the reading build.
 std::vector<std::uint32_t> layoutSizes() {
   std::vector<std::uint32_t> sizes = {sizeof(WorldSettings), sizeof(LinearContactParams),
-                                      sizeof(EnergyLedger), sizeof(BondState),
+                                      sizeof(EnergyLedger),  sizeof(BondState),
                                       sizeof(VelocityPoint), sizeof(WallServo)};
-  forEachBondModel([&](auto tag) { sizes.push_back(sizeof(typename decltype(tag)::Model::Coeffs)); });
+  forEachBondModel(
+      [&](auto tag) { sizes.push_back(sizeof(typename decltype(tag)::Model::Coeffs)); });
   return sizes;
 }
 
@@ -313,16 +318,24 @@ std::string inconsistency(const World& w) {
   const std::size_t n = P.pos.size();
   if (n >= std::numeric_limits<std::uint32_t>::max())
     return fmt::format("{} particles, more than a 32-bit index can address", n);
-  const std::pair<const char*, std::size_t> sizes[] = {
-      {"velocity", P.vel.size()},          {"spin", P.spin.size()},
-      {"angle", P.angle.size()},           {"force", P.force.size()},
-      {"moment", P.moment.size()},         {"radius", P.radius.size()},
-      {"mass", P.mass.size()},             {"inertia", P.inertia.size()},
-      {"inverse mass", P.invMass.size()},  {"inverse inertia", P.invInertia.size()},
-      {"fixity", P.fixity.size()},         {"prescribed velocity", P.fixedVel.size()},
-      {"prescribed spin", P.fixedSpin.size()}, {"applied force", P.appliedForce.size()},
-      {"applied moment", P.appliedMoment.size()}, {"group", P.group.size()},
-      {"tag", P.tag.size()},               {"tag-to-index", P.tagToIndex.size()}};
+  const std::pair<const char*, std::size_t> sizes[] = {{"velocity", P.vel.size()},
+                                                       {"spin", P.spin.size()},
+                                                       {"angle", P.angle.size()},
+                                                       {"force", P.force.size()},
+                                                       {"moment", P.moment.size()},
+                                                       {"radius", P.radius.size()},
+                                                       {"mass", P.mass.size()},
+                                                       {"inertia", P.inertia.size()},
+                                                       {"inverse mass", P.invMass.size()},
+                                                       {"inverse inertia", P.invInertia.size()},
+                                                       {"fixity", P.fixity.size()},
+                                                       {"prescribed velocity", P.fixedVel.size()},
+                                                       {"prescribed spin", P.fixedSpin.size()},
+                                                       {"applied force", P.appliedForce.size()},
+                                                       {"applied moment", P.appliedMoment.size()},
+                                                       {"group", P.group.size()},
+                                                       {"tag", P.tag.size()},
+                                                       {"tag-to-index", P.tagToIndex.size()}};
   for (const auto& [name, size] : sizes)
     if (size != n)
       return fmt::format("particle arrays of different lengths ({} positions, {} {} entries)", n,
@@ -394,7 +407,8 @@ std::string inconsistency(const World& w) {
     if (C.pair[c].i >= n || C.pair[c].j >= n || C.pair[c].i >= C.pair[c].j)
       return fmt::format("contact {} joins particles {} and {} (of {})", c, C.pair[c].i,
                          C.pair[c].j, n);
-    else if (c > 0 && std::tie(C.pair[c - 1].i, C.pair[c - 1].j) >= std::tie(C.pair[c].i, C.pair[c].j))
+    else if (c > 0 &&
+             std::tie(C.pair[c - 1].i, C.pair[c - 1].j) >= std::tie(C.pair[c].i, C.pair[c].j))
       return fmt::format("the contacts are not sorted by particle pair (contact {})", c);
   const WallContactStore& WC = w.wallContacts;
   const std::size_t nw = WC.particle.size();
@@ -407,7 +421,8 @@ std::string inconsistency(const World& w) {
                          WC.particle[c], n, WC.segment[c], segments);
     else if (c > 0 && std::tie(WC.segment[c - 1], WC.particle[c - 1]) >=
                           std::tie(WC.segment[c], WC.particle[c]))
-      return fmt::format("the wall contacts are not sorted by segment and particle (contact {})", c);
+      return fmt::format("the wall contacts are not sorted by segment and particle (contact {})",
+                         c);
   for (std::size_t k = 0; k < w.boundaryMotions.size(); ++k) {
     const BoundaryMotion& m = w.boundaryMotions[k];
     for (std::size_t t = 0; t < m.tags.size(); ++t)
@@ -420,15 +435,18 @@ std::string inconsistency(const World& w) {
   if (!finite(w.time) || w.time < 0) return "the time is negative or not finite";
   if (!finite(w.dt) || w.dt < 0 || !finite(w.dtEstimate) || w.dtEstimate < 0)
     return "the time step or its estimate is negative or not finite";
-  if (!finite(w.maxDispSq) || w.maxDispSq < 0) return "the displacement since the last rebuild is not finite";
+  if (!finite(w.maxDispSq) || w.maxDispSq < 0)
+    return "the displacement since the last rebuild is not finite";
   if (w.posAtRebuild.size() != n)
-    return fmt::format("{} positions at the last rebuild for {} particles", w.posAtRebuild.size(), n);
+    return fmt::format("{} positions at the last rebuild for {} particles", w.posAtRebuild.size(),
+                       n);
   if (w.wallDispAtRebuild.size() != w.walls.size())
     return fmt::format("{} wall displacements at the last rebuild for {} walls",
                        w.wallDispAtRebuild.size(), w.walls.size());
   const WorldSettings& s = w.settings;
-  if (!(s.thickness > 0) || !finite(s.thickness) || !(s.timeStepSafety > 0 && s.timeStepSafety <= 1) ||
-      !(s.fixedTimeStep >= 0) || !finite(s.fixedTimeStep) || s.sortInterval < 0)
+  if (!(s.thickness > 0) || !finite(s.thickness) ||
+      !(s.timeStepSafety > 0 && s.timeStepSafety <= 1) || !(s.fixedTimeStep >= 0) ||
+      !finite(s.fixedTimeStep) || s.sortInterval < 0)
     return "the world settings are out of range (thickness, time step, sort interval)";
   return {};
 }
@@ -449,13 +467,17 @@ std::string encodeWorld(const World& w, const WorldFileExtra& extra) {
 
 std::string decodeWorld(const std::string& bytes, const std::string& source, World& w,
                         WorldFileExtra* extra) {
-  auto bad = [&](const std::string& why) { return fmt::format("{}: not a usable debond world file: {}", source, why); };
-  if (bytes.size() < sizeof(kMagic) + 4 + 8 || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+  auto bad = [&](const std::string& why) {
+    return fmt::format("{}: not a usable debond world file: {}", source, why);
+  };
+  if (bytes.size() < sizeof(kMagic) + 4 + 8 ||
+      std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
     return bad("it does not start with the debond world-file signature");
   std::uint32_t version = 0;
   std::memcpy(&version, bytes.data() + sizeof(kMagic), 4);
   if (version != kWorldFileVersion)
-    return bad(fmt::format("format version {}, this build reads version {}", version, kWorldFileVersion));
+    return bad(
+        fmt::format("format version {}, this build reads version {}", version, kWorldFileVersion));
   const std::size_t body = bytes.size() - 8;
   std::uint64_t stored = 0;
   std::memcpy(&stored, bytes.data() + body, 8);

@@ -11,6 +11,7 @@
 //   * the loading-rate study (Fig. 5): the moduli at 0.02 and 0.1 m/s agree
 //     within 2 %, as the paper found for v <= 0.1 m/s;
 //   * mistakes in a targets file come back as file:line diagnostics.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -18,8 +19,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include <fmt/format.h>
 
 #include "calibrate/material_file.h"
 #include "calibrate/search.h"
@@ -49,7 +48,8 @@ TEST(Calibration, GlassOnAShortStripReachesItsModulusAndPoissonRatio) {
   t.specimen.length = 200e-6;  // the shipped file calibrates on the 1 mm strip
   const auto t0 = std::chrono::steady_clock::now();
   const CalibrationOutcome out = calibrate(t);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(out.errors.empty()) << out.errors.front();
   EXPECT_TRUE(out.allMet());
   EXPECT_NEAR(out.final.modulus / 60e9, 1, 0.02);
@@ -70,8 +70,8 @@ TEST(Calibration, GlassOnAShortStripReachesItsModulusAndPoissonRatio) {
   fs::create_directories(dir / "paper");
   {
     std::ofstream(dir / "materials" / "glass.toml") << materialFileText(t, out, "debond test");
-    fs::copy_file(kSource + "/scenarios/paper/fibre-tension.toml", dir / "paper" / "fibre-tension.toml",
-                  fs::copy_options::overwrite_existing);
+    fs::copy_file(kSource + "/scenarios/paper/fibre-tension.toml",
+                  dir / "paper" / "fibre-tension.toml", fs::copy_options::overwrite_existing);
   }
   const ParseResult parsed = parseScenario((dir / "paper" / "fibre-tension.toml").string(), {});
   ASSERT_TRUE(parsed.scenario) << formatDiagnostic(parsed.errors.front());
@@ -122,13 +122,16 @@ TEST(Calibration, TargetsFileMistakesAreReportedWithFileLineAndSuggestion) {
   EXPECT_FALSE(p.targets);
   std::string all;
   for (const auto& d : p.errors) all += formatDiagnostic(d) + "\n";
-  EXPECT_NE(all.find(":7:1: targets.poison: unknown key 'poison' in [targets]; did you mean 'poisson'?"),
-            std::string::npos) << all;
+  EXPECT_NE(
+      all.find(":7:1: targets.poison: unknown key 'poison' in [targets]; did you mean 'poisson'?"),
+      std::string::npos)
+      << all;
   EXPECT_NE(all.find("targets.poisson: missing required key"), std::string::npos) << all;
   EXPECT_NE(all.find("specimen.length"), std::string::npos) << all;  // a pressure for a length
   EXPECT_NE(all.find("start.max_plastic_disp: key 'max_plastic_disp' does not apply to model "
                      "'parallel_bond'"),
-            std::string::npos) << all;
+            std::string::npos)
+      << all;
 }
 
 /// Stress at the first sample where a bond has yielded (unit: Pa), 0 if none.
@@ -161,11 +164,12 @@ TEST(Calibration, SofteningYieldScalesWithTheBondStrengths) {
   doubledOffset.yieldOffset = 2 * TensionCriteria{}.yieldOffset;
   const TensionResult b2 = analyseTension(b.samples, {}, doubledOffset);
   ASSERT_TRUE(a.hasYield && b.hasYield && b2.hasYield);
-  std::printf("yield %.4g -> %.4g MPa (x %.4f; fixed 0.2 %% offset: x %.4f), peak x %.4f, first "
-              "yield x %.4f\n",
-              a.yieldStress * 1e-6, b2.yieldStress * 1e-6, b2.yieldStress / a.yieldStress,
-              b.yieldStress / a.yieldStress, b.peakStress / a.peakStress,
-              firstYieldStress(b) / firstYieldStress(a));
+  std::printf(
+      "yield %.4g -> %.4g MPa (x %.4f; fixed 0.2 %% offset: x %.4f), peak x %.4f, first "
+      "yield x %.4f\n",
+      a.yieldStress * 1e-6, b2.yieldStress * 1e-6, b2.yieldStress / a.yieldStress,
+      b.yieldStress / a.yieldStress, b.peakStress / a.peakStress,
+      firstYieldStress(b) / firstYieldStress(a));
   EXPECT_NEAR(b2.yieldStress / a.yieldStress, 2, 0.06);
   EXPECT_NEAR(b2.yieldStrain / a.yieldStrain, 2, 0.06);
   EXPECT_NEAR(b.peakStress / a.peakStress, 2, 0.06);

@@ -114,13 +114,15 @@ TEST(TensionTest, HexagonalContactBondLatticeGivesTheLatticeModulusAndPoissonRat
     const Real modulus = 2 * std::sqrt(3.0) * kn * (kn + ks) / (t * (3 * kn + ks));
     const Real poisson = (kn - ks) / (3 * kn + ks);
     const Real measured = (wide.stiffness - narrow.stiffness) / (6 * std::sqrt(3.0) * kR * t);
-    std::printf("kn/ks = %g: E %.5g GPa (closed form %.5g, error %+.3f %%), nu %.5f and %.5f "
-                "(closed form %.5f)\n",
-                ratio, measured * 1e-9, modulus * 1e-9, 100 * (measured / modulus - 1),
-                narrow.poisson, wide.poisson, poisson);
+    std::printf(
+        "kn/ks = %g: E %.5g GPa (closed form %.5g, error %+.3f %%), nu %.5f and %.5f "
+        "(closed form %.5f)\n",
+        ratio, measured * 1e-9, modulus * 1e-9, 100 * (measured / modulus - 1), narrow.poisson,
+        wide.poisson, poisson);
     EXPECT_NEAR(measured / modulus, 1, 0.01) << "kn/ks = " << ratio;
     EXPECT_NEAR(wide.poisson, poisson, 0.01 * std::max(poisson, Real(0.1))) << "kn/ks = " << ratio;
-    EXPECT_NEAR(narrow.poisson, poisson, 0.01 * std::max(poisson, Real(0.1))) << "kn/ks = " << ratio;
+    EXPECT_NEAR(narrow.poisson, poisson, 0.01 * std::max(poisson, Real(0.1)))
+        << "kn/ks = " << ratio;
   }
 }
 
@@ -168,9 +170,13 @@ std::vector<TensionSample> bilinearRecord(Real modulus, Real yield, Real plateau
     q.strain = 1e-5 * k;
     const Real eps = q.strain;
     const Real ey = yield / modulus;
-    if (eps <= ey) q.stress = modulus * eps;
-    else if (eps <= plateauEnd) q.stress = yield * (1 + 0.01 * (eps - ey) / (plateauEnd - ey));
-    else q.stress = std::max(Real(0), 1.01 * yield * (1 - (eps - plateauEnd) / (failEnd - plateauEnd)));
+    if (eps <= ey)
+      q.stress = modulus * eps;
+    else if (eps <= plateauEnd)
+      q.stress = yield * (1 + 0.01 * (eps - ey) / (plateauEnd - ey));
+    else
+      q.stress =
+          std::max(Real(0), 1.01 * yield * (1 - (eps - plateauEnd) / (failEnd - plateauEnd)));
     q.axialStrainMiddle = eps;
     q.lateralStrain = -0.3 * eps;
     s.push_back(q);

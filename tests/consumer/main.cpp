@@ -7,11 +7,11 @@
 // kn * overlap (the velocity change of each disc is kn * overlap * dt / m),
 // and the total momentum stays zero. With a scenario file as argument it
 // also parses it. Exit 0 when all holds, 1 otherwise.
-#include <cmath>
-#include <cstdio>
-
 #include <debond/scenario/parse.h>
 #include <debond/world/world.h>
+
+#include <cmath>
+#include <cstdio>
 
 int main(int argc, char** argv) {
   using namespace debond;

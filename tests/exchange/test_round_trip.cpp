@@ -6,12 +6,12 @@
 // same world: the same particles by tag, the same bonds, and the same forces
 // over the first steps. And what set-up refuses in a list, at its file and line.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "scenario/parse.h"
 #include "setup/build_world.h"
@@ -105,8 +105,8 @@ class Exchange : public ::testing::Test {
  protected:
   void SetUp() override {
     const char* test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir = fs::temp_directory_path() /
-          ("debond-exchange-" + std::to_string(::getpid()) + "-" + test);
+    dir =
+        fs::temp_directory_path() / ("debond-exchange-" + std::to_string(::getpid()) + "-" + test);
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
@@ -160,8 +160,8 @@ TEST_F(Exchange, RoundTripGivesTheSameWorldAndForces) {
   ASSERT_GT(rows.bonds.size(), 100u);
   write("particles.csv", formatParticlesCsv(rows.particles));
   write("bonds.csv", formatBondsCsv(rows.bonds));
-  BuildResult b = build("imported.toml",
-                        csvScenario("particles = \"particles.csv\"\nbonds = \"bonds.csv\"\n"));
+  BuildResult b =
+      build("imported.toml", csvScenario("particles = \"particles.csv\"\nbonds = \"bonds.csv\"\n"));
   ASSERT_TRUE(b.errors.empty());
 
   const World& A = a.world;
@@ -274,12 +274,14 @@ TEST_F(Exchange, RefusesABondThatNoRuleMakes) {
   write("particles.csv", kFew);
   // No rule of kind "glue"; a rule of kind "matrix" for fibre-matrix neither.
   write("bonds.csv", "tag_i,tag_j,kind\n1,2,matrix\n0,1,glue\n2,0,matrix\n");
-  BuildResult b = build("s.toml", csvScenario("particles = \"particles.csv\"\nbonds = "
-                                              "\"bonds.csv\"\n"),
+  BuildResult b = build("s.toml",
+                        csvScenario("particles = \"particles.csv\"\nbonds = "
+                                    "\"bonds.csv\"\n"),
                         true);
   EXPECT_TRUE(anyHas(b, "bonds.csv:3: column 'kind': no [[bonds.rule]] of kind 'glue'")) << all(b);
-  EXPECT_TRUE(anyHas(b, "bonds.csv:4: column 'kind': no [[bonds.rule]] of kind 'matrix' bonds "
-                        "groups 'matrix' and 'fibre'"))
+  EXPECT_TRUE(anyHas(b,
+                     "bonds.csv:4: column 'kind': no [[bonds.rule]] of kind 'matrix' bonds "
+                     "groups 'matrix' and 'fibre'"))
       << all(b);
   EXPECT_EQ(b.errors.size(), 2u) << all(b);
   // A model that is not the rule's.
@@ -300,8 +302,9 @@ TEST_F(Exchange, ParserRefusesGroupRegionsAndMissingFiles) {
                "1] }\n");
   BuildResult b = build("s.toml", text, true);
   EXPECT_TRUE(anyHas(b, "s.toml:6:")) << all(b);
-  EXPECT_TRUE(anyHas(b, "group[0].region: key 'region' does not apply with specimen.kind = "
-                        "\"csv\""))
+  EXPECT_TRUE(anyHas(b,
+                     "group[0].region: key 'region' does not apply with specimen.kind = "
+                     "\"csv\""))
       << all(b);
   b = build("s.toml", csvScenario("particles = \"none.csv\"\n"), true);
   EXPECT_TRUE(anyHas(b, "specimen.particles: specimen file")) << all(b);

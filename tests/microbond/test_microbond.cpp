@@ -60,8 +60,10 @@ TEST(Microbond, CuttingForceRisesAndDamageStartsOutsideTheFibre) {
   const Loading& load = b.loading;
   ASSERT_GE(load.bladeWall, 0);
   std::vector<Vec2> start(w.particles.size());
-  for (std::size_t p = 0; p < w.particles.size(); ++p) start[w.particles.tag[p]] = w.particles.pos[p];
-  const int fibre = kindOf(w, "fibre"), matrix = kindOf(w, "matrix"), interface = kindOf(w, "interface");
+  for (std::size_t p = 0; p < w.particles.size(); ++p)
+    start[w.particles.tag[p]] = w.particles.pos[p];
+  const int fibre = kindOf(w, "fibre"), matrix = kindOf(w, "matrix"),
+            interface = kindOf(w, "interface");
   ASSERT_GE(fibre, 0);
   EXPECT_EQ(loadingForce(w, load).x, 0);
   bool firstDamageSeen = false;

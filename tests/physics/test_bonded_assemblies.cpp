@@ -28,9 +28,9 @@
 namespace debond {
 namespace {
 
-constexpr Real kR = 1e-5;     // disc radius (m)
-constexpr Real kRho = 2500;   // density (kg/m^3)
-constexpr Real kT = 1;        // thickness (m), the engine's default
+constexpr Real kR = 1e-5;    // disc radius (m)
+constexpr Real kRho = 2500;  // density (kg/m^3)
+constexpr Real kT = 1;       // thickness (m), the engine's default
 constexpr std::uint8_t kFixAll = kFixVx | kFixVy | kFixSpin;
 
 template <class M>
@@ -51,8 +51,7 @@ World discRow(std::size_t n, const LinearContactParams& law) {
   World w;
   w.group("disc");
   w.setContactLawAll(law);
-  for (std::size_t k = 0; k < n; ++k)
-    w.particles.add({2 * kR * Real(k), 0}, kR, kRho, kT, 0);
+  for (std::size_t k = 0; k < n; ++k) w.particles.add({2 * kR * Real(k), 0}, kR, kRho, kT, 0);
   return w;
 }
 
@@ -96,9 +95,9 @@ ParallelBond::Params glassBond(Real sigmaC = 1e12, Real tauC = 1e12) {
   pb.shearStrength = tauC;
   return pb;
 }
-constexpr Real kKnb = 60e9 / (2 * kR);  // kn_b of glassBond (Pa/m)
-constexpr Real kKsb = kKnb / 2;         // ks_b of glassBond (Pa/m)
-constexpr Real kArea = 2 * kR * kT;                        // A = 2 Rb t, Rb = R
+constexpr Real kKnb = 60e9 / (2 * kR);                      // kn_b of glassBond (Pa/m)
+constexpr Real kKsb = kKnb / 2;                             // ks_b of glassBond (Pa/m)
+constexpr Real kArea = 2 * kR * kT;                         // A = 2 Rb t, Rb = R
 constexpr Real kInertia = (2.0 / 3.0) * kR * kR * kR * kT;  // J = (2/3) Rb^3 t
 
 // ---------------------------------------------------------------------------
@@ -157,10 +156,11 @@ TEST(ParallelBondBeam, CantileverDeflectsAsEulerBernoulliPlusShear) {
   const Real deflection = w.particles.pos[tip].y;
   const Real rotation = w.particles.angle[tip];
   const Real rotationEB = load * length * length / (2 * ei);
-  std::printf("[ cantilever ] tip deflection %.6e m, Euler-Bernoulli + shear %.6e m (error %+.4f %%);"
-              " tip rotation %.6e rad vs %.6e (error %+.4f %%)\n",
-              deflection, bending + shear, 100 * (deflection / (bending + shear) - 1), rotation,
-              rotationEB, 100 * (rotation / rotationEB - 1));
+  std::printf(
+      "[ cantilever ] tip deflection %.6e m, Euler-Bernoulli + shear %.6e m (error %+.4f %%);"
+      " tip rotation %.6e rad vs %.6e (error %+.4f %%)\n",
+      deflection, bending + shear, 100 * (deflection / (bending + shear) - 1), rotation, rotationEB,
+      100 * (rotation / rotationEB - 1));
   EXPECT_NEAR(deflection / (bending + shear), 1, 0.02);
   EXPECT_NEAR(rotation / rotationEB, 1, 0.02);
   EXPECT_LT(std::abs(w.particles.pos[tip].x - 2 * kR * n), 1e-3 * deflection) << "no axial stretch";
@@ -171,8 +171,8 @@ TEST(ParallelBondBeam, CantileverDeflectsAsEulerBernoulliPlusShear) {
   EXPECT_NEAR(e.bodyWork / (load * deflection), 1, 1e-6);
   EXPECT_NEAR(e.strain / (0.5 * load * deflection), 1, 0.01);
   EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.bodyWork)
-      << "body " << e.bodyWork << " strain " << e.strain << " damping " << e.damping
-      << " kinetic " << e.kinetic << " fixity " << e.fixityWork;
+      << "body " << e.bodyWork << " strain " << e.strain << " damping " << e.damping << " kinetic "
+      << e.kinetic << " fixity " << e.fixityWork;
 }
 
 /// Axial extension of an n-bond bar loaded at its free end by `load` (N, > 0 pulls).
@@ -184,7 +184,8 @@ Real barExtension(std::size_t discs, Real load, Real contactKn) {
   w.particles.appliedForce[end] = {load, 0};
   w.settings.localDamping = 0.7;
   EXPECT_TRUE(initialize(w).empty());
-  relaxToStatic(w, [&](const World& x) { return x.particles.pos[end].x; }, 1000);
+  relaxToStatic(
+      w, [&](const World& x) { return x.particles.pos[end].x; }, 1000);
   return w.particles.pos[end].x - 2 * kR * Real(discs - 1);
 }
 
@@ -196,8 +197,9 @@ TEST(ParallelBondBar, AxialStiffnessIsTheBondSpringsInSeries) {
   const Real contactKn = 0.5 * kKnb * kArea;
   const Real stretch = barExtension(kDiscs, load, contactKn);
   const Real expected = load * (kDiscs - 1) / (kKnb * kArea);
-  std::printf("[ axial bar  ] tension: extension %.6e m, springs in series %.6e m (error %+.5f %%)\n",
-              stretch, expected, 100 * (stretch / expected - 1));
+  std::printf(
+      "[ axial bar  ] tension: extension %.6e m, springs in series %.6e m (error %+.5f %%)\n",
+      stretch, expected, 100 * (stretch / expected - 1));
   EXPECT_NEAR(stretch / expected, 1, 0.01);
 }
 
@@ -209,8 +211,9 @@ TEST(ParallelBondBar, CompressionAddsTheContactSpringBesideEachBond) {
   const Real contactKn = 0.5 * kKnb * kArea;
   const Real shortening = barExtension(kDiscs, load, contactKn);
   const Real expected = load * (kDiscs - 1) / (kKnb * kArea + contactKn);
-  std::printf("[ axial bar  ] compression: %.6e m, bond + contact in parallel %.6e m (error %+.5f %%)\n",
-              shortening, expected, 100 * (shortening / expected - 1));
+  std::printf(
+      "[ axial bar  ] compression: %.6e m, bond + contact in parallel %.6e m (error %+.5f %%)\n",
+      shortening, expected, 100 * (shortening / expected - 1));
   EXPECT_NEAR(shortening / expected, 1, 0.01);
 }
 
@@ -271,9 +274,10 @@ TEST(ParallelBondBreakage, BreaksInTensionWhenSigmaReachesSigmaC) {
   const BeforeBreak b = driveToBreak<ParallelBond>(w, 2 * steps);
   ASSERT_TRUE(b.broke);
   const Real sigma = -b.bond.normal / kArea;
-  std::printf("[ pb tension ] sigma before break %.6e Pa vs sigma_c %.6e (error %+.4f %%), "
-              "opening %.6e m vs %.6e m\n",
-              sigma, sigmaC, 100 * (sigma / sigmaC - 1), b.opening, openingAtBreak);
+  std::printf(
+      "[ pb tension ] sigma before break %.6e Pa vs sigma_c %.6e (error %+.4f %%), "
+      "opening %.6e m vs %.6e m\n",
+      sigma, sigmaC, 100 * (sigma / sigmaC - 1), b.opening, openingAtBreak);
   EXPECT_NEAR(sigma / sigmaC, 1, 0.01);
   EXPECT_NEAR(b.opening / openingAtBreak, 1, 0.01);
   // The engine hands the bond force to the disc: F_1 = -kn_b A u along x.
@@ -304,9 +308,10 @@ TEST(ParallelBondBreakage, BreaksWhenTensionPlusMomentTermReachesSigmaC) {
     const BeforeBreak b = driveToBreak<ParallelBond>(w, 2 * steps);
     ASSERT_TRUE(b.broke) << "tension share " << tensionShare;
     const Real sigma = kKnb * (b.opening + b.rotation * kR);
-    std::printf("[ pb bending ] tension share %.1f: kn_b (u + theta R) before break %.6e Pa vs "
-                "sigma_c (error %+.4f %%)\n",
-                tensionShare, sigma, 100 * (sigma / sigmaC - 1));
+    std::printf(
+        "[ pb bending ] tension share %.1f: kn_b (u + theta R) before break %.6e Pa vs "
+        "sigma_c (error %+.4f %%)\n",
+        tensionShare, sigma, 100 * (sigma / sigmaC - 1));
     EXPECT_NEAR(sigma / sigmaC, 1, 0.01) << "tension share " << tensionShare;
     EXPECT_NEAR(std::abs(b.bond.moment) / (kKnb * kInertia * b.rotation), 1, 1e-6);
     if (tensionShare > 0) {
@@ -326,9 +331,10 @@ TEST(ParallelBondBreakage, BreaksInShearWhenTauReachesTauC) {
   const BeforeBreak b = driveToBreak<ParallelBond>(w, 2 * steps);
   ASSERT_TRUE(b.broke);
   const Real tau = std::abs(b.bond.shear) / kArea;
-  std::printf("[ pb shear   ] tau before break %.6e Pa vs tau_c %.6e (error %+.4f %%), "
-              "slide %.6e m vs %.6e m\n",
-              tau, tauC, 100 * (tau / tauC - 1), b.sliding, slideAtBreak);
+  std::printf(
+      "[ pb shear   ] tau before break %.6e Pa vs tau_c %.6e (error %+.4f %%), "
+      "slide %.6e m vs %.6e m\n",
+      tau, tauC, 100 * (tau / tauC - 1), b.sliding, slideAtBreak);
   EXPECT_NEAR(tau / tauC, 1, 0.01);
   EXPECT_NEAR(b.sliding / slideAtBreak, 1, 0.01);
   EXPECT_NEAR(std::abs(b.forceOnJ.y) / (kKsb * kArea * b.sliding), 1, 1e-3);
@@ -470,9 +476,9 @@ TEST(SofteningBondBlock, PulledApartBalancesEnergyAndDissipatesGAPerBrokenBond) 
   SofteningBond::Params sb;
   sb.normalStiffness = 1e10;  // N/m
   sb.stiffnessRatio = 2;
-  sb.tensileStress = 5e6;     // Pa: Fnc = sigma_c A = 100 N
+  sb.tensileStress = 5e6;  // Pa: Fnc = sigma_c A = 100 N
   sb.shearStress = 5e6;
-  sb.fractureEnergy = 0.5;    // J/m^2: Up_max = 2 G / sigma_c = 2e-7 m
+  sb.fractureEnergy = 0.5;  // J/m^2: Up_max = 2 G / sigma_c = 2e-7 m
   const Real area = 2 * kR * kT;
   const Real gA = sb.fractureEnergy * area;
   ASSERT_EQ(bondTouching(w, sb), std::size_t(kRows * (kCols - 1) + (kRows - 1) * kCols));
@@ -519,12 +525,13 @@ TEST(SofteningBondBlock, PulledApartBalancesEnergyAndDissipatesGAPerBrokenBond) 
     EXPECT_GT(std::abs(d.x), 100 * std::abs(d.y)) << "only horizontal bonds break";
     EXPECT_NEAR(B.state[b].dissipated / gA, 1, 0.02) << "bond " << b;
   }
-  std::printf("[ softening  ] %zu bonds broken; softening %.6e J vs %zu G A = %.6e J (error %+.3f %%);"
-              " final imbalance %.3e of the boundary work %.6e J (strain %.3e, kinetic %.3e, "
-              "damping %.3e); worst imbalance while pulled %.3e, largest strain share %.3f\n",
-              broken, e.softening, broken, broken * gA, 100 * (e.softening / (broken * gA) - 1),
-              e.imbalance() / e.fixityWork, e.fixityWork, e.strain, e.kinetic, e.damping,
-              worstImbalance, mostStrain);
+  std::printf(
+      "[ softening  ] %zu bonds broken; softening %.6e J vs %zu G A = %.6e J (error %+.3f %%);"
+      " final imbalance %.3e of the boundary work %.6e J (strain %.3e, kinetic %.3e, "
+      "damping %.3e); worst imbalance while pulled %.3e, largest strain share %.3f\n",
+      broken, e.softening, broken, broken * gA, 100 * (e.softening / (broken * gA) - 1),
+      e.imbalance() / e.fixityWork, e.fixityWork, e.strain, e.kinetic, e.damping, worstImbalance,
+      mostStrain);
   ASSERT_GE(broken, std::size_t(kRows)) << "the block must be cut through";
   EXPECT_NEAR(e.softening / (Real(broken) * gA), 1, 0.03);
   EXPECT_GT(e.fixityWork, 0);

@@ -81,7 +81,7 @@ World discOnWall(Real theta, Real mu, bool spinFixed) {
   none.normalStiffness = 1e6;
   w.setContactLawAll(none);
   const Vec2 d{std::cos(theta), -std::sin(theta)};  // downhill to the right
-  const Vec2 n{std::sin(theta), std::cos(theta)};    // wall normal, up
+  const Vec2 n{std::sin(theta), std::cos(theta)};   // wall normal, up
   Wall wall;
   wall.name = "floor";
   wall.points = {-2.0 * d, 2.0 * d};
@@ -157,7 +157,8 @@ TEST(LinearContact, InclineSticksBelowFrictionAngleAndSlidesAbove) {
       EXPECT_LT(std::abs(s), 3 * elastic);
     } else {
       const Real a = kG * (std::sin(theta) - mu * std::cos(theta));
-      std::printf("measured: above atan(mu): slide / (a t^2 / 2) - 1 = %.2e\n", s / (0.5 * a * 0.16) - 1);
+      std::printf("measured: above atan(mu): slide / (a t^2 / 2) - 1 = %.2e\n",
+                  s / (0.5 * a * 0.16) - 1);
       EXPECT_NEAR(s, 0.5 * a * 0.16, 0.02 * 0.5 * a * 0.16);
     }
   }
@@ -192,8 +193,8 @@ TEST(EnergyLedger, DampedGranularCompressionBalances) {
   ASSERT_GT(e.friction, 0);
   std::printf("measured: energy imbalance / wall work = %.2e\n", e.imbalance() / e.wallWork);
   EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.wallWork)
-      << "wall " << e.wallWork << " kinetic " << e.kinetic << " strain " << e.strain
-      << " damping " << e.damping << " friction " << e.friction;
+      << "wall " << e.wallWork << " kinetic " << e.kinetic << " strain " << e.strain << " damping "
+      << e.damping << " friction " << e.friction;
 }
 
 TEST(BlowUp, AbsurdFixedTimeStepStopsWithAMessage) {

@@ -136,8 +136,8 @@ TEST(WallMotion, EnergyBalanceClosesWithTableDrivenWalls) {
   ASSERT_GT(e.strain, 0.05 * e.wallWork) << "the packing must be loaded, not just pushed";
   std::printf("measured: energy imbalance / wall work = %.2e\n", e.imbalance() / e.wallWork);
   EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.wallWork)
-      << "wall " << e.wallWork << " kinetic " << e.kinetic << " strain " << e.strain
-      << " damping " << e.damping << " friction " << e.friction;
+      << "wall " << e.wallWork << " kinetic " << e.kinetic << " strain " << e.strain << " damping "
+      << e.damping << " friction " << e.friction;
 }
 
 }  // namespace

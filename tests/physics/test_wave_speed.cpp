@@ -27,8 +27,8 @@
 namespace debond {
 namespace {
 
-constexpr Real kR = 1e-6;        // lattice disc radius (m)
-constexpr Real kBulk = 1200;     // requested bulk density (kg/m^3)
+constexpr Real kR = 1e-6;     // lattice disc radius (m)
+constexpr Real kBulk = 1200;  // requested bulk density (kg/m^3)
 
 const bool kOneThread = [] {
   omp_set_num_threads(1);
@@ -65,8 +65,10 @@ ScenarioDef latticeBar(int rows, int columns, const MaterialDef& material) {
 MaterialDef barMaterial(bool bulk) {
   MaterialDef m;
   m.name = "bar";
-  if (bulk) m.bulkDensity = kBulk;
-  else m.density = kBulk;
+  if (bulk)
+    m.bulkDensity = kBulk;
+  else
+    m.density = kBulk;
   m.contactStiffness = 1e9;
   m.stiffnessRatio = 2;
   return m;
@@ -165,10 +167,10 @@ TEST(WaveSpeed, BarWaveTravelsAtSqrtOfModulusOverTheGivenBulkDensity) {
   const Real modulus = staticModulus(bar);
   const Wave wave = stepWave(bar);
   const Real expected = std::sqrt(modulus / kBulk);
-  std::printf("E %.5g GPa, bulk density %.6g kg/m^3, wave %.5g m/s, sqrt(E / rho_bulk) %.5g m/s "
-              "(%+.2f %%)\n",
-              modulus * 1e-9, wave.bulkDensity, wave.speed, expected,
-              100 * (wave.speed / expected - 1));
+  std::printf(
+      "E %.5g GPa, bulk density %.6g kg/m^3, wave %.5g m/s, sqrt(E / rho_bulk) %.5g m/s "
+      "(%+.2f %%)\n",
+      modulus * 1e-9, wave.bulkDensity, wave.speed, expected, 100 * (wave.speed / expected - 1));
   EXPECT_NEAR(wave.bulkDensity / kBulk, 1, 1e-12);
   EXPECT_NEAR(wave.speed / expected, 1, 0.03);
 }
@@ -188,11 +190,12 @@ TEST(WaveSpeed, DiscDensityMakesTheBarLighterByItsPorosityAndTheWaveFaster) {
   EXPECT_GT(g.solidFraction, 0.8);
   const Real modulus = staticModulus(bar);
   const Wave wave = stepWave(bar);
-  std::printf("solid fraction %.4f, bulk density %.6g kg/m^3, wave %.5g m/s: %+.2f %% against "
-              "sqrt(E / rho_bulk), %+.2f %% against sqrt(E / density)\n",
-              g.solidFraction, g.bulkDensity, wave.speed,
-              100 * (wave.speed / std::sqrt(modulus / g.bulkDensity) - 1),
-              100 * (wave.speed / std::sqrt(modulus / kBulk) - 1));
+  std::printf(
+      "solid fraction %.4f, bulk density %.6g kg/m^3, wave %.5g m/s: %+.2f %% against "
+      "sqrt(E / rho_bulk), %+.2f %% against sqrt(E / density)\n",
+      g.solidFraction, g.bulkDensity, wave.speed,
+      100 * (wave.speed / std::sqrt(modulus / g.bulkDensity) - 1),
+      100 * (wave.speed / std::sqrt(modulus / kBulk) - 1));
   EXPECT_NEAR(wave.bulkDensity / g.bulkDensity, 1, 1e-12);
   EXPECT_NEAR(wave.speed / std::sqrt(modulus / g.bulkDensity), 1, 0.03);
   EXPECT_GT(wave.speed / std::sqrt(modulus / kBulk), 1.03);

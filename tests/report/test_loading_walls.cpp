@@ -15,10 +15,10 @@
 namespace debond {
 namespace {
 
-constexpr Real kR = 1e-3;     // disc radius (m)
-constexpr Real kKn = 1e6;     // wall contact stiffness (N/m)
-constexpr Real kGap = 2e-6;   // top platen starts this far above the disc (m)
-constexpr Real kSpeed = 2e-5; // top platen speed (m/s)
+constexpr Real kR = 1e-3;      // disc radius (m)
+constexpr Real kKn = 1e6;      // wall contact stiffness (N/m)
+constexpr Real kGap = 2e-6;    // top platen starts this far above the disc (m)
+constexpr Real kSpeed = 2e-5;  // top platen speed (m/s)
 
 /// A disc of radius R at the origin resting on a bottom platen (y = -R),
 /// a top platen kGap above it moving down.
@@ -86,7 +86,8 @@ TEST(LoadingWall, PlatenForcesAreEqualAndOppositeAndMatchTheSeriesSpringClosedFo
   EXPECT_NEAR(row[column(cols, "wall_top_disp_m")], -top.displacement.y, 1e-15);
   EXPECT_EQ(row[column(cols, "wall_bottom_disp_m")], 0);  // at rest
   EXPECT_EQ(row[column(cols, "force_x_N")], f.x);
-  EXPECT_NEAR(row[column(cols, "force_x_N")], -row[column(cols, "wall_bottom_fy_N")], 1e-3 * expected);
+  EXPECT_NEAR(row[column(cols, "force_x_N")], -row[column(cols, "wall_bottom_fy_N")],
+              1e-3 * expected);
   EXPECT_EQ(row[column(cols, "disp_m")], row[column(cols, "wall_top_disp_m")]);
 }
 

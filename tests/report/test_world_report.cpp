@@ -3,9 +3,8 @@
 //
 // What a run shows of a World: bond states as dots at the right places in
 // the picture, and the per-disc average stress written to ParaView.
-#include <gtest/gtest.h>
-
 #include <cairo.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
@@ -47,8 +46,8 @@ Pixel pixelAt(cairo_surface_t* s, int x, int y) {
   const unsigned char* data = cairo_image_surface_get_data(s);
   const int stride = cairo_image_surface_get_stride(s);
   const auto* px = reinterpret_cast<const std::uint32_t*>(data + y * stride) + x;
-  return {static_cast<unsigned char>((*px >> 16) & 0xff), static_cast<unsigned char>((*px >> 8) & 0xff),
-          static_cast<unsigned char>(*px & 0xff)};
+  return {static_cast<unsigned char>((*px >> 16) & 0xff),
+          static_cast<unsigned char>((*px >> 8) & 0xff), static_cast<unsigned char>(*px & 0xff)};
 }
 
 TEST(WorldPicture, YieldedBondIsABlackDotAndBrokenBondARedDotAtTheirContactPoints) {

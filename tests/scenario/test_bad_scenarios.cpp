@@ -22,10 +22,10 @@ namespace {
 const std::string kBadDir = std::string(DEBOND_SCENARIO_TEST_DIR) + "/bad/";
 
 struct BadCase {
-  const char* file;      ///< under bad/, without ".toml"
-  int line;              ///< expected line of the diagnostic
-  const char* key;       ///< expected key path ("" for syntax errors)
-  const char* fragment;  ///< expected part of the message
+  const char* file;              ///< under bad/, without ".toml"
+  int line;                      ///< expected line of the diagnostic
+  const char* key;               ///< expected key path ("" for syntax errors)
+  const char* fragment;          ///< expected part of the message
   const char* inFile = nullptr;  ///< file the diagnostic is in, if not `file` (under bad/)
   std::size_t count = 1;         ///< number of diagnostics expected
 };
@@ -95,14 +95,16 @@ const BadCase kCases[] = {
     {"region_key_elsewhere", 5, "group[1].region.center",
      "key 'center' does not apply to shape 'rectangle'"},
     {"unknown_shape", 4, "specimen.region.shape", "'circle' is not one of"},
-    {"rule_region_inverted", 10, "bonds.rule[0].region.max", "must be above and to the right of min"},
+    {"rule_region_inverted", 10, "bonds.rule[0].region.max",
+     "must be above and to the right of min"},
     {"semi_axes_zero", 5, "group[1].region.semi_axes", "must both be > 0"},
     {"half_unknown", 5, "group[1].region.half", "'left' is not one of 'upper' or 'lower'"},
     {"difference_one_part", 4, "specimen.region.parts", "a difference needs at least 2 parts"},
     {"kind_key_elsewhere", 6, "specimen.porosity", "does not apply to specimen kind 'square'"},
     {"specimen_file_missing", 3, "specimen.file", "does not exist"},
     {"file_specimen_thickness", 4, "world.thickness",
-     "key 'world.thickness' has no effect with specimen.kind = \"file\": the saved specimen fixes it"},
+     "key 'world.thickness' has no effect with specimen.kind = \"file\": the saved specimen fixes "
+     "it"},
     {"file_specimen_material", 5, "material",
      "key 'material' has no effect with specimen.kind = \"file\": the saved specimen fixes it"},
     {"file_specimen_bonds", 5, "bonds", "key 'bonds' has no effect with specimen.kind = \"file\""},
@@ -142,7 +144,8 @@ TEST_P(ScenarioBadFile, ReportsTheMistakeWhereItIs) {
   std::string all;
   for (const Diagnostic& d : r.errors) all += "  " + formatDiagnostic(d) + "\n";
   EXPECT_EQ(r.errors.size(), c.count) << all;
-  const std::string expectedFile = kBadDir + (c.inFile ? c.inFile : (std::string(c.file) + ".toml"));
+  const std::string expectedFile =
+      kBadDir + (c.inFile ? c.inFile : (std::string(c.file) + ".toml"));
   const bool found = std::any_of(r.errors.begin(), r.errors.end(), [&](const Diagnostic& d) {
     return std::filesystem::path(d.file).lexically_normal() ==
                std::filesystem::path(expectedFile).lexically_normal() &&
@@ -150,7 +153,8 @@ TEST_P(ScenarioBadFile, ReportsTheMistakeWhereItIs) {
            d.message.find(c.fragment) != std::string::npos;
   });
   EXPECT_TRUE(found) << "expected " << expectedFile << ":" << c.line << ": " << c.key << ": ..."
-                     << c.fragment << "...\ngot:\n" << all;
+                     << c.fragment << "...\ngot:\n"
+                     << all;
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ScenarioBadFile, ::testing::ValuesIn(kCases),
@@ -172,13 +176,15 @@ TEST_P(ScenarioBadBuild, ReportsTheMistakeWhereItIs) {
   EXPECT_EQ(built.errors.size(), c.count) << all;
   // "file:line:column: key: message", as the parser writes its diagnostics.
   const std::string where = path + ":" + std::to_string(c.line) + ":";
-  const bool found = std::any_of(built.errors.begin(), built.errors.end(), [&](const std::string& e) {
-    const std::size_t key = e.find(": " + std::string(c.key) + ": ");
-    return e.starts_with(where) && key != std::string::npos && key > where.size() &&
-           e.find(c.fragment, key) != std::string::npos;
-  });
+  const bool found =
+      std::any_of(built.errors.begin(), built.errors.end(), [&](const std::string& e) {
+        const std::size_t key = e.find(": " + std::string(c.key) + ": ");
+        return e.starts_with(where) && key != std::string::npos && key > where.size() &&
+               e.find(c.fragment, key) != std::string::npos;
+      });
   EXPECT_TRUE(found) << "expected " << where << "<column>: " << c.key << ": ..." << c.fragment
-                     << "...\ngot:\n" << all;
+                     << "...\ngot:\n"
+                     << all;
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ScenarioBadBuild, ::testing::ValuesIn(kBuildCases),

@@ -22,10 +22,9 @@ namespace fs = std::filesystem;
 class ScenarioFileSpecimen : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_dir = fs::temp_directory_path() / ("debond_file_specimen_" + std::to_string(::getpid()) +
-                                         "_" + ::testing::UnitTest::GetInstance()
-                                                   ->current_test_info()
-                                                   ->name());
+    m_dir = fs::temp_directory_path() /
+            ("debond_file_specimen_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(m_dir);
     // 10 um x 10 um of 1 um discs on a square lattice: 5 x 5 = 25 discs,
     // the lower 2 rows (centres at y = 1, 3 um) in group "a".

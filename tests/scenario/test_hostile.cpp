@@ -103,18 +103,18 @@ TEST(ScenarioHostile, DeepNestingIsRefusedBeforeParsing) {
 TEST(ScenarioHostile, KeysAndStringsWithinTheLimitsAreNotRefused) {
   ScratchDir dir;
   // 64 parts is allowed; dots, brackets and '#' inside strings do not count.
-  const std::string path = dir.write(
-      "ok.toml", repeat("a.", 63) + "a = 1\n" + "s = \"" + repeat("x.[{#", 1000) +
-                     "\\\"\"\nt = '''\n" + repeat("[.", 1000) + "\n'''\nu = " +
-                     repeat("[", 100) + repeat("]", 100) + "\n");
+  const std::string path =
+      dir.write("ok.toml", repeat("a.", 63) + "a = 1\n" + "s = \"" + repeat("x.[{#", 1000) +
+                               "\\\"\"\nt = '''\n" + repeat("[.", 1000) +
+                               "\n'''\nu = " + repeat("[", 100) + repeat("]", 100) + "\n");
   const ParseResult r = parseScenario(path, {});
   for (const Diagnostic& d : r.errors) {
     EXPECT_EQ(d.message.find("more than 64 parts"), std::string::npos) << allErrors(r);
     EXPECT_EQ(d.message.find("nest deeper"), std::string::npos) << allErrors(r);
   }
-  EXPECT_TRUE(std::any_of(r.errors.begin(), r.errors.end(),
-                          [](const Diagnostic& d) { return d.key == "a"; }))
-      << allErrors(r);  // the deep key reached the validation: unknown key 'a'
+  EXPECT_TRUE(std::any_of(r.errors.begin(), r.errors.end(), [](const Diagnostic& d) {
+    return d.key == "a";
+  })) << allErrors(r);  // the deep key reached the validation: unknown key 'a'
 }
 
 TEST(ScenarioHostile, DeepOverrideIsRefused) {
@@ -139,13 +139,14 @@ TEST(ScenarioHostile, DeviceAsScenarioIsRefused) {
 TEST(ScenarioHostile, FifoIncludeIsRefusedAtTheInclude) {
   ScratchDir dir;
   ASSERT_EQ(::mkfifo((dir.path() / "pipe.toml").c_str(), 0600), 0);
-  const std::string path =
-      dir.write("top.toml", "name = \"x\"\ninclude = [\"" + kBadDir + "common/base.toml\",\n"
-                            "  \"pipe.toml\"]\n");
+  const std::string path = dir.write("top.toml", "name = \"x\"\ninclude = [\"" + kBadDir +
+                                                     "common/base.toml\",\n"
+                                                     "  \"pipe.toml\"]\n");
   const ParseResult r = parseScenario(path, {});
   ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
-  EXPECT_TRUE(has(r, path, 3, "include file '" + (dir.path() / "pipe.toml").string() +
-                                  "' is not a regular file"))
+  EXPECT_TRUE(
+      has(r, path, 3,
+          "include file '" + (dir.path() / "pipe.toml").string() + "' is not a regular file"))
       << allErrors(r);
   EXPECT_EQ(r.errors[0].key, "include");
 }
@@ -156,15 +157,15 @@ TEST(ScenarioHostile, OversizedFileIsRefused) {
   fs::resize_file(path, (std::uintmax_t(16) << 20) + 1);  // sparse: no 16 MiB written
   const ParseResult r = parseScenario(path, {});
   ASSERT_EQ(r.errors.size(), 1u) << allErrors(r);
-  EXPECT_NE(r.errors[0].message.find("may have at most 16 MiB"), std::string::npos)
-      << allErrors(r);
+  EXPECT_NE(r.errors[0].message.find("may have at most 16 MiB"), std::string::npos) << allErrors(r);
   EXPECT_EQ(r.errors[0].file, path);
 }
 
 TEST(ScenarioHostile, SpecimenFileMustBeARegularFile) {
   ScratchDir dir;
-  const std::string path = dir.write("top.toml", "[specimen]\nkind = \"file\"\n"
-                                                 "file = \"/dev/zero\"\n[stop]\nsteps = 1\n");
+  const std::string path = dir.write("top.toml",
+                                     "[specimen]\nkind = \"file\"\n"
+                                     "file = \"/dev/zero\"\n[stop]\nsteps = 1\n");
   const ParseResult r = parseScenario(path, {});
   EXPECT_TRUE(has(r, path, 3, "specimen file '/dev/zero' is not a regular file")) << allErrors(r);
 }
@@ -174,9 +175,11 @@ TEST(ScenarioHostile, HugeNamesAreNeitherComparedNorEchoedWhole) {
   const std::string mib(std::size_t(1) << 20, 'g');
   const std::string path = dir.write(
       "top.toml", "include = [\"" + kBadDir + "common/base.toml\"]\n" + std::string(1 << 20, 'k') +
-                      " = 1\n[[group]]\nname = \"" + mib + "\"\nmaterial = \"glass\"\n"
+                      " = 1\n[[group]]\nname = \"" + mib +
+                      "\"\nmaterial = \"glass\"\n"
                       "region = { shape = \"rectangle\", min = [0, 0], max = [1e-6, 1e-6] }\n"
-                      "[[bonds.rule]]\ngroups = [\"" + std::string(1 << 20, 'q') +
+                      "[[bonds.rule]]\ngroups = [\"" +
+                      std::string(1 << 20, 'q') +
                       "\", \"fibre\"]\nmodel = \"contact_bond\"\nmodulus = 1e9\n"
                       "tensile_strength = 1\nshear_strength = 1\n");
   const auto start = std::chrono::steady_clock::now();

@@ -195,9 +195,9 @@ TEST(ScenarioInclude, IncludingFileWinsAndIncludesNest) {
 
 TEST(ScenarioInclude, LaterIncludeWinsOverEarlier) {
   const ScenarioDef s = parseGood("precedence.toml");
-  EXPECT_EQ(s.thickness, 2);        // second over first
-  EXPECT_EQ(s.densityScale, 3);     // the file over both
-  EXPECT_EQ(s.localDamping, 0.1);   // only the first has it
+  EXPECT_EQ(s.thickness, 2);       // second over first
+  EXPECT_EQ(s.densityScale, 3);    // the file over both
+  EXPECT_EQ(s.localDamping, 0.1);  // only the first has it
   ASSERT_EQ(s.materials.size(), 2u);
   EXPECT_EQ(s.materials[0].name, "only_first");
   const MaterialDef& shared = s.materials[1];  // merged by name across three files
@@ -212,10 +212,10 @@ TEST(ScenarioInclude, LaterIncludeWinsOverEarlier) {
 
 TEST(ScenarioOverride, ReplacesCreatesAndWinsOverFiles) {
   const ScenarioDef s = parseGood(
-      "microbond.toml", {"specimen.seed=7", "blade.style=vertical", "world.gravity=[0, 0]",
-                         "bonds.rule[2].tensile_stress=\"40 MPa\"", "stop.time=1e-3",
-                         "world.thickness = 2 mm", "world.damping.local=0.5",
-                         "specimen.seed=8", "output.picture_at=[\"5 um\"]"});
+      "microbond.toml",
+      {"specimen.seed=7", "blade.style=vertical", "world.gravity=[0, 0]",
+       "bonds.rule[2].tensile_stress=\"40 MPa\"", "stop.time=1e-3", "world.thickness = 2 mm",
+       "world.damping.local=0.5", "specimen.seed=8", "output.picture_at=[\"5 um\"]"});
   EXPECT_EQ(s.specimen.seed, 8u);  // the later override wins
   EXPECT_EQ(s.blade.style, "vertical");
   EXPECT_EQ(s.gravity, (Vec2{0, 0}));
@@ -241,7 +241,8 @@ TEST(ScenarioBlade, TravelIsTheStopDisplacementUnlessAShorterOneIsGiven) {
   EXPECT_EQ(parseGood("microbond.toml", {"blade.travel=60e-6"}).stop.displacement, 50e-6);
   EXPECT_EQ(parseGood("microbond.toml", {"stop.displacement=0"}).stop.displacement, 50e-6);
   // No blade, no travel: [stop] alone decides.
-  EXPECT_EQ(parseGood("dcb.toml", {"blade.enabled=false", "blade.travel=1e-5"}).stop.displacement, 0);
+  EXPECT_EQ(parseGood("dcb.toml", {"blade.enabled=false", "blade.travel=1e-5"}).stop.displacement,
+            0);
 }
 
 TEST(ScenarioOverride, BadOverridesAreReportedAgainstTheCommandLine) {
@@ -255,7 +256,7 @@ TEST(ScenarioOverride, BadOverridesAreReportedAgainstTheCommandLine) {
 
   const Diagnostic* unknown = findKey(r, "specimen.radius_mn");
   ASSERT_NE(unknown, nullptr) << allErrors(r);
-  EXPECT_EQ(unknown->line, 1);   // the first --set
+  EXPECT_EQ(unknown->line, 1);  // the first --set
   EXPECT_EQ(unknown->column, 20);
   EXPECT_NE(unknown->message.find("did you mean 'radius_min'?"), std::string::npos);
 
@@ -269,7 +270,8 @@ TEST(ScenarioOverride, BadOverridesAreReportedAgainstTheCommandLine) {
   ASSERT_NE(malformed, nullptr);
   EXPECT_NE(malformed->message.find("--set expects key=value"), std::string::npos);
   ASSERT_NE(findKey(r, "bonds.rule[7].modulus"), nullptr);
-  EXPECT_NE(findKey(r, "bonds.rule[7].modulus")->message.find("there is no [7]"), std::string::npos);
+  EXPECT_NE(findKey(r, "bonds.rule[7].modulus")->message.find("there is no [7]"),
+            std::string::npos);
   ASSERT_NE(findKey(r, "specimen.region"), nullptr);
   EXPECT_NE(findKey(r, "specimen.region")->message.find("bad value"), std::string::npos);
   ASSERT_NE(findKey(r, "specimen.porosity"), nullptr);
@@ -288,8 +290,9 @@ TEST(ScenarioOverride, MalformedKeyPathsAreReported) {
 }
 
 TEST(ScenarioParse, EmptyArraysOfRequiredTablesAreReported) {
-  ScratchFile f("material = []\ngroup = []\n[specimen]\nkind = \"square\"\nradius = 1e-6\n"
-                "region = { shape = \"rectangle\", min = [0, 0], max = [1, 1] }\n[stop]\nsteps = 1\n");
+  ScratchFile f(
+      "material = []\ngroup = []\n[specimen]\nkind = \"square\"\nradius = 1e-6\n"
+      "region = { shape = \"rectangle\", min = [0, 0], max = [1, 1] }\n[stop]\nsteps = 1\n");
   const ParseResult r = parseScenario(f.path(), {});
   EXPECT_EQ(r.errors.size(), 2u) << allErrors(r);
   EXPECT_NE(findKey(r, "material"), nullptr);
@@ -378,10 +381,11 @@ TEST(ScenarioParse, SpecimenFileIsResolvedNextToTheScenario) {
 TEST(ScenarioParse, NameDefaultsToTheFileStem) {
   const ScenarioDef s = parseGood("precedence.toml", {"name=\"renamed\""});
   EXPECT_EQ(s.name, "renamed");
-  ScratchFile f("[[material]]\nname = \"m\"\ncontact_modulus = 1e9\n[[group]]\nname = \"all\"\n"
-                "material = \"m\"\n[specimen]\nkind = \"square\"\nradius = 1e-6\n"
-                "region = { shape = \"rectangle\", min = [0, 0], max = [1, 1] }\n"
-                "[stop]\nsteps = 1\n");
+  ScratchFile f(
+      "[[material]]\nname = \"m\"\ncontact_modulus = 1e9\n[[group]]\nname = \"all\"\n"
+      "material = \"m\"\n[specimen]\nkind = \"square\"\nradius = 1e-6\n"
+      "region = { shape = \"rectangle\", min = [0, 0], max = [1, 1] }\n"
+      "[stop]\nsteps = 1\n");
   const ParseResult r = parseScenario(f.path(), {});
   ASSERT_TRUE(r.errors.empty()) << allErrors(r);
   EXPECT_EQ(r.scenario->name, fs::path(f.path()).stem().string());
@@ -418,8 +422,9 @@ TEST(ScenarioParse, AllProblemsAreCollected) {
       "region = { shape = \"rectangle\", min = [0, 0], max = [1, 1] }\n"
       "[stop]\n");
   const ParseResult r = parseScenario(f.path(), {});
-  for (const char* key : {"include", "world.thickness", "world.thicknes", "material[0].contact_modulus",
-                          "material[0].friction", "group[0].material", "specimen.porosity", "stop"})
+  for (const char* key :
+       {"include", "world.thickness", "world.thicknes", "material[0].contact_modulus",
+        "material[0].friction", "group[0].material", "specimen.porosity", "stop"})
     EXPECT_NE(findKey(r, key), nullptr) << key << "\n" << allErrors(r);
   EXPECT_EQ(r.errors.size(), 8u) << allErrors(r);
 }

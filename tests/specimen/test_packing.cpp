@@ -88,11 +88,12 @@ void expectSoundPacking(const std::string& name, const Region& region, const Pac
                         const Packing& p) {
   SCOPED_TRACE(name);
   const PackingReport& r = p.report;
-  std::printf("%-22s %zu discs, porosity %.4f (bulk %.4f), coordination %.3f, min interior %u, "
-              "max overlap/R %.2g, Kolmogorov %.4f, anisotropy %.3f%s\n",
-              name.c_str(), r.particleCount, r.porosity, r.bulkPorosity, r.meanCoordination,
-              r.minInteriorContacts, r.maxOverlapRatio, r.sizeDeviation, r.anisotropy,
-              r.densified ? ", densified" : "");
+  std::printf(
+      "%-22s %zu discs, porosity %.4f (bulk %.4f), coordination %.3f, min interior %u, "
+      "max overlap/R %.2g, Kolmogorov %.4f, anisotropy %.3f%s\n",
+      name.c_str(), r.particleCount, r.porosity, r.bulkPorosity, r.meanCoordination,
+      r.minInteriorContacts, r.maxOverlapRatio, r.sizeDeviation, r.anisotropy,
+      r.densified ? ", densified" : "");
   const Real rMin = params.sizes.minRadius();
   const Real rMax = params.sizes.maxRadius();
   EXPECT_GT(r.particleCount, 1500u);
@@ -173,8 +174,8 @@ TEST(Packing, PressClosesGapsEverywhere) {
   const Packing& dense = denseSquare();
   const Real f = 1.003;
   const Vec2 centre{55 * kUm, 55 * kUm};
-  const Region square =
-      Region::rectangle(centre - f * Vec2{55 * kUm, 55 * kUm}, centre + f * Vec2{55 * kUm, 55 * kUm});
+  const Region square = Region::rectangle(centre - f * Vec2{55 * kUm, 55 * kUm},
+                                          centre + f * Vec2{55 * kUm, 55 * kUm});
   std::vector<Vec2> pos;
   std::vector<Real> radius = dense.radius;
   for (const Vec2& x : dense.pos) pos.push_back(centre + f * (x - centre));
@@ -183,10 +184,10 @@ TEST(Packing, PressClosesGapsEverywhere) {
   std::size_t steps = 0;
   ASSERT_TRUE(press(square, params, pos, radius, steps));
   const PackingReport r = measurePacking(square, params, pos, radius);
-  std::printf("dilated square: coordination %.3f, pressed %.3f, interior %.3f (%zu steps; the "
-              "packing %.3f)\n",
-              before, r.meanCoordination, r.interiorCoordination, steps,
-              dense.report.meanCoordination);
+  std::printf(
+      "dilated square: coordination %.3f, pressed %.3f, interior %.3f (%zu steps; the "
+      "packing %.3f)\n",
+      before, r.meanCoordination, r.interiorCoordination, steps, dense.report.meanCoordination);
   // Jammed again: the interior as connected as a packing's; the discs along
   // the boundary, now a gap away from it, have fewer contacts (packDiscs
   // settles them afterwards).
@@ -215,8 +216,8 @@ TEST(Packing, DensifiedPackingHasNoLockedInOverlaps) {
   Real worst = 0;
   for (const ContactPair& c : findContacts(p.pos, p.radius, 0)) {
     const Real overlap = -c.gap;
-    worst = std::max(worst, epoxyModulusOverStrength * overlap /
-                                std::min(p.radius[c.i], p.radius[c.j]));
+    worst = std::max(worst,
+                     epoxyModulusOverStrength * overlap / std::min(p.radius[c.i], p.radius[c.j]));
   }
   EXPECT_LT(worst, 0.01);
   RecordProperty("maxOverlapRatio", std::to_string(p.report.maxOverlapRatio));

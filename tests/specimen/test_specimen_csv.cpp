@@ -4,12 +4,12 @@
 // The particle and bond lists: what they read, and each refusal with its
 // file, line and column.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "specimen/specimen_csv.h"
 
@@ -98,8 +98,8 @@ TEST(SpecimenCsv, RefusesNonNumericAndNonFinite) {
   e = onlyError(particles("x,y,radius,group\n1e-6 m,0,1,a\n").errors);
   EXPECT_TRUE(has(e, "p.csv:2: column 'x'")) << e;
   for (const char* bad : {"inf", "nan", "-inf", "1e999"}) {
-    e = onlyError(particles(std::string("x,y,radius,group\n0,0,1,a\n9,0,1,a\n0,") + bad +
-                            ",1,a\n").errors);
+    e = onlyError(
+        particles(std::string("x,y,radius,group\n0,0,1,a\n9,0,1,a\n0,") + bad + ",1,a\n").errors);
     EXPECT_TRUE(has(e, "p.csv:4: column 'y'")) << e;
   }
 }
@@ -141,7 +141,7 @@ TEST(SpecimenCsv, RefusesOverlapBeyondToleranceNamingBothRows) {
   const auto at = [](const char* x) {
     return std::string("x,y,radius,group\n0,0,1,a\n20,0,1,a\n") + x + ",0,2,a\n";
   };
-  EXPECT_TRUE(particles(at("2.9995")).errors.empty());  // overlap 5e-4
+  EXPECT_TRUE(particles(at("2.9995")).errors.empty());             // overlap 5e-4
   const std::string e = onlyError(particles(at("2.998")).errors);  // overlap 2e-3
   EXPECT_TRUE(has(e, "p.csv:4: particle (tag 2) overlaps particle of line 2 (tag 0)")) << e;
 }
@@ -186,8 +186,8 @@ TEST(SpecimenCsv, RefusesTextOverSizeLimit) {
 }
 
 TEST(SpecimenCsv, FileReaderRefusesMissingDirectoryAndLarge) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("debond-csv-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("debond-csv-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::string e = onlyError(readParticlesCsv(dir / "none.csv").errors);
   EXPECT_TRUE(has(e, "does not exist")) << e;

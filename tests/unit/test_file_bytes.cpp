@@ -22,8 +22,9 @@ std::atomic<int> g_paint{-1};  // byte every fresh allocation is filled with; -1
 
 void* paintedAllocation(std::size_t n, std::size_t align) {
   n = n ? n : 1;
-  void* p = align > alignof(std::max_align_t) ? std::aligned_alloc(align, (n + align - 1) / align * align)
-                                              : std::malloc(n);
+  void* p = align > alignof(std::max_align_t)
+                ? std::aligned_alloc(align, (n + align - 1) / align * align)
+                : std::malloc(n);
   if (!p) throw std::bad_alloc();
   if (const int b = g_paint.load(); b >= 0) std::memset(p, b, n);
   return p;
@@ -32,8 +33,12 @@ void* paintedAllocation(std::size_t n, std::size_t align) {
 
 void* operator new(std::size_t n) { return paintedAllocation(n, 0); }
 void* operator new[](std::size_t n) { return paintedAllocation(n, 0); }
-void* operator new(std::size_t n, std::align_val_t a) { return paintedAllocation(n, std::size_t(a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return paintedAllocation(n, std::size_t(a)); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  return paintedAllocation(n, std::size_t(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return paintedAllocation(n, std::size_t(a));
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
@@ -78,8 +83,8 @@ TEST(WorldFileBytes, IdenticalWorldsGiveIdenticalFilesWhateverTheMemoryHeld) {
       firstDiff = k;
       break;
     }
-  EXPECT_EQ(firstDiff, zero.size()) << "the files differ from byte " << firstDiff << " of "
-                                    << zero.size();
+  EXPECT_EQ(firstDiff, zero.size())
+      << "the files differ from byte " << firstDiff << " of " << zero.size();
 }
 
 }  // namespace

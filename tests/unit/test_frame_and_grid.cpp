@@ -90,9 +90,8 @@ TEST(ContactFrame, RigidRotationGivesNoShearDisplacement) {
 }
 
 void sortPairs(std::vector<IndexPair>& p) {
-  std::sort(p.begin(), p.end(), [](IndexPair a, IndexPair b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
+  std::sort(p.begin(), p.end(),
+            [](IndexPair a, IndexPair b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
 }
 
 TEST(CellGrid, FindsExactlyTheBruteForcePairs) {
@@ -132,7 +131,9 @@ TEST(CellGrid, ParticlesNearABoxIncludeEveryCentreInsideIt) {
   grid.findPairs(pos, radius, 0.2, {}, pairs);
   EXPECT_EQ(grid.maxRadius(), 1.0);
   // Boxes inside, across the edge and wholly outside the specimen.
-  const Vec2 boxes[][2] = {{{40, 30}, {55, 38}}, {{-20, -5}, {10, 120}}, {{190, 90}, {260, 140}},
+  const Vec2 boxes[][2] = {{{40, 30}, {55, 38}},
+                           {{-20, -5}, {10, 120}},
+                           {{190, 90}, {260, 140}},
                            {{500, 500}, {510, 505}}};
   for (const auto& box : boxes) {
     grid.particlesNear(box[0], box[1], near);
@@ -167,10 +168,9 @@ TEST(CellGrid, WorldKeepsEveryTouchingPairAfterMotion) {
     if (k % 200 != 0) continue;
     bruteForcePairs(w.particles.pos, w.particles.radius, 0.0, slow);
     for (IndexPair p : slow)
-      EXPECT_TRUE(std::binary_search(w.contacts.pair.begin(), w.contacts.pair.end(), p,
-                                     [](IndexPair a, IndexPair b) {
-                                       return a.i != b.i ? a.i < b.i : a.j < b.j;
-                                     }))
+      EXPECT_TRUE(std::binary_search(
+          w.contacts.pair.begin(), w.contacts.pair.end(), p,
+          [](IndexPair a, IndexPair b) { return a.i != b.i ? a.i < b.i : a.j < b.j; }))
           << "pair " << p.i << "," << p.j << " missing at step " << k;
   }
   EXPECT_GT(w.rebuildCount, 2);

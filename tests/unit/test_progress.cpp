@@ -34,7 +34,7 @@ TEST(RunFormatting, NoEtaBeforeOnePercentAndTwoSeconds) {
   // The first call (a first step taken in a millisecond) gives no ETA,
   // however little is done: the old bar read 260 h here.
   EXPECT_FALSE(eta.update(0.001, 1e-8));
-  EXPECT_FALSE(eta.update(1.0, 0.2));    // 20 % done, but only 1 s
+  EXPECT_FALSE(eta.update(1.0, 0.2));     // 20 % done, but only 1 s
   EXPECT_FALSE(eta.update(30.0, 0.005));  // 30 s, but under 1 % done since the first call
   // 10 % done in 5 s after the first call: 90 % more take 45 s at that rate.
   EtaEstimator steady;

@@ -43,8 +43,7 @@ TEST(TimeStepGuard, CriticalStepIsTwiceTheRootOfMassOverStiffness) {
   ASSERT_TRUE(initialize(w).empty());
   const Real m = w.particles.mass[0];
   const Real k = w.contacts.kn[0] + w.contacts.ks[0];
-  const Real rotational = std::sqrt(w.particles.inertia[0] /
-                                    (w.contacts.ks[0] * 1e-3 * 1e-3));
+  const Real rotational = std::sqrt(w.particles.inertia[0] / (w.contacts.ks[0] * 1e-3 * 1e-3));
   EXPECT_DOUBLE_EQ(criticalTimeStep(w), 2 * std::min(std::sqrt(m / k), rotational));
   EXPECT_DOUBLE_EQ(estimateTimeStep(w), 0.5 * criticalTimeStep(w));
 }

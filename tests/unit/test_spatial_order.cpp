@@ -41,7 +41,8 @@ TEST(SpatialOrder, SortingKeepsEveryContactAndWallContactWithItsHistory) {
     wallShear[{w.wallContacts.segment[c], w.particles.tag[w.wallContacts.particle[c]]}] =
         w.wallContacts.shear[c];
   std::map<std::uint32_t, Vec2> posByTag;
-  for (std::size_t p = 0; p < w.particles.size(); ++p) posByTag[w.particles.tag[p]] = w.particles.pos[p];
+  for (std::size_t p = 0; p < w.particles.size(); ++p)
+    posByTag[w.particles.tag[p]] = w.particles.pos[p];
   std::size_t nonzero = 0;
   for (const auto& [k, s] : shear) nonzero += s != 0;
   ASSERT_GT(nonzero, 100u);
@@ -93,7 +94,7 @@ TEST(SpatialOrder, SortingKeepsEveryBondWithItsEndsAndState) {
 TEST(SpatialOrder, ARunThatResortsFollowsTheRunThatDoesNot) {
   const World scene = scenes::bondedStrip(3000, 1e-6, 1.5e-6, 2540, 0.5, 1);
   World plain = scene, sorted = scene;
-  sorted.settings.sortInterval = 1;                       // and re-sort at every rebuild
+  sorted.settings.sortInterval = 1;  // and re-sort at every rebuild
   ASSERT_TRUE(initialize(plain).empty());
   ASSERT_TRUE(initialize(sorted).empty());
   for (int k = 0; k < 15; ++k) {  // a rebuild (and a re-sort) every 100 steps

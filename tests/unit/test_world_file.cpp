@@ -74,8 +74,7 @@ TEST(WorldFile, WallAndBoundaryMotionsContinueExactly) {
   g.walls[0].servo = {true, {0, 1}, 1e-2, 1e-3, 2.0};
   g.walls[0].velocity = {};
   g.particles.fixity[0] = kFixVx | kFixVy;
-  g.boundaryMotions.push_back(
-      {{g.particles.tag[0]}, {{0, {}}, {1000 * dt, {0.5, 0}}}, true, true});
+  g.boundaryMotions.push_back({{g.particles.tag[0]}, {{0, {}}, {1000 * dt, {0.5, 0}}}, true, true});
   ASSERT_TRUE(initialize(g).empty());
   World gHalf = g;
   run(g, 3000);
@@ -88,15 +87,16 @@ TEST(WorldFile, WallAndBoundaryMotionsContinueExactly) {
   run(gResumed, 1500);
   EXPECT_TRUE(sameState(g, gResumed));
   for (std::size_t k = 0; k < g.walls.size(); ++k)
-    EXPECT_EQ(
-        std::memcmp(&g.walls[k].displacement, &gResumed.walls[k].displacement, sizeof(Vec2)), 0);
+    EXPECT_EQ(std::memcmp(&g.walls[k].displacement, &gResumed.walls[k].displacement, sizeof(Vec2)),
+              0);
 }
 
 TEST(WorldFile, TruncatedCorruptAndForeignFilesAreRefused) {
   World w = bondedScene();
   const std::string bytes = encodeWorld(w);
   World out;
-  for (std::size_t keep : {std::size_t(0), std::size_t(5), std::size_t(20), bytes.size() / 2, bytes.size() - 1}) {
+  for (std::size_t keep :
+       {std::size_t(0), std::size_t(5), std::size_t(20), bytes.size() / 2, bytes.size() - 1}) {
     const std::string msg = decodeWorld(bytes.substr(0, keep), "cut.dbw", out);
     EXPECT_NE(msg.find("cut.dbw"), std::string::npos) << msg;
   }
@@ -107,7 +107,8 @@ TEST(WorldFile, TruncatedCorruptAndForeignFilesAreRefused) {
   const std::uint32_t v = kWorldFileVersion + 1;
   std::memcpy(newer.data() + 8, &v, 4);
   EXPECT_NE(decodeWorld(newer, "x", out).find("version"), std::string::npos);
-  EXPECT_NE(decodeWorld("hello, world, not a specimen", "x", out).find("signature"), std::string::npos);
+  EXPECT_NE(decodeWorld("hello, world, not a specimen", "x", out).find("signature"),
+            std::string::npos);
 }
 
 /// Recompute the trailing FNV-1a checksum of a world file after its bytes
@@ -140,7 +141,8 @@ TEST(WorldFile, ConsistentChecksumButInconsistentContentIsRefused) {
   const World bonded = bondedScene();
   const World walled = wallScene();
   ASSERT_GT(std::get<0>(bonded.bonds).size() + std::get<1>(bonded.bonds).size() +
-                std::get<2>(bonded.bonds).size(), 0u);
+                std::get<2>(bonded.bonds).size(),
+            0u);
   ASSERT_GT(walled.contacts.size(), 0u);
   ASSERT_GT(walled.wallContacts.size(), 0u);
   const std::uint32_t n = std::uint32_t(bonded.particles.size());
@@ -200,10 +202,12 @@ TEST(WorldFile, ConsistentChecksumButInconsistentContentIsRefused) {
   std::memcpy(bytes.data() + at - 16, &absurd, 8);  // the count precedes the first length
   reseal(bytes);
   World out;
-  expectRefused([&] {
-    const std::string m = decodeWorld(bytes, "edited.dbw", out);
-    return m;
-  }(), "group count");
+  expectRefused(
+      [&] {
+        const std::string m = decodeWorld(bytes, "edited.dbw", out);
+        return m;
+      }(),
+      "group count");
 }
 
 }  // namespace
