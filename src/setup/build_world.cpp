@@ -352,18 +352,23 @@ void applyLoading(const ScenarioDef& def, BuildResult& out) {
     for (auto& e : initialize(w)) fail(at(whole(def), e));
 }
 
-/// World settings, groups, their materials and the contact laws between
-/// them; the material of each group (in the scenario's order).
-std::vector<const MaterialDef*> setUpGroups(const ScenarioDef& def, BuildResult& out) {
-  World& w = out.world;
-  WorldSettings& s = w.settings;
-  s.thickness = def.thickness;
+/// The settings a scenario gives every world, a saved specimen's included
+/// (the thickness belongs to the specimen and is set apart).
+void applyRunSettings(const ScenarioDef& def, WorldSettings& s) {
   s.gravity = def.gravity;
   s.localDamping = def.localDamping;
   s.viscousDamping = def.viscousDamping;
   s.timeStepSafety = def.timeStepSafety;
   s.fixedTimeStep = def.fixedTimeStep;
   s.sortInterval = def.sortInterval;
+}
+
+/// World settings, groups, their materials and the contact laws between
+/// them; the material of each group (in the scenario's order).
+std::vector<const MaterialDef*> setUpGroups(const ScenarioDef& def, BuildResult& out) {
+  World& w = out.world;
+  w.settings.thickness = def.thickness;
+  applyRunSettings(def, w.settings);
   if (def.groups.empty()) out.errors.push_back(at(whole(def), "the scenario defines no [[group]]"));
   std::vector<const MaterialDef*> material;
   for (const auto& g : def.groups) {
@@ -519,26 +524,11 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
                                                    g, list)));
       }
   if (!out.errors.empty()) return out;
-  WorldSettings& s = out.world.settings;
-  s.gravity = def.gravity;
-  s.localDamping = def.localDamping;
-  s.viscousDamping = def.viscousDamping;
-  s.timeStepSafety = def.timeStepSafety;
-  s.fixedTimeStep = def.fixedTimeStep;
-  s.sortInterval = def.sortInterval;
+  applyRunSettings(def, out.world.settings);
   out.notes.push_back(
       fmt::format("specimen from {}: {} particles", def.specimen.file, out.world.particles.size()));
   applyLoading(def, out);
   return out;
-}
-
-/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (docs/models.md section
-/// 1), where a bond rule's region is tested, as installBonds does.
-Vec2 pairContactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
-  const Vec2 d = P.pos[j] - P.pos[i];
-  const Real L = length(d);
-  const Real overlap = P.radius[i] + P.radius[j] - L;
-  return P.pos[i] + (P.radius[i] - 0.5 * overlap) * (L > 0 ? (1 / L) * d : Vec2{});
 }
 
 /// The bonds of a bond list: each listed pair takes the first rule whose

@@ -26,15 +26,15 @@ bool alreadyBonded(const World& w, std::uint32_t i, std::uint32_t j) {
   return found;
 }
 
+}  // namespace
+
 /// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair (docs/models.md section 1).
-Vec2 contactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
+Vec2 pairContactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j) {
   const Vec2 d = P.pos[j] - P.pos[i];
   const Real L = length(d);
   const Real overlap = P.radius[i] + P.radius[j] - L;
   return P.pos[i] + (P.radius[i] - 0.5 * overlap) * (L > 0 ? (1 / L) * d : Vec2{});
 }
-
-}  // namespace
 
 void installBond(World& w, std::uint32_t i, std::uint32_t j, const BondRule& rule) {
   const ParticleStore& P = w.particles;
@@ -85,7 +85,7 @@ InstallReport installBonds(World& w, std::span<const BondRule> rules, Real gapTo
     const std::uint32_t i = index[p.i], j = index[p.j];
     if (hadBonds && alreadyBonded(w, i, j)) continue;
     const auto rule = std::find_if(rules.begin(), rules.end(), [&](const BondRule& r) {
-      return r.matches(P.group[i], P.group[j]) && (!r.where || r.where(contactPoint(P, i, j)));
+      return r.matches(P.group[i], P.group[j]) && (!r.where || r.where(pairContactPoint(P, i, j)));
     });
     if (rule == rules.end()) {
       ++report.unmatched;

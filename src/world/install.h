@@ -52,6 +52,10 @@ struct InstallReport {
 /// gap |x_j - x_i| - R_i - R_j is below `gapTolerance` (unit: m), with the
 /// first rule that matches its groups and whose `where` accepts the pair's
 /// contact point (docs/models.md section 1). Pairs already bonded are skipped.
+/// Contact point x_c = x_i + (R_i - U^n / 2) n of a pair, where a bond rule's
+/// region is tested (docs/models.md section 1).
+Vec2 pairContactPoint(const ParticleStore& P, std::uint32_t i, std::uint32_t j);
+
 InstallReport installBonds(World& w, std::span<const BondRule> rules, Real gapTolerance,
                            std::span<const std::uint32_t> subset = {});
 
