@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
-# Every scenario shipped in the project passes `debond check`.
+# Every scenario shipped in the project passes `debond check` (which builds
+# each specimen, as `run` does). The checks run side by side, one per core.
 set -u
 debond=$1; root=$2
-status=0; count=0
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+files=()
 for f in "$root"/scenarios/*.toml "$root"/scenarios/paper/*.toml "$root"/scenarios/calibration/*.toml; do
   [ -f "$f" ] || continue
   case "$f" in */calibration/*-targets.toml) continue ;; esac
-  count=$((count + 1))
-  if ! "$debond" check "$f" > /dev/null 2> /tmp/debond-check.$$; then
-    echo "FAILED: $f"; cat /tmp/debond-check.$$; status=1
-  fi
+  files+=("$f")
 done
-rm -f /tmp/debond-check.$$
-echo "checked $count scenarios"
-[ "$count" -gt 0 ] || status=1
+[ ${#files[@]} -gt 0 ] || { echo "no shipped scenario found"; exit 1; }
+export debond tmp
+printf '%s\0' "${files[@]}" | xargs -0 -n 1 -P "$(nproc)" bash -c '
+  log="$tmp/$(echo "$1" | tr / _).log"
+  OMP_NUM_THREADS=1 "$debond" check "$1" > /dev/null 2> "$log" || { echo "FAILED: $1"; cat "$log"; exit 1; }
+' _
+status=$?
+echo "checked ${#files[@]} scenarios"
 exit $status
