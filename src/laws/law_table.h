@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The compile-time list of bond models (STYLE.md section 3: dispatch once per
+// The compile-time list of bond models (DESIGN.md, "Dispatch once per group": once per
 // group, never once per contact). Code that must handle every model, such as
 // the bond stores, the scenario keys or the checkpoint, iterates this list
 // with forEachBondModel; code that reads a scenario key maps it to a model

@@ -5,7 +5,7 @@
 // command line's --set overrides, turned into a validated ScenarioDef in SI
 // units. User mistakes never throw or assert: every problem found is
 // returned as a Diagnostic with file, line, column and key path, and the
-// scenario is returned only when there are none (STYLE.md section 8). The
+// scenario is returned only when there are none (DESIGN.md, "Errors"). The
 // CLI prints formatDiagnostic lines and exits with code 2; `debond check`
 // prints formatScenario, the resolved scenario that re-parses to the same def.
 #pragma once

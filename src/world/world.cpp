@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The time step (STYLE.md section 3): rebuild the neighbour lists when
+// The time step (DESIGN.md, "The step"): rebuild the neighbour lists when
 // needed, evaluate every interaction into its own force record (contacts,
 // each bond model, wall contacts), gather the records per particle in a
 // fixed order and integrate, then move the walls, book the energy and apply

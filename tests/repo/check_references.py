@@ -21,7 +21,7 @@ EXTS = "md|h|hpp|cpp|toml|py|sh|cmake|txt|json|csv|png|svg|dbw|vtu|pvd|in"
 # A path: at least one folder, then a file name with a known extension.
 PATH = re.compile(r"(?<![\w$/.{-])((?:\.\./|\./)?(?:[\w.+-]+/)+[\w.+-]+\.(?:" + EXTS + r"))(?![\w/])")
 LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)]*)?\)")
-OUTSIDE = re.compile(r"\.\./shared|\b(?:MODELS|SCENARIOS)(?:-3D)?\.md\b")
+OUTSIDE = re.compile(r"\.\./shared|\b(?:MODELS|SCENARIOS)(?:-3D)?\.md\b|\bSTYLE\.md\b")
 # Folders that runs, builds and tests create; paths under them are outputs.
 CREATED = ("runs/", "build", "out/", "tmp/", "/", "~", "$", "<", "{", "path/", "my-", "mine/",
            # the layout of an installed copy (cmake --install)
