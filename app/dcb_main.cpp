@@ -18,7 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/progress.h"
+#include "io/progress.h"
 #include "dcb/arm_tension.h"
 #include "dcb/dcb_run.h"
 #include "io/atomic_file.h"

@@ -21,10 +21,10 @@ target_link_libraries(debond_scenario INTERFACE $<INSTALL_INTERFACE:tomlplusplus
 # Every library links all of the others it needs; debond::debond links all.
 add_library(debond_all INTERFACE)
 target_link_libraries(debond_all INTERFACE debond_core debond_specimen debond_io debond_scenario
-  debond_setup debond_calibrate debond_report debond_dcb_core)
+  debond_setup debond_calibrate debond_report debond_run debond_dcb_core)
 
 set(DEBOND_EXPORTED_LIBS debond_options debond_core debond_specimen debond_io debond_scenario
-  debond_setup debond_calibrate debond_report debond_dcb_core)
+  debond_setup debond_calibrate debond_report debond_run debond_dcb_core)
 foreach(lib IN LISTS DEBOND_EXPORTED_LIBS)
   string(REGEX REPLACE "^debond_" "" name ${lib})
   set_target_properties(${lib} PROPERTIES EXPORT_NAME ${name})
@@ -39,6 +39,9 @@ install(TARGETS debond debond_dcb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/debond
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/debond/scenarios)
+# The plot script a run calls (run/run_driver.cpp looks here when the source
+# tree it was built from is gone).
+install(PROGRAMS scripts/plot_history.py DESTINATION ${CMAKE_INSTALL_DATADIR}/debond/scripts)
 
 install(EXPORT debondTargets NAMESPACE debond:: DESTINATION ${DEBOND_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/debondConfig.cmake.in

@@ -5,7 +5,7 @@
 // and an ETA that is not shown before it can be estimated.
 #include <gtest/gtest.h>
 
-#include "app/progress.h"
+#include "io/progress.h"
 
 namespace debond {
 namespace {

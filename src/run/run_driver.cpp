@@ -1,0 +1,517 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+#include "run/run_driver.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+
+#include "io/atomic_file.h"
+#include "io/csv_writer.h"
+#include "io/json_summary.h"
+#include "io/progress.h"
+#include "report/world_report.h"
+#include "run/run_state.h"
+#include "scenario/parse.h"
+#include "setup/build_world.h"
+#include "world/world_file.h"
+
+#ifndef DEBOND_SOURCE_DIR
+#define DEBOND_SOURCE_DIR "."
+#endif
+#ifndef DEBOND_DATA_DIR
+#define DEBOND_DATA_DIR "."
+#endif
+
+namespace debond {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The run's voice: report lines to hooks.out, problems to hooks.err and
+/// into the outcome (without the program's "debond: " prefix).
+struct Say {
+  const RunHooks& hooks;
+  RunOutcome& outcome;
+
+  template <class... A>
+  void out(fmt::format_string<A...> f, A&&... a) {
+    if (hooks.out) fmt::print(hooks.out, f, std::forward<A>(a)...);
+  }
+  void problem(const std::string& line) {
+    if (hooks.err) fmt::print(hooks.err, "{}\n", line);
+    constexpr std::string_view prefix = "debond: ";
+    outcome.messages.push_back(line.starts_with(prefix) ? line.substr(prefix.size()) : line);
+  }
+  void warn(const std::string& line) {
+    if (hooks.err) fmt::print(hooks.err, "{}\n", line);
+  }
+  /// A failed parse's diagnostics (file:line:column: key: message).
+  RunOutcome scenarioErrors(const ParseResult& parsed) {
+    for (const auto& d : parsed.errors) problem(formatDiagnostic(d));
+    if (hooks.err)
+      fmt::print(hooks.err, "debond: {} problem(s) in the scenario; nothing was run or written.\n",
+                 parsed.errors.size());
+    return outcome.fail(2);
+  }
+};
+
+/// Where scripts/plot_history.py is: the caller's folder, else the source
+/// tree of the build, else the installed copy.
+std::string sourceOrDefault(const std::string& dir) {
+  if (!dir.empty()) return dir;
+  std::error_code ec;
+  if (fs::exists(fs::path(DEBOND_SOURCE_DIR) / "scripts" / "plot_history.py", ec))
+    return DEBOND_SOURCE_DIR;
+  return DEBOND_DATA_DIR;
+}
+
+std::string formatSeconds(double s) { return Progress::formatSeconds(s); }
+
+int kindIndex(const World& w, const std::string& name) {
+  for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
+    if (w.bondKindNames[k] == name) return int(k);
+  return -1;
+}
+
+std::uint64_t countOf(const World& w, int kind, BondStatus s) {
+  if (kind < 0 || std::size_t(kind) >= w.bondCounts.byKind.size()) return 0;
+  return w.bondCounts.byKind[std::size_t(kind)][static_cast<int>(s)];
+}
+
+void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string& scenarioFile,
+                  World& w, const RunState& st, double wall, std::uint32_t failure, bool stopped) {
+  updateStrainEnergy(w);
+  nlohmann::json summary = makeSummary(def.name);
+  summary["scenario_file"] = scenarioFile;
+  summary["particles"] = w.particles.size();
+  summary["steps"] = w.stepCount;
+  summary["time_step_s"] = w.dt;
+  summary["density_scale"] = def.densityScale;
+  // Per group: the discs' density and the packed assembly's bulk density
+  // (disc density x solid fraction), both before density scaling.
+  if (!st.groups.empty()) summary["groups"] = nlohmann::json::parse(st.groups);
+  auto& r = summary["results"];
+  r["peak_force_x_N"] = st.peakForce;
+  r["displacement_at_peak_m"] = st.peakDisp;
+  r["final_displacement_m"] = loadingDisplacement(w, st.loading, st.start);
+  if (st.loading.bladeWall >= 0 && def.specimen.region.shape == RegionDef::Shape::Union) {
+    // Apparent interfacial shear strength of the half model, F_max / (L_e t).
+    Real embedded = 0;
+    for (const auto& part : def.specimen.region.parts)
+      if (part.shape == RegionDef::Shape::HalfEllipse || part.shape == RegionDef::Shape::Ellipse)
+        embedded = 2 * part.semiAxes.x;
+    if (embedded > 0) r["apparent_ifss_Pa"] = std::abs(st.peakForce) / (embedded * def.thickness);
+  }
+  r["debonded_length_m"] = debondedLength(w);
+  r["matrix_yielded_at_first_interface_yield"] = st.matrixYieldAtFirstInterfaceYield;
+  for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
+    for (int s = 0; s < 3; ++s)
+      r["bonds"][w.bondKindNames[k]][s == 0   ? "intact"
+                                     : s == 1 ? "yielded"
+                                              : "broken"] =
+          k < w.bondCounts.byKind.size() ? w.bondCounts.byKind[k][std::size_t(s)] : 0;
+  const EnergyLedger& e = w.energy;
+  r["energy"] = {{"wall_work_J", e.wallWork},
+                 {"fixity_work_J", e.fixityWork},
+                 {"body_work_J", e.bodyWork},
+                 {"kinetic_J", e.kinetic},
+                 {"strain_J", e.strain},
+                 {"damping_J", e.damping},
+                 {"friction_J", e.friction},
+                 {"softening_J", e.softening},
+                 {"contact_formation_J", e.contactFormation},
+                 {"imbalance_J", e.imbalance()}};
+  r["kinetic_over_strain_end"] = e.strain > 0 ? e.kinetic / e.strain : 0;
+  // The rate from the time in the step alone, not the pictures, checkpoints
+  // and files around it.
+  const double stepping = st.steppingSeconds;
+  summary["performance"] = {
+      {"wall_time_s", wall},
+      {"stepping_time_s", stepping},
+      {"particle_steps_per_s",
+       stepping > 0 ? double(w.particles.size()) * double(st.step) / stepping : 0}};
+  summary["status"] = failure   ? describeStatus(w, failure)
+                      : stopped ? fmt::format("stopped by the caller at step {}", st.step)
+                                : "completed";
+  writeJsonFile(dir / "summary.json", summary);
+}
+
+/// The stepping loop shared by run and resume.
+int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenarioFile, World& w,
+          RunState& st, CsvWriter& history, const std::string& sourceDir, Say& say) {
+  const RunHooks& hooks = say.hooks;
+  const bool profile = hooks.profile;
+  w.profile.enabled = profile;
+  const Loading& load = st.loading;
+  PvdIndex pvd;
+  if (fs::exists(dir / "particles.pvd")) pvd = PvdIndex::read(dir / "particles.pvd");
+  const int interfaceKind = kindIndex(w, "interface");
+  const int matrixKind = kindIndex(w, "matrix");
+  auto stage = [&](const std::string& file, const std::string& title) {
+    writeWorldPicture(w, dir / (file + ".png"), dir / (file + ".svg"),
+                      fmt::format("{}: {} (d = {})", def.name, title,
+                                  formatLength(loadingDisplacement(w, load, st.start))));
+    st.pictures.push_back(file + ".png");
+  };
+  const char* quantity = load.bladeWall >= 0 ? "cutting force [N]" : "force [N]";
+  const auto startTime = std::chrono::steady_clock::now();
+  auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
+  };
+  auto report = [&](double fraction, std::int64_t steps, Real force, Real disp, bool last) {
+    if (hooks.progress) hooks.progress({fraction, steps, force, disp, last, quantity});
+  };
+  auto checkpoint = [&] {
+    history.flush();
+    st.historyRows = history.rowCount();
+    if (def.output.vtuEvery > 0) pvd.write(dir / "particles.pvd");
+    RunState saved = st;
+    saved.wallSeconds += elapsed();
+    saveWorld(dir / "checkpoint.dbw", w, saved.encode());
+  };
+
+  auto lastCheckpoint = std::chrono::steady_clock::now();
+  std::int64_t lastRowStep = -1;  ///< world step of the last history row written here
+  std::uint32_t failure = 0;
+  bool stopped = false;   // the caller's callback ended the run
+  bool warnedDt = false;  // the fixed step above the estimate, said once
+  // Stop on the first condition met: steps, loading displacement or time
+  // (the step is re-estimated as contacts change, so the step count of a
+  // displacement is not known in advance).
+  auto fraction = [&](Real disp) {
+    double f = 0;
+    if (def.stop.steps > 0) f = std::max(f, double(st.step) / double(def.stop.steps));
+    if (def.stop.displacement > 0) f = std::max(f, double(disp / def.stop.displacement));
+    if (def.stop.time > 0) f = std::max(f, double(w.time / def.stop.time));
+    return f;
+  };
+  for (; fraction(loadingDisplacement(w, load, st.start)) < 1; ++st.step) {
+    if (def.output.checkpointEvery > 0
+            ? st.step % def.output.checkpointEvery == 0
+            : std::chrono::steady_clock::now() - lastCheckpoint >
+                  std::chrono::duration<double>(60 * def.output.checkpointMinutes)) {
+      checkpoint();
+      lastCheckpoint = std::chrono::steady_clock::now();
+    }
+    const auto stepStart = std::chrono::steady_clock::now();
+    const std::uint32_t s = debond::step(w);
+    st.steppingSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - stepStart).count();
+    if (s & kStepFailure) {
+      failure = s;
+      break;
+    }
+    if ((s & kStepDtAboveEstimate) && !warnedDt) {
+      warnedDt = true;
+      say.warn(
+          fmt::format("debond: warning: world.time_step.fixed = {:.3e} s exceeds the stability "
+                      "estimate {:.3e} s at step {} (the run fails above {:.3e} s)\n",
+                      w.settings.fixedTimeStep, w.dtEstimate, w.stepCount, 2 * w.dtEstimate));
+    }
+    const Real force = loadingForce(w, load).x;
+    const Real disp = loadingDisplacement(w, load, st.start);
+    if (std::abs(force) > std::abs(st.peakForce)) {
+      st.peakForce = force;
+      st.peakDisp = disp;
+    }
+    if ((st.step + 1) % st.recordEvery == 0) {
+      history.writeRow(historyRow(w, load, st.start));
+      lastRowStep = w.stepCount;
+    }
+    if (def.output.vtuEvery > 0 && (st.step + 1) % def.output.vtuEvery == 0)
+      writeWorldVtu(w, dir, st.vtuFrame++, pvd);
+    if (!st.shotFirstYield && interfaceKind >= 0 &&
+        countOf(w, interfaceKind, BondStatus::Yielded) > 0) {
+      stage("stage1-interface-yields", "first interface yielding");
+      st.shotFirstYield = true;
+      st.matrixYieldAtFirstInterfaceYield = Real(countOf(w, matrixKind, BondStatus::Yielded));
+    }
+    if (!st.shotDebond && interfaceKind >= 0 && countOf(w, interfaceKind, BondStatus::Broken) > 0) {
+      stage("stage2-debond-starts", "crack reaches the interface");
+      st.shotDebond = true;
+    }
+    if (st.nextPictureAt < int(def.output.pictureAt.size()) &&
+        disp >= def.output.pictureAt[std::size_t(st.nextPictureAt)]) {
+      stage(fmt::format("at-{:.1f}um", disp * 1e6), "picture");
+      ++st.nextPictureAt;
+    }
+    if (def.stop.forceDropFraction > 0 && std::abs(st.peakForce) > 0 &&
+        std::abs(force) < def.stop.forceDropFraction * std::abs(st.peakForce) &&
+        disp > 1.5 * st.peakDisp)
+      break;
+    report(fraction(disp), st.step + 1, force, disp, false);
+    if (hooks.callback && hooks.callbackEvery > 0 && (st.step + 1) % hooks.callbackEvery == 0 &&
+        !hooks.callback(w, st.step + 1)) {
+      stopped = true;
+      ++st.step;
+      break;
+    }
+  }
+  report(fraction(loadingDisplacement(w, load, st.start)), st.step, loadingForce(w, load).x,
+         loadingDisplacement(w, load, st.start), true);
+  // The final state, unless the last step was a record step and wrote it.
+  if (w.stepCount != lastRowStep) history.writeRow(historyRow(w, load, st.start));
+  history.close();
+  stage("stage3-end", "end");
+  if (def.output.contactNetwork && load.bladeWall >= 0) {
+    const Vec2 tip = w.walls[std::size_t(load.bladeWall)].vertex(1);
+    const Real half = 25e-6;
+    writeWorldPicture(w, dir / "contact-network.png", dir / "contact-network.svg",
+                      def.name + ": contact network near the blade tip",
+                      PictureBox{{tip.x - half, std::max<Real>(0, tip.y - half)},
+                                 {tip.x + 2 * half, tip.y + 1.5 * half}},
+                      true);
+    st.pictures.push_back("contact-network.png");
+  }
+  if (def.output.vtuEvery > 0) {
+    writeWorldVtu(w, dir, st.vtuFrame++, pvd);
+    pvd.write(dir / "particles.pvd");
+  }
+  const double wall = st.wallSeconds + elapsed();
+  writeSummary(dir, def, scenarioFile, w, st, wall, failure, stopped);
+  // The state the run ended in, for `debond export`; the checkpoint goes.
+  saveWorld(dir / "final.dbw", w);
+  fs::remove(dir / "checkpoint.dbw");
+
+  // Plot of the main curve, by the script the user can edit and re-run.
+  const std::string plot = (dir / "force.png").string();
+  const std::string cmd = fmt::format(
+      "/usr/bin/python3 '{}/scripts/plot_history.py' '{}' --x disp_m --y force_x_N --xscale 1e6 "
+      "--yscale 1e-3 --xlabel 'displacement (um)' --ylabel 'force (kN per m thickness)' "
+      "--out '{}' > /dev/null 2>&1",
+      sourceDir, (dir / "history.csv").string(), plot);
+  const bool plotted = std::system(cmd.c_str()) == 0;
+
+  if (profile) {
+    double total = 0;
+    for (double t : w.profile.seconds) total += t;
+    const double particleSteps = double(st.step) * double(w.particles.size());
+    say.out("  profile ({} steps, {:.1f} ns per particle-step in the step):\n", st.step,
+            particleSteps > 0 ? 1e9 * total / particleSteps : 0.0);
+    for (int k = 0; k < static_cast<int>(Stage::Count); ++k) {
+      const double t = w.profile.seconds[std::size_t(k)];
+      say.out("    {:<24} {:10.1f} ms  {:5.1f} %  {:7.2f} ns per particle-step\n", kStageNames[k],
+              1e3 * t, total > 0 ? 100 * t / total : 0.0,
+              particleSteps > 0 ? 1e9 * t / particleSteps : 0.0);
+    }
+  }
+  say.out("  steps: {}   wall time: {} (stepping {})   peak force: {:.4g} N at {}\n", st.step,
+          formatSeconds(wall), formatSeconds(st.steppingSeconds), st.peakForce,
+          formatLength(st.peakDisp));
+  updateStrainEnergy(w);
+  say.out("  quasi-static check: kinetic / strain energy at the end = {:.3g}\n",
+          w.energy.strain > 0 ? w.energy.kinetic / w.energy.strain : 0.0);
+  if (failure) {
+    say.problem(fmt::format("debond: {}", describeStatus(w, failure)));
+    say.out("  partial results in {}\n", dir.string());
+    return 1;
+  }
+  say.out("wrote {}\n", dir.string());
+  if (plotted) say.out("  force plot:      {}\n", plot);
+  for (const auto& p : st.pictures) say.out("  damage picture:  {}\n", (dir / p).string());
+  say.out("  history:         {}\n  summary:         {}\n", (dir / "history.csv").string(),
+          (dir / "summary.json").string());
+  return 0;
+}
+
+}  // namespace
+
+// The --force hint is given only where --force would help: the folder exists
+// and its parent is a writable folder.
+std::string outputFolderProblem(const fs::path& base, bool suffix) {
+  if (base.native().find('\0') != std::string::npos)
+    return "the output folder name contains a NUL byte";
+  std::error_code ec;
+  if (!suffix && fs::exists(base, ec)) {
+    const fs::path parent = base.parent_path().empty() ? fs::path(".") : base.parent_path();
+    const bool forceHelps = fs::is_directory(parent, ec) && ::access(parent.c_str(), W_OK) == 0;
+    return fmt::format("run folder '{}' already exists; choose another name or remove it{}",
+                       base.string(),
+                       forceHelps ? " (or use --force to write to the next free name)" : "");
+  }
+  // The nearest existing ancestor must be a folder.
+  for (fs::path p = base.parent_path(); !p.empty(); p = p.parent_path()) {
+    if (fs::exists(p, ec)) {
+      if (!fs::is_directory(p, ec))
+        return fmt::format("cannot make run folder '{}': '{}' is not a folder", base.string(),
+                           p.string());
+      break;
+    }
+    if (p == p.parent_path()) break;
+  }
+  return {};
+}
+
+RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
+  RunOutcome outcome;
+  Say say{hooks, outcome};
+  const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
+  if (!parsed.scenario) return say.scenarioErrors(parsed);
+  const ScenarioDef& def = *parsed.scenario;
+  const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
+  // The output folder is checked before the specimen is packed (which may
+  // take minutes) and made only after it is built, so that a run refused
+  // for either reason leaves nothing behind.
+  if (const std::string why = outputFolderProblem(base, opt.outDir.empty() || opt.force);
+      !why.empty()) {
+    say.problem(fmt::format("debond: {}", why));
+    return outcome.fail(2);
+  }
+  say.out("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
+  BuildResult built = buildWorld(def);
+  if (!built.errors.empty()) {
+    for (const auto& e : built.errors) say.problem(fmt::format("{}", e));  // each names its file
+    say.warn("debond: the scenario cannot be built; nothing was run or written.");
+    return outcome.fail(2);
+  }
+  World& w = built.world;
+  if (built.packing.overBoundingBox)
+    say.out(
+        "  particles: {}   porosity {:.3f} (over the discs' bounding box, {:.4g} um^2)   "
+        "coordination {:.2f} (contacts), {:.2f} (bonds)\n",
+        w.particles.size(), built.packing.porosity, built.packing.regionArea * 1e12,
+        built.packing.meanCoordination, built.packing.bondCoordination);
+  else
+    say.out("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
+            built.packing.porosity, built.packing.meanCoordination);
+  for (const auto& n : built.notes) say.out("  {}\n", n);
+  // The two speed-ups a user may have chosen, printed where the run starts.
+  if (w.settings.fixedTimeStep > 0)
+    say.out("  time step: {:.3e} s (fixed)   density scale: {}\n", w.dt, def.densityScale);
+  else
+    say.out("  time step: {:.3e} s ({} of the stable estimate)   density scale: {}\n", w.dt,
+            w.settings.timeStepSafety, def.densityScale);
+
+  // Fresh run folder; never overwrite. An explicit -o folder that exists is
+  // refused unless --force, which then takes the next free suffix.
+  fs::path dir;
+  try {
+    if (!base.parent_path().empty()) fs::create_directories(base.parent_path());
+    const bool suffix = opt.outDir.empty() || opt.force;
+    dir = makeRunDirectory(base, suffix ? ExistingRunDir::AddSuffix : ExistingRunDir::Refuse);
+  } catch (const std::exception& e) {
+    // Taken since the check above: --force would take the next free name.
+    const bool taken = !opt.force && fs::exists(base);
+    say.problem(fmt::format("debond: {}{}", e.what(),
+                            taken ? " (or use --force to write to the next free name)" : ""));
+    return outcome.fail(2);
+  }
+  writeFileAtomic(dir / "scenario.toml", formatScenario(def));
+  // The specimen (particles, groups, bonds) for reuse: specimen.kind = "file".
+  writeFileAtomic(dir / "specimen.dbw", built.specimen);
+
+  RunState st;
+  st.loading = built.loading;
+  {
+    nlohmann::json groups = nlohmann::json::array();
+    for (const GroupDensity& d : built.groups)
+      groups.push_back({{"name", d.name},
+                        {"particles", d.particles},
+                        {"solid_fraction", d.solidFraction},
+                        {"disc_density_kg_m3", d.discDensity},
+                        {"bulk_density_kg_m3", d.bulkDensity},
+                        {"given", d.fromBulk ? "bulk_density" : "density (of the discs)"}});
+    st.groups = groups.dump();
+  }
+  const Real speed = std::abs(st.loading.speed) > 0 ? std::abs(st.loading.speed) : 1;
+  st.estimatedSteps = def.stop.steps;
+  if (st.estimatedSteps == 0 && def.stop.displacement > 0)
+    st.estimatedSteps = std::int64_t(std::ceil(def.stop.displacement / speed / w.dt));
+  if (st.estimatedSteps == 0 && def.stop.time > 0)
+    st.estimatedSteps = std::int64_t(std::ceil(def.stop.time / w.dt));
+  st.recordEvery = def.output.recordEvery > 0 ? def.output.recordEvery
+                                              : std::max<std::int64_t>(1, st.estimatedSteps / 1000);
+  st.start.resize(w.particles.size());
+  for (std::size_t p = 0; p < w.particles.size(); ++p)
+    st.start[w.particles.tag[p]] = w.particles.pos[p];
+
+  CsvWriter history = CsvWriter::create(dir / "history.csv", historyColumns(w));
+  history.writeRow(historyRow(w, st.loading, st.start));
+  writeWorldPicture(w, dir / "start.png", dir / "start.svg", def.name + ": start");
+  st.pictures.push_back("start.png");
+  if (def.output.vtuEvery > 0) {
+    PvdIndex pvd;
+    writeWorldVtu(w, dir, st.vtuFrame++, pvd);
+    pvd.write(dir / "particles.pvd");
+  }
+  outcome.dir = dir;
+  outcome.code = drive(dir, def, opt.scenario, w, st, history, sourceOrDefault(opt.sourceDir), say);
+  return outcome;
+}
+
+RunOutcome resumeRun(const fs::path& dir, const std::string& sourceDir, const RunHooks& hooks) {
+  RunOutcome outcome;
+  Say say{hooks, outcome};
+  const std::string runDir = dir.string();
+  if (!fs::exists(dir / "checkpoint.dbw")) {
+    say.problem(fmt::format("debond: {} has no checkpoint.dbw: nothing to resume{}", runDir,
+                            fs::exists(dir / "summary.json") ? " (the run finished)" : ""));
+    return outcome.fail(2);
+  }
+  const ParseResult parsed = parseScenario((dir / "scenario.toml").string(), {});
+  if (!parsed.scenario) {
+    for (const auto& d : parsed.errors) say.problem(fmt::format("{}", formatDiagnostic(d)));
+    return outcome.fail(2);
+  }
+  const ScenarioDef& def = *parsed.scenario;
+  World w;
+  std::string extra;
+  if (const std::string err = loadWorld(dir / "checkpoint.dbw", w, &extra); !err.empty()) {
+    say.problem(fmt::format("debond: {}", err));
+    return outcome.fail(2);
+  }
+  restoreDerived(w);
+  RunState st;
+  if (const std::string why = st.decode(extra, w.particles.size(), w.walls.size()); !why.empty()) {
+    say.problem(fmt::format("debond: {}: the run state of the checkpoint is unusable: {}",
+                            (dir / "checkpoint.dbw").string(), why));
+    return outcome.fail(2);
+  }
+  // The history and the ParaView index the checkpoint continues: missing,
+  // shortened or foreign ones are bad input, refused before anything is written.
+  if (!fs::is_regular_file(dir / "history.csv")) {
+    say.problem(fmt::format("debond: {} is missing: the checkpoint cannot be resumed",
+                            (dir / "history.csv").string()));
+    return outcome.fail(2);
+  }
+  std::optional<CsvWriter> history;
+  try {
+    if (def.output.vtuEvery > 0 && fs::exists(dir / "particles.pvd"))
+      (void)PvdIndex::read(dir / "particles.pvd");
+    if (CsvWriter::countRows(dir / "history.csv") < st.historyRows)
+      throw std::runtime_error(fmt::format(
+          "{} has {} complete rows, the checkpoint saw {}", (dir / "history.csv").string(),
+          CsvWriter::countRows(dir / "history.csv"), st.historyRows));
+    history.emplace(CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows));
+  } catch (const std::exception& e) {
+    say.problem(fmt::format("debond: {}: cannot resume: {}", runDir, e.what()));
+    return outcome.fail(2);
+  }
+  say.out("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name,
+          st.step, st.estimatedSteps);
+  outcome.dir = dir;
+  outcome.code = drive(dir, def, (dir / "scenario.toml").string(), w, st, *history,
+                       sourceOrDefault(sourceDir), say);
+  return outcome;
+}
+
+RunHooks terminalHooks(bool profile) {
+  RunHooks h;
+  h.profile = profile;
+  auto bar = std::make_shared<std::optional<Progress>>();
+  h.progress = [bar](const RunProgress& p) {
+    if (!*bar) bar->emplace(p.quantity);
+    (*bar)->update(p.fraction, p.steps, p.force, p.last, p.displacement);
+    if (p.last) (*bar)->finish();
+  };
+  return h;
+}
+
+}  // namespace debond
