@@ -133,7 +133,10 @@ Params stiffnessAndStrength(const BondDef& b) {
   return p;
 }
 
-BondParams toBondParams(const BondDef& b) {
+/// The law's parameters of a rule, or an error for a model no law has (a
+/// BondDef made in code rather than read from a scenario, whose parser
+/// refuses unknown names).
+std::optional<BondParams> toBondParams(const BondDef& b) {
   if (b.model == ParallelBond::kName) {
     auto p = stiffnessAndStrength<ParallelBond::Params>(b);
     p.cohesion = b.cohesion;
@@ -143,6 +146,7 @@ BondParams toBondParams(const BondDef& b) {
     return p;
   }
   if (b.model == ContactBond::kName) return stiffnessAndStrength<ContactBond::Params>(b);
+  if (b.model != SofteningBond::kName) return std::nullopt;
   auto p = stiffnessAndStrength<SofteningBond::Params>(b);
   if (b.tensileStress > 0) p.tensileStrength = 0;
   if (b.shearStress > 0) p.shearStrength = 0;
@@ -402,7 +406,13 @@ std::vector<BondRule> bondRulesOf(const ScenarioDef& def, BuildResult& out) {
     r.groupA = groupId(b.groupA);
     r.groupB = groupId(b.groupB);
     r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
-    r.params = toBondParams(b);
+    const std::optional<BondParams> params = toBondParams(b);
+    if (!params) {
+      out.errors.push_back(
+          at(b.at, fmt::format("bond rule '{}': unknown bond model '{}'", r.kind, b.model)));
+      continue;
+    }
+    r.params = *params;
     if (b.region) r.where = [region = toRegion(*b.region)](Vec2 x) { return region.contains(x); };
     for (auto& e : validateBondParams(r.params))
       out.errors.push_back(at(b.at, fmt::format("bond rule '{}': {}", r.kind, e)));
