@@ -3,7 +3,10 @@
 # energy and the world step.
 add_library(debond_core STATIC
   src/particles/particle_store.cpp
+  src/particles/integrate.cpp
   src/collide/cell_grid.cpp
+  src/collide/contact_stage.cpp
+  src/walls/wall_stage.cpp
   src/world/world.cpp
   src/world/invariants.cpp
   src/world/spatial_order.cpp

@@ -2,8 +2,9 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // The World: an aggregate of stores (particles, contacts, bonds, walls,
-// energy ledger) and the one function that advances it, `step`. Stage
-// functions in world.cpp take the arrays they need. No file I/O, no
+// energy ledger) and the one function that advances it, `step`. The stages
+// live in the folders of the stores they work on (collide/, bonds/, walls/,
+// particles/) and take only those stores; world.cpp strings them together. No file I/O, no
 // formatting in the step: runtime trouble comes back as status bits.
 #pragma once
 
@@ -17,10 +18,13 @@
 #include "bonds/bond_store.h"
 #include "bonds/bond_stores.h"
 #include "collide/cell_grid.h"
+#include "collide/contact_store.h"
 #include "energy/energy_ledger.h"
 #include "laws/linear_slip.h"
+#include "particles/force_record.h"
 #include "particles/particle_store.h"
 #include "walls/wall.h"
+#include "walls/wall_contact_store.h"
 
 namespace debond {
 
@@ -57,40 +61,6 @@ inline constexpr std::uint32_t kStepFailure =
 /// A particle farther than this many times the specimen's size from the box
 /// the particles filled at the first step is a blow-up (kStepRunaway).
 inline constexpr Real kRunawayFactor = 1e6;
-
-/// Force that one interaction applies: fj on j, -fj on i; moments on each.
-struct ForceRecord {
-  Vec2 fj;
-  Real mi;
-  Real mj;
-};
-static_assert(sizeof(ForceRecord) == 32);
-
-/// Transient contacts from the grid, sorted by (i, j), with their shear history
-/// and the linear-law coefficients fixed at the rebuild.
-struct ContactStore {
-  std::vector<IndexPair> pair;
-  std::vector<Real> shear;  ///< persistent shear force (unit: N)
-  std::vector<Real> kn, ks, mu;
-  std::size_t size() const { return pair.size(); }
-};
-
-/// Flattened wall segments: segment k joins vertex `first` and `first + 1` of `wall`.
-struct SegmentRef {
-  std::uint32_t wall;
-  std::uint32_t first;
-  bool hasPrev;
-  bool hasNext;
-};
-
-/// Candidate disc-wall contacts, sorted by (segment, particle).
-struct WallContactStore {
-  std::vector<std::uint32_t> segment;
-  std::vector<std::uint32_t> particle;
-  std::vector<Real> shear;
-  std::vector<Real> kn, ks, mu;
-  std::size_t size() const { return particle.size(); }
-};
 
 /// Counts of bonds by state, per bond kind label.
 struct BondCounts {
