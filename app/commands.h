@@ -40,4 +40,17 @@ struct ExportOptions {
 /// folder holds no world file or a file to write exists.
 int exportCommand(const ExportOptions& opt);
 
+struct StudyOptions {
+  std::string studyFile;
+  std::string outDir;                  ///< empty = runs/<study name>
+  std::vector<std::string> overrides;  ///< --set for every run, after the study's own
+  int jobs = 0;                        ///< runs at a time; 0 = one per core
+  bool dryRun = false;                 ///< validate and list the runs, write nothing
+  std::string sourceDir;               ///< where scripts/ lives
+};
+
+/// A parameter study (docs/studies.md). Exit codes: 0 every run completed,
+/// 1 a run failed (the others still ran), 2 a bad study file (nothing written).
+int studyCommand(const StudyOptions& opt);
+
 }  // namespace debond

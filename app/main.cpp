@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// The `debond` command line: run, resume, check, info, export, calibrate, tension.
+// The `debond` command line: run, resume, check, info, export, calibrate, tension,
+// study.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -91,6 +92,19 @@ int main(int argc, char** argv) {
   tensionCmd->add_flag("--force", tension.force,
                        "if the output folder exists, use the next free suffix");
 
+  debond::StudyOptions study;
+  study.sourceDir = DEBOND_SOURCE_DIR;
+  auto* studyCmd =
+      app.add_subcommand("study", "run a parameter study: many runs, one table, overlaid curves");
+  studyCmd->add_option("study", study.studyFile, "study file (TOML, docs/studies.md)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  studyCmd->add_option("-o,--output", study.outDir, "study folder (default runs/<study name>)");
+  studyCmd->add_option("-j,--jobs", study.jobs, "runs at a time (default: one per core)")
+      ->check(CLI::PositiveNumber);
+  studyCmd->add_option("--set", study.overrides, "override a key in every run");
+  studyCmd->add_flag("--dry-run", study.dryRun, "validate and list the runs; run nothing");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -117,6 +131,7 @@ int main(int argc, char** argv) {
       return debond::calibrateCommand(calibrate);
     }
     if (*tensionCmd) return debond::tensionCommand(tension);
+    if (*studyCmd) return debond::studyCommand(study);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "debond: error: %s\n", e.what());
     return 1;
