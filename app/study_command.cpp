@@ -101,24 +101,39 @@ std::string namePart(const std::string& v) {
   return out;
 }
 
-/// A grid value as --set text, and as a table cell.
-std::pair<std::string, std::string> valueText(const toml::node& n) {
+/// A grid value as --set text (TOML, numbers in their shortest exact form).
+std::string tomlText(const toml::node& n) {
   if (const auto* s = n.as_string()) {
     std::string q = "\"";
     for (char c : s->get()) {
       if (c == '"' || c == '\\') q += '\\';
       q += c;
     }
-    return {q + "\"", s->get()};
+    return q + "\"";
+  }
+  if (const auto* v = n.as_floating_point()) {
+    const double x = v->get();
+    if (!std::isfinite(x)) return std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf";
+    std::string t = fmt::format("{}", x);
+    if (t.find_first_of(".eE") == std::string::npos) t += ".0";
+    return t;
+  }
+  if (const auto* v = n.as_integer()) return fmt::format("{}", v->get());
+  if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
+  if (const auto* a = n.as_array()) {
+    std::string t = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + tomlText(*a->get(i));
+    return t + "]";
   }
   std::ostringstream o;
-  if (const auto* a = n.as_array())
-    o << *a;
-  else if (const auto* t = n.as_table())
-    o << *t;
-  else
-    n.visit([&](auto&& v) { o << v; });
-  return {o.str(), o.str()};
+  if (const auto* t = n.as_table()) o << *t;
+  return o.str();
+}
+
+/// A grid value as --set text, and as a table cell (a string without quotes).
+std::pair<std::string, std::string> valueText(const toml::node& n) {
+  const std::string t = tomlText(n);
+  return {t, n.is_string() ? n.as_string()->get() : t};
 }
 
 /// The key of "key=value", trimmed; "" when there is no '='.
@@ -689,13 +704,12 @@ int studyCommand(const StudyOptions& opt) {
   }();
   auto commandOf = [&](std::size_t i) {
     const StudyRun& r = st.runs[i];
-    std::vector<std::string> args{exe};
+    std::vector<std::string> args{exe, "--threads", "1"};
     if (states[i].action == Action::Resume) {
-      args.insert(args.end(), {"resume", (dir / r.name).string(), "--threads", "1"});
+      args.insert(args.end(), {"resume", (dir / r.name).string()});
       return args;
     }
     args.insert(args.end(), {st.command, r.scenario, "-o", (dir / r.name).string()});
-    if (st.command == "run") args.insert(args.end(), {"--threads", "1"});
     for (const auto& o : r.sets) args.insert(args.end(), {"--set", o.text});
     return args;
   };

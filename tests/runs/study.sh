@@ -12,6 +12,20 @@ scenario="$root/tests/runs/microbond-coarse.toml"
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 
+# 0. The shipped studies are valid; a grid is the product of its arrays,
+#    the last key varying fastest; a dry run writes nothing.
+for f in "$root"/studies/*.toml; do
+  "$debond" study "$f" --dry-run -o "$tmp/dry" > "$tmp/dry.out" 2>&1 || { bad "$f: exit $?"; cat "$tmp/dry.out"; }
+  [ "$(grep -c '^  start ' "$tmp/dry.out")" -ge 2 ] || { bad "$f lists no runs"; cat "$tmp/dry.out"; }
+done
+printf 'scenario = "%s"\n[grid]\n"world.density_scale" = [100, 200]\n"stop.displacement" = ["1 um", "2 um", "3 um"]\n' \
+  "$scenario" > "$tmp/product.toml"
+"$debond" study "$tmp/product.toml" --dry-run -o "$tmp/dry" > "$tmp/dry.out" 2>&1 || bad "product: exit $?"
+names=$(sed -n 's/^  start    \([^:]*\):.*/\1/p' "$tmp/dry.out" | tr '\n' ' ')
+want="density_scale-100_displacement-1um density_scale-100_displacement-2um density_scale-100_displacement-3um density_scale-200_displacement-1um density_scale-200_displacement-2um density_scale-200_displacement-3um "
+[ "$names" = "$want" ] || bad "grid runs: '$names', expected '$want'"
+[ -e "$tmp/dry" ] && bad "a dry run made the study folder"
+
 # 1. Three runs, two at a time.
 cat > "$tmp/grid.toml" <<EOT
 name = "grid"
