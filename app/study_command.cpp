@@ -14,6 +14,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <spawn.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <toml++/toml.h>
 #include <unistd.h>
@@ -742,6 +743,25 @@ int studyCommand(const StudyOptions& opt) {
   }
 
   fs::create_directories(dir);
+  // One study at a time in a folder. The runs inherit the lock's file, so it
+  // stays held while any of them lives, even if the study itself was killed.
+  const fs::path lockPath = dir / ".study.lock";
+  const int lock = ::open(lockPath.c_str(), O_RDWR | O_CREAT, 0644);
+  if (lock < 0) throw std::runtime_error(fmt::format("cannot write {}", lockPath.string()));
+  struct CloseLock {
+    int fd;
+    ~CloseLock() { ::close(fd); }
+  } closeLock{lock};
+  if (::flock(lock, LOCK_EX | LOCK_NB) != 0) {
+    fmt::print(stderr,
+               "debond: another study (or a run one started) is working in '{}'; wait for it to "
+               "end\n",
+               dir.string());
+    return 1;
+  }
+  // Looked at again now that no other study can change them.
+  for (std::size_t i = 0; i < st.runs.size(); ++i)
+    states[i] = inspect(dir / st.runs[i].name, st.command);
   std::vector<std::size_t> queue;
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
     const Action a = states[i].action;

@@ -2,7 +2,7 @@
 # `debond study` (docs/studies.md): a grid of three short runs at two at a
 # time gives one summary.csv row per run with its override's value; running
 # it again redoes nothing; a run left with a checkpoint and no summary is
-# resumed; a failing run is reported with its log and the study exits 1
+# resumed; a second study on a folder in use starts nothing; a failing run is reported with its log and the study exits 1
 # after the others finished; bad study files exit 2 with file:line and
 # write nothing.
 set -u
@@ -63,6 +63,16 @@ stamp=$(stat -c %Y.%N "$out"/*/history.csv "$out"/*/run.log | md5sum)
 grep -q "3 done earlier, 0 to resume, 0 to start" "$tmp/2.out" || { bad "rerun did not skip"; cat "$tmp/2.out"; }
 grep -Eq "^  (start|resume) " "$tmp/2.out" && bad "rerun started a run"
 [ "$stamp" = "$(stat -c %Y.%N "$out"/*/history.csv "$out"/*/run.log | md5sum)" ] || bad "rerun touched a finished run"
+
+# 2b. One study at a time in a folder: while another holds it, exit 1, nothing started.
+if command -v flock > /dev/null; then
+  flock -o "$out/.study.lock" sleep 5 &
+  holder=$!
+  sleep 0.3
+  "$debond" study "$tmp/grid.toml" -o "$out" > "$tmp/2b.out" 2>&1; rc=$?
+  [ "$rc" -eq 1 ] && grep -q "another study" "$tmp/2b.out" || { bad "a held folder: exit $rc"; cat "$tmp/2b.out"; }
+  kill "$holder" 2> /dev/null; wait "$holder" 2> /dev/null
+fi
 
 # 3. A fourth value, its run killed after a checkpoint: the study resumes it.
 sed -i 's/"1.4 um"\]/"1.4 um", "2 um"]/' "$tmp/grid.toml"
