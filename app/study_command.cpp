@@ -718,7 +718,9 @@ int studyCommand(const StudyOptions& opt) {
     std::string s;
     for (const auto& a : args) {
       const bool plain = a.find_first_of(" \"'[]{}$*?;&|<>()\\") == std::string::npos;
-      s += (s.empty() ? "" : " ") + (plain ? a : "'" + a + "'");
+      std::string q;
+      for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      s += (s.empty() ? "" : " ") + (plain ? a : "'" + q + "'");
     }
     return s;
   };
@@ -778,7 +780,6 @@ int studyCommand(const StudyOptions& opt) {
       fmt::print("  failed earlier  {} ({}); remove its folder to run it again\n", st.runs[i].name,
                  states[i].status);
     }
-  const std::size_t toRun = queue.size();
   std::size_t finished = 0;
   double secondsSum = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -847,7 +848,6 @@ int studyCommand(const StudyOptions& opt) {
     }
     std::fflush(stdout);
   }
-  (void)toRun;
 
   writeFileAtomic(dir / "summary.csv", summaryTable(st, dir));
   fmt::print("wrote {}\n", (dir / "summary.csv").string());

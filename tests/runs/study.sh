@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# `debond study` (docs/studies.md): a grid of three short runs at two at a
-# time gives one summary.csv row per run with its override's value; running
-# it again redoes nothing; a run left with a checkpoint and no summary is
-# resumed; a second study on a folder in use starts nothing; a failing run is reported with its log and the study exits 1
-# after the others finished; bad study files exit 2 with file:line and
-# write nothing.
+# `debond study` (docs/studies.md): the shipped studies are valid and a grid
+# is the product of its arrays; three short runs at two at a time give one
+# summary.csv row per run with its override's value; running it again
+# redoes nothing; a second study on a folder in use starts nothing; a run
+# left with a checkpoint and no summary is resumed; a failing run is
+# reported with its log and the study exits 1 after the others finished;
+# bad study files exit 2 with file:line and write nothing.
 set -u
 debond=$(cd "$(dirname "$1")" && pwd)/$(basename "$1"); root=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
