@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   studyCmd->add_option("-o,--output", study.outDir, "study folder (default runs/<study name>)");
   studyCmd->add_option("-j,--jobs", study.jobs, "runs at a time (default: one per core)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 4096));
   studyCmd->add_option("--set", study.overrides, "override a key in every run");
   studyCmd->add_flag("--dry-run", study.dryRun, "validate and list the runs; run nothing");
 
