@@ -15,8 +15,9 @@ bad() { echo "FAIL: $*"; fail=1; }
 
 # 0. The shipped studies are valid; a grid is the product of its arrays,
 #    the last key varying fastest; a dry run writes nothing.
-for f in "$root"/studies/*.toml; do
-  "$debond" study "$f" --dry-run -o "$tmp/dry" > "$tmp/dry.out" 2>&1 || { bad "$f: exit $?"; cat "$tmp/dry.out"; }
+# (From another folder: scenario paths are relative to the study file.)
+for f in "$root"/studies/*.toml "$root/tests/runs/study-small.toml"; do
+  (cd "$tmp" && "$debond" study "$f" --dry-run -o "$tmp/dry") > "$tmp/dry.out" 2>&1 || { bad "$f: exit $?"; cat "$tmp/dry.out"; }
   [ "$(grep -c '^  start ' "$tmp/dry.out")" -ge 2 ] || { bad "$f lists no runs"; cat "$tmp/dry.out"; }
 done
 printf 'scenario = "%s"\n[grid]\n"world.density_scale" = [100, 200]\n"stop.displacement" = ["1 um", "2 um", "3 um"]\n' \
