@@ -18,12 +18,12 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "io/progress.h"
 #include "dcb/arm_tension.h"
 #include "dcb/dcb_run.h"
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
 #include "io/json_summary.h"
+#include "io/progress.h"
 #include "scenario/parse.h"
 #include "setup/build_world.h"
 

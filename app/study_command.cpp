@@ -31,8 +31,8 @@
 #include <thread>
 
 #include "app/commands.h"
-#include "app/progress.h"
 #include "io/atomic_file.h"
+#include "io/progress.h"
 #include "scenario/parse.h"
 #include "scenario/reader.h"
 #include "scenario/tree.h"
