@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "setup/blade.h"
+#include "setup/bond_columns.h"
 #include "specimen/groups.h"
 #include "specimen/lattice.h"
 #include "specimen/specimen_csv.h"
@@ -588,7 +589,17 @@ void installListed(const ScenarioDef& def, const std::vector<BondRule>& rules,
           bonds.source, b.line, b.model, b.kind, groups, def.bonds[k].model));
       continue;
     }
-    installBond(w, std::min(i, j), std::max(i, j), *rule);
+    bool applies = true;
+    for (std::size_t c = 0; c < kBondColumnCount; ++c)
+      if (b.coeff[c] && !bondColumnApplies(def.bonds[k].model, static_cast<BondColumn>(c))) {
+        out.errors.push_back(fmt::format(
+            "{}:{}: column '{}': does not apply to the {} of the rule of kind '{}' "
+            "for groups {}; leave the field empty",
+            bonds.source, b.line, kBondColumnNames[c], def.bonds[k].model, b.kind, groups));
+        applies = false;
+      }
+    if (!applies) continue;
+    installBondWithColumns(w, std::min(i, j), std::max(i, j), *rule, b);
     ++perRule[k];
     yielded += b.state == "yielded";
   }

@@ -4,6 +4,7 @@
 add_library(debond_setup STATIC
   src/setup/build_world.cpp
   src/setup/blade.cpp
+  src/setup/bond_columns.cpp
   src/setup/specimen_export.cpp
 )
 target_link_libraries(debond_setup PUBLIC debond_core debond_specimen)

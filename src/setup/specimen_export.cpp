@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "setup/bond_columns.h"
+
 namespace debond {
 
 SpecimenRows specimenRows(const World& w) {
@@ -31,6 +33,7 @@ SpecimenRows specimenRows(const World& w) {
       row.tagJ = store.tagJ[b];
       row.kind = w.bondKindNames.at(store.kind[b]);
       row.model = std::string(M::kName);
+      setBondColumns(store.coeffs[b], row);
       switch (store.state[b].status) {
         case BondStatus::Intact:
           row.state = "intact";

@@ -18,7 +18,8 @@ struct SpecimenRows {
 };
 
 /// Every particle (position, radius, group, tag, velocity, spin) and every
-/// bond (its particles' tags, kind label, model, state), broken ones included.
+/// bond (its particles' tags, kind label, model, state and coefficients in
+/// force units, setup/bond_columns.h), broken ones included.
 SpecimenRows specimenRows(const World& w);
 
 }  // namespace debond

@@ -25,6 +25,9 @@ namespace {
 
 constexpr std::size_t kMaxErrors = 20;
 
+constexpr const char* kBondColumnUnits[kBondColumnCount] = {"N/m", "N/m", "N m/rad", "N",
+                                                            "N",   "1/m", "none",    "m"};
+
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
@@ -349,9 +352,10 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
   out.source = source;
   if (tooLarge(text.size(), maxBytes, source, out.errors)) return out;
   Table t(text, source, out.errors);
-  enum { TagI, TagJ, Kind, Model, State };
-  const std::vector<Column> columns = {
+  enum { TagI, TagJ, Kind, Model, State, FirstCoeff };
+  std::vector<Column> columns = {
       {"tag_i", true}, {"tag_j", true}, {"kind", true}, {"model", false}, {"state", false}};
+  for (const char* name : kBondColumnNames) columns.push_back({name, false});
   std::vector<int> at;
   if (!t.header(columns, at)) return out;
   const auto known = [&](std::uint32_t tag) {
@@ -403,6 +407,25 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
         fine = false;
       }
     }
+    for (std::size_t k = 0; k < kBondColumnCount; ++k) {
+      const int field = at[FirstCoeff + k];
+      if (field < 0 || f[std::size_t(field)].empty()) continue;
+      const auto v = realOf(t, kBondColumnNames[k], f[std::size_t(field)]);
+      if (!v) {
+        fine = false;
+        continue;
+      }
+      const auto c = static_cast<BondColumn>(k);
+      const bool zeroAllowed = c == BondColumn::MomentArm || c == BondColumn::TanPhi;
+      if (zeroAllowed ? !(*v >= 0) : !(*v > 0)) {
+        t.error(b.line, kBondColumnNames[k],
+                fmt::format("{} must be {} 0 (unit: {})", *v, zeroAllowed ? ">=" : ">",
+                            kBondColumnUnits[k]));
+        fine = false;
+        continue;
+      }
+      b.coeff[k] = *v;
+    }
     if (!fine) continue;
     const std::uint64_t lo = std::min(b.tagI, b.tagJ), hi = std::max(b.tagI, b.tagJ);
     pairs.emplace_back(lo << 32 | hi, b.line);
@@ -446,9 +469,14 @@ std::string formatParticlesCsv(std::span<const CsvParticle> rows) {
 }
 
 std::string formatBondsCsv(std::span<const CsvBond> rows) {
-  std::string out = "tag_i,tag_j,kind,model,state\n";
-  for (const CsvBond& b : rows)
-    out += fmt::format("{},{},{},{},{}\n", b.tagI, b.tagJ, b.kind, b.model, b.state);
+  std::string out = "tag_i,tag_j,kind,model,state";
+  for (const char* name : kBondColumnNames) out += fmt::format(",{}", name);
+  out += '\n';
+  for (const CsvBond& b : rows) {
+    out += fmt::format("{},{},{},{},{}", b.tagI, b.tagJ, b.kind, b.model, b.state);
+    for (const auto& v : b.coeff) out += v ? fmt::format(",{:.17g}", *v) : std::string(",");
+    out += '\n';
+  }
   return out;
 }
 

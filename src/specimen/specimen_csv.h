@@ -9,9 +9,11 @@
 // the column it comes from.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -40,6 +42,24 @@ struct CsvParticle {
   int line = 0;  ///< line of the file it came from (1 = the header)
 };
 
+/// The optional per-bond coefficients of a bond list, in force units
+/// (docs/exchange.md, "Per-bond coefficients"): each replaces, for its bond
+/// only, what the bond's [[bonds.rule]] would derive.
+enum class BondColumn : std::uint8_t {
+  Kn,         ///< normal stiffness of the bond (unit: N/m), > 0
+  Ks,         ///< shear stiffness of the bond (unit: N/m), > 0
+  KRot,       ///< bending stiffness (unit: N m/rad), > 0; parallel_bond
+  Fnc,        ///< tensile strength (unit: N), > 0
+  Fsc,        ///< shear strength at zero normal force (unit: N), > 0
+  MomentArm,  ///< moment's weight in the tensile test (unit: 1/m), >= 0; parallel_bond
+  TanPhi,     ///< slope of the shear strength with the normal force, >= 0; parallel_bond
+  UpMax,      ///< plastic displacement at which it breaks (unit: m), > 0; softening_bond
+};
+inline constexpr std::size_t kBondColumnCount = 8;
+/// The columns' names in the file, in BondColumn order.
+inline constexpr const char* kBondColumnNames[kBondColumnCount] = {
+    "kn", "ks", "k_rot", "fn_c", "fs_c", "moment_arm", "tan_phi", "up_max"};
+
 /// One bond row: the pair by the particles' tags, its kind label; `model`
 /// and `state` as written by the export (empty when the file has no such column).
 struct CsvBond {
@@ -47,6 +67,9 @@ struct CsvBond {
   std::string kind;
   std::string model;
   std::string state;  ///< "intact", "yielded" or "broken"
+  /// Per-bond coefficients by BondColumn; unset (no column, or an empty
+  /// field) = the rule's value.
+  std::array<std::optional<Real>, kBondColumnCount> coeff{};
   int line = 0;
 };
 
@@ -81,10 +104,13 @@ CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
                                const CsvReadOptions& options = {});
 
 /// Parse the text of a bond file against the particles it joins. Columns
-/// tag_i, tag_j, kind required; model, state optional. Refused besides the
-/// above: a tag no particle has, a bond of a particle with itself, a pair
-/// listed twice (in either order), a state other than intact, yielded, broken,
-/// more than 8 bonds per particle.
+/// tag_i, tag_j, kind required; model, state and the coefficient columns of
+/// BondColumn optional (an empty coefficient field = not given). Refused
+/// besides the above: a tag no particle has, a bond of a particle with
+/// itself, a pair listed twice (in either order), a state other than intact,
+/// yielded, broken, a coefficient that is not finite or out of its range,
+/// more than 8 bonds per particle. Whether a coefficient applies to the
+/// bond's model is for the set-up to check: only it knows the rule.
 CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
                        const CsvParticles& particles, std::size_t maxBytes = kCsvMaxBytes);
 
@@ -95,7 +121,8 @@ CsvBonds readBondsCsv(const std::filesystem::path& path, const CsvParticles& par
                       std::size_t maxBytes = kCsvMaxBytes);
 
 /// The files' text: x, y, radius, group, tag, vx, vy, spin and tag_i, tag_j,
-/// kind, model, state, every real with 17 significant digits (read back exactly).
+/// kind, model, state and the coefficient columns (empty where unset),
+/// every real with 17 significant digits (read back exactly).
 std::string formatParticlesCsv(std::span<const CsvParticle> rows);
 std::string formatBondsCsv(std::span<const CsvBond> rows);
 

@@ -30,9 +30,9 @@ sed -i "s#MATERIALS#$root/scenarios/materials#" "$tmp/packed.toml"
 "$debond" export "$tmp/a" --format csv -o "$tmp/x" > "$tmp/x.log" 2>&1 || { cat "$tmp/x.log"; echo "export failed"; exit 1; }
 grep -q "final.dbw" "$tmp/x.log" || { cat "$tmp/x.log"; echo "export did not read final.dbw"; fail=1; }
 [ "$(head -1 "$tmp/x/particles.csv")" = "x,y,radius,group,tag,vx,vy,spin" ] || { echo "particles.csv header"; fail=1; }
-[ "$(head -1 "$tmp/x/bonds.csv")" = "tag_i,tag_j,kind,model,state" ] || { echo "bonds.csv header"; fail=1; }
+[ "$(head -1 "$tmp/x/bonds.csv")" = "tag_i,tag_j,kind,model,state,kn,ks,k_rot,fn_c,fs_c,moment_arm,tan_phi,up_max" ] || { echo "bonds.csv header"; fail=1; }
 [ "$(wc -l < "$tmp/x/bonds.csv")" -gt 100 ] || { echo "bonds.csv has too few bonds"; fail=1; }
-grep -q ",matrix,softening_bond,intact$" "$tmp/x/bonds.csv" || { echo "bonds.csv rows"; fail=1; }
+grep -Eq ",matrix,softening_bond,intact,[0-9.e+-]+,[0-9.e+-]+,,[0-9.e+-]+,[0-9.e+-]+,,,[0-9.e+-]+$" "$tmp/x/bonds.csv" || { echo "bonds.csv rows"; fail=1; }
 
 # Never over an existing file: exit 2 with the path, the files unchanged.
 before=$(md5sum "$tmp/x/particles.csv" "$tmp/x/bonds.csv")
@@ -76,7 +76,7 @@ rm "$tmp/b/final.dbw"
 "$debond" export "$tmp/b" --format csv -o "$tmp/w" > "$tmp/w.log" 2>&1 || { cat "$tmp/w.log"; echo "re-export failed"; exit 1; }
 grep -q "specimen.dbw" "$tmp/w.log" || { echo "re-export did not read specimen.dbw"; fail=1; }
 cmp -s "$tmp/y/particles.csv" "$tmp/w/particles.csv" || { echo "re-exported particles differ:"; diff "$tmp/y/particles.csv" "$tmp/w/particles.csv" | head -5; fail=1; }
-cut -d, -f1-4 "$tmp/y/bonds.csv" > "$tmp/y.bonds"; cut -d, -f1-4 "$tmp/w/bonds.csv" > "$tmp/w.bonds"
+cut -d, -f1-4,6- "$tmp/y/bonds.csv" > "$tmp/y.bonds"; cut -d, -f1-4,6- "$tmp/w/bonds.csv" > "$tmp/w.bonds"
 cmp -s "$tmp/y.bonds" "$tmp/w.bonds" || { echo "re-exported bonds differ:"; diff "$tmp/y.bonds" "$tmp/w.bonds" | head -5; fail=1; }
 
 # A bad list: its own file and line in the message, exit 2, no run folder.
