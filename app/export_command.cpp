@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
 //
-// `debond export RUN_DIR --format csv [-o OUT_DIR]`: the run's latest state
-// (checkpoint.dbw while a run is stopped part way, final.dbw once it has
+// `debond export RUN_DIR --format csv|lammps [-o OUT_DIR]`: the run's latest
+// state (checkpoint.dbw while a run is stopped part way, final.dbw once it has
 // finished, else specimen.dbw, the specimen before loading) as particles.csv
-// and bonds.csv (docs/exchange.md). An existing file is never overwritten:
-// each file is written whole under a temporary name and then linked to its
-// name, which fails if the name exists.
+// and bonds.csv, or as the LAMMPS data file specimen.data (docs/exchange.md). An existing file is
+// never overwritten: each file is written whole under a temporary name and then linked to its name,
+// which fails if the name exists.
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "app/commands.h"
 #include "io/atomic_file.h"
 #include "setup/specimen_export.h"
+#include "specimen/specimen_lammps.h"
 #include "world/world_file.h"
 
 namespace debond {
@@ -79,7 +81,41 @@ int exportCommand(const ExportOptions& opt) {
                    source.string(), n);
         return 2;
       }
+  for (const auto* names : {&w.groupNames, &w.bondKindNames})
+    for (const std::string& n : *names)
+      if (opt.format == "lammps" && (n.find_first_of(" \t") != std::string::npos ||
+                                     std::isdigit(static_cast<unsigned char>(n.front())))) {
+        fmt::print(stderr,
+                   "debond: {}: the name '{}' cannot be a LAMMPS type label (a blank, or a digit "
+                   "first)\n",
+                   source.string(), n);
+        return 2;
+      }
   const fs::path out = opt.outDir.empty() ? dir : fs::path(opt.outDir);
+  if (opt.format == "lammps") {
+    const fs::path data = out / "specimen.data";
+    if (taken(data)) {
+      fmt::print(stderr,
+                 "debond: {} exists; export never overwrites a file: remove it or name another "
+                 "folder with -o\n",
+                 data.string());
+      return 2;
+    }
+    fs::create_directories(out);
+    const std::string title = fmt::format(
+        "LAMMPS data file from debond: {} (step {}, t = {:g} s), 2D, thickness {:.17g} m",
+        source.string(), w.stepCount, w.time, w.settings.thickness);
+    if (!writeNew(data, formatLammpsData(rows.particles, rows.bonds, w.groupNames, w.bondKindNames,
+                                         title))) {
+      fmt::print(stderr, "debond: {} appeared while exporting; export never overwrites a file\n",
+                 data.string());
+      return 2;
+    }
+    fmt::print("exported {} particles and {} bonds from {} (step {}, t = {:g} s) to {}\n",
+               rows.particles.size(), rows.bonds.size(), source.string(), w.stepCount, w.time,
+               data.string());
+    return 0;
+  }
   fs::create_directories(out);
   const fs::path particles = out / "particles.csv", bonds = out / "bonds.csv";
   for (const fs::path& p : {particles, bonds})

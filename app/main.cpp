@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   exportCmd->add_option("--format", exportOpt.format, "file format (csv)")
       ->required()
-      ->check(CLI::IsMember({"csv"}));
+      ->check(CLI::IsMember({"csv", "lammps"}));
   exportCmd->add_option("-o,--output", exportOpt.outDir,
                         "folder to write to (default: the run folder)");
 

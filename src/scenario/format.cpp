@@ -150,11 +150,23 @@ void writeBond(Writer& w, const BondDef& b) {
 }
 
 void writeSpecimen(Writer& w, const SpecimenDef& sp) {
-  static const char* const kKinds[] = {"random", "hexagonal", "square", "file", "csv"};
+  static const char* const kKinds[] = {"random", "hexagonal", "square", "file", "csv", "lammps"};
   w.header("[specimen]");
   w.line("kind", quote(kKinds[static_cast<int>(sp.kind)]));
   if (sp.kind == SpecimenDef::Kind::File) {
     w.line("file", quote(sp.file));
+    return;
+  }
+  if (sp.kind == SpecimenDef::Kind::Lammps) {
+    w.line("data", quote(sp.data));
+    const auto list = [&](const char* key, const std::vector<std::string>& names) {
+      if (names.empty()) return;
+      std::string v = "[";
+      for (std::size_t k = 0; k < names.size(); ++k) v += (k ? ", " : "") + quote(names[k]);
+      w.line(key, v + "]");
+    };
+    list("atom_types", sp.atomTypes);
+    list("bond_types", sp.bondTypes);
     return;
   }
   if (sp.kind == SpecimenDef::Kind::Csv) {

@@ -205,7 +205,7 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
     RegionDef region;
     if (fromCsv)
       q.notHere("region",
-                "with specimen.kind = \"csv\" (the particle list gives each "
+                "with specimen.kind = \"csv\" or \"lammps\" (the particle list gives each "
                 "particle's group)");
     else if (readRegion(q, "region", region, Need::Optional))
       g.region = std::move(region);
@@ -232,16 +232,16 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   sp.regionAt = r.position("region");
   sp.fileAt = r.position("file");
   using Kind = SpecimenDef::Kind;
-  const std::vector<std::pair<std::string, Kind>> kinds = {{"random", Kind::Random},
-                                                           {"hexagonal", Kind::Hexagonal},
-                                                           {"square", Kind::Square},
-                                                           {"file", Kind::File},
-                                                           {"csv", Kind::Csv}};
+  const std::vector<std::pair<std::string, Kind>> kinds = {
+      {"random", Kind::Random}, {"hexagonal", Kind::Hexagonal},
+      {"square", Kind::Square}, {"file", Kind::File},
+      {"csv", Kind::Csv},       {"lammps", Kind::Lammps}};
   const bool hasKind = r.choice("kind", sp.kind, kinds, Need::Required);
   const bool random = !hasKind || sp.kind == Kind::Random;
   const bool lattice = !hasKind || sp.kind == Kind::Hexagonal || sp.kind == Kind::Square;
   const bool file = !hasKind || sp.kind == Kind::File;
   const bool csv = !hasKind || sp.kind == Kind::Csv;
+  const bool lammps = !hasKind || sp.kind == Kind::Lammps;
   std::string kindName;
   for (const auto& [name, k] : kinds)
     if (k == sp.kind) kindName = name;
@@ -249,8 +249,8 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   if (random || lattice) {
     readRegion(r, "region", sp.region, hasKind ? Need::Required : Need::Optional);
   } else {
-    r.notHere("region", notHere + (csv ? " (the particle list gives the geometry)"
-                                       : " (the file gives the geometry)"));
+    r.notHere("region", notHere + (csv && !lammps ? " (the particle list gives the geometry)"
+                                                  : " (the file gives the geometry)"));
   }
   if (random) {
     const bool lo = r.real("radius_min", sp.radiusMin, quantity::kLength, Bounds::positive()) ||
@@ -310,6 +310,15 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
   } else {
     for (const char* k : {"particles", "bonds"})
       r.notHere(k, notHere + " (it is a key of kind 'csv')");
+  }
+  if (lammps) {
+    sp.dataAt = r.position("data");
+    path("data", sp.data, Need::Required, "a LAMMPS data file");
+    r.stringList("atom_types", sp.atomTypes);
+    r.stringList("bond_types", sp.bondTypes);
+  } else {
+    for (const char* k : {"data", "atom_types", "bond_types"})
+      r.notHere(k, notHere + " (it is a key of kind 'lammps')");
   }
   r.finish();
 }
@@ -396,7 +405,9 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
     readBoundaries(r, namesOfTheSpecimenFile(), s);
   } else {
     readMaterials(r, s, materials);
-    readGroups(r, s, materials, groups, kind && kind->value_exact<std::string>() == "csv");
+    readGroups(r, s, materials, groups,
+               kind && (kind->value_exact<std::string>() == "csv" ||
+                        kind->value_exact<std::string>() == "lammps"));
     readBonds(r, groups, s);
     readBoundaries(r, groups, s);
   }

@@ -71,19 +71,23 @@ struct GroupDef {
 };
 
 struct SpecimenDef {
-  enum class Kind { Random, Hexagonal, Square, File, Csv };
+  enum class Kind { Random, Hexagonal, Square, File, Csv, Lammps };
   Kind kind = Kind::Random;
   RegionDef region;
   Real radiusMin = 1e-6;    ///< (unit: m)
   Real radiusMax = 1.5e-6;  ///< (unit: m)
   Real porosity = 0.16;     ///< target 2D porosity
   std::uint64_t seed = 1;
-  Real radius = 0;                 ///< lattice radius (unit: m)
-  std::string file;                ///< saved specimen (kind File)
-  std::string particles;           ///< particle list (kind Csv), absolute path
-  std::string bonds;               ///< bond list (kind Csv); empty = bonds by the gap tolerance
-  SourcePos at, regionAt, fileAt;  ///< [specimen], its region, its file
-  SourcePos particlesAt, bondsAt;  ///< its particle and bond lists
+  Real radius = 0;                     ///< lattice radius (unit: m)
+  std::string file;                    ///< saved specimen (kind File)
+  std::string particles;               ///< particle list (kind Csv), absolute path
+  std::string bonds;                   ///< bond list (kind Csv); empty = bonds by the gap tolerance
+  std::string data;                    ///< LAMMPS data file (kind Lammps), absolute path
+  std::vector<std::string> atomTypes;  ///< group of LAMMPS atom type k + 1 (no type labels)
+  std::vector<std::string> bondTypes;  ///< bond kind of LAMMPS bond type k + 1
+  SourcePos at, regionAt, fileAt;      ///< [specimen], its region, its file
+  SourcePos particlesAt, bondsAt;      ///< its particle and bond lists
+  SourcePos dataAt;                    ///< its LAMMPS data file
 
   friend bool operator==(const SpecimenDef&, const SpecimenDef&) = default;
 };

@@ -19,6 +19,7 @@
 #include "specimen/groups.h"
 #include "specimen/lattice.h"
 #include "specimen/specimen_csv.h"
+#include "specimen/specimen_lammps.h"
 #include "world/install.h"
 #include "world/world_file.h"
 
@@ -537,12 +538,7 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
 /// region (if any) holds its contact point. Broken bonds are left out;
 /// yielded ones start intact (the list carries no plastic history).
 void installListed(const ScenarioDef& def, const std::vector<BondRule>& rules,
-                   const CsvParticles& particles, BuildResult& out) {
-  const CsvBonds bonds = readBondsCsv(def.specimen.bonds, particles);
-  if (!bonds.errors.empty()) {
-    out.errors = bonds.errors;  // each names its file and line
-    return;
-  }
+                   const CsvParticles& particles, const CsvBonds& bonds, BuildResult& out) {
   World& w = out.world;
   const ParticleStore& P = w.particles;
   // Particles were added in the list's tag order: a tag's rank is its index.
@@ -614,7 +610,12 @@ void installListed(const ScenarioDef& def, const std::vector<BondRule>& rules,
                     yielded));
 }
 
-/// A particle list (kind = "csv"), with an optional bond list: the scenario
+/// A file's disc density (LAMMPS) that differs from its material's by more
+/// than this fraction is refused.
+constexpr Real kFileDensityTolerance = 1e-6;
+
+/// A particle list (kind = "csv", or a LAMMPS data file, kind = "lammps"),
+/// with an optional bond list: the scenario
 /// gives the materials, contact laws and bond rules; without a bond list the
 /// rules bond by the gap tolerance, as for a packed specimen.
 BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
@@ -633,9 +634,32 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
   CsvReadOptions options;
   options.maxRows = static_cast<std::size_t>(kMaxParticles);
   for (const auto& g : def.groups) options.groups.push_back(g.name);
-  const CsvParticles rows = readParticlesCsv(def.specimen.particles, options);
+  // The rows of either format; each message names its file and line.
+  CsvParticles rows;
+  std::optional<CsvBonds> listed;
+  if (def.specimen.kind == SpecimenDef::Kind::Lammps) {
+    LammpsData data = readLammpsData(def.specimen.data,
+                                     {options, def.specimen.atomTypes, def.specimen.bondTypes});
+    rows = std::move(data.particles);
+    if (data.hasBonds) listed = std::move(data.bonds);
+  } else {
+    rows = readParticlesCsv(def.specimen.particles, options);
+    if (rows.errors.empty() && !def.specimen.bonds.empty())
+      listed = readBondsCsv(def.specimen.bonds, rows);
+  }
+  if (rows.errors.empty() && listed) rows.errors = listed->errors;
+  // A file's disc density must be the group's: the material's governs.
+  for (const CsvParticle& row : rows.rows) {
+    if (!(row.density > 0) || rows.errors.size() >= 20) continue;
+    const MaterialDef& m = *material[std::size_t(w.group(row.group))];
+    if (std::abs(row.density - m.density) > kFileDensityTolerance * m.density)
+      rows.errors.push_back(fmt::format(
+          "{}:{}: density {} kg/m^3 is not the {} kg/m^3 of material '{}' (group '{}'; at most "
+          "{:g} relative apart): the material's density gives the discs' mass",
+          rows.source, row.line, row.density, m.density, m.name, row.group, kFileDensityTolerance));
+  }
   if (!rows.errors.empty()) {
-    out.errors = rows.errors;  // each names its file and line
+    out.errors = rows.errors;
     return out;
   }
   ParticleStore& P = w.particles;
@@ -659,15 +683,14 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
   }
   const std::vector<BondRule> rules = bondRulesOf(def, out);
   if (!out.errors.empty()) return out;
-  if (def.specimen.bonds.empty())
+  if (!listed)
     installByGap(def, rules, out);
   else
-    installListed(def, rules, rows, out);
+    installListed(def, rules, rows, *listed, out);
   if (!out.errors.empty()) return out;
   out.packing = measureLoadedSpecimen(w);
   out.specimen = encodeWorld(w);
-  out.notes.push_back(
-      fmt::format("specimen from {}: {} particles", def.specimen.particles, P.size()));
+  out.notes.push_back(fmt::format("specimen from {}: {} particles", rows.source, P.size()));
   applyLoading(def, out);
   return out;
 }
@@ -678,7 +701,8 @@ BuildResult buildWorld(const ScenarioDef& def) {
   BuildResult out;
   if (def.specimen.kind == SpecimenDef::Kind::File)
     return buildFromSpecimenFile(def, std::move(out));
-  if (def.specimen.kind == SpecimenDef::Kind::Csv) return buildFromCsv(def, std::move(out));
+  if (def.specimen.kind == SpecimenDef::Kind::Csv || def.specimen.kind == SpecimenDef::Kind::Lammps)
+    return buildFromCsv(def, std::move(out));
   World& w = out.world;
   auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
 

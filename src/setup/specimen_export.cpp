@@ -23,6 +23,8 @@ SpecimenRows specimenRows(const World& w) {
     row.tag = t;
     row.vel = P.vel[p];
     row.spin = P.spin[p];
+    // The disc's density from its mass: rho = m / (pi r^2 t).
+    row.density = P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness);
     out.particles.push_back(std::move(row));
   }
   forEachStore(w.bonds, [&](const auto& store) {

@@ -9,5 +9,6 @@ add_library(debond_specimen STATIC
   src/specimen/lattice.cpp
   src/specimen/groups.cpp
   src/specimen/specimen_csv.cpp
+  src/specimen/specimen_lammps.cpp
 )
 target_link_libraries(debond_specimen PUBLIC debond_options fmt::fmt)

@@ -4,7 +4,7 @@
 // The particle and bond lists (specimen_csv.h). One small table reader does
 // both: it skips comments, reads the header against the known columns, then
 // hands each row's fields to the caller, which checks its values. Reading
-// stops after kMaxErrors messages, so a wrong file gives a screenful, not a
+// stops after kSpecimenMaxErrors messages, so a wrong file gives a screenful, not a
 // million lines.
 #include "specimen/specimen_csv.h"
 
@@ -22,8 +22,6 @@
 namespace debond {
 
 namespace {
-
-constexpr std::size_t kMaxErrors = 20;
 
 constexpr const char* kBondColumnUnits[kBondColumnCount] = {"N/m", "N/m", "N m/rad", "N",
                                                             "N",   "1/m", "none",    "m"};
@@ -48,23 +46,25 @@ struct Column {
   bool required = false;
 };
 
+}  // namespace
+
+void SpecimenErrors::error(int line, std::string_view column, const std::string& message) {
+  if (full()) return;
+  m_errors.push_back(column.empty()
+                         ? fmt::format("{}:{}: {}", m_source, line, message)
+                         : fmt::format("{}:{}: column '{}': {}", m_source, line, column, message));
+  if (full())
+    m_errors.push_back(fmt::format("{}: further errors not shown (the first {} are above)",
+                                   m_source, kSpecimenMaxErrors));
+}
+
+namespace {
+
 /// A header and its rows; every message goes through `error`.
-class Table {
+class Table : public SpecimenErrors {
  public:
   Table(std::string_view text, std::string source, std::vector<std::string>& errors)
-      : m_text(text), m_source(std::move(source)), m_errors(errors) {}
-
-  bool full() const { return m_errors.size() >= kMaxErrors; }
-
-  void error(int line, std::string_view column, const std::string& message) {
-    if (full()) return;
-    m_errors.push_back(
-        column.empty() ? fmt::format("{}:{}: {}", m_source, line, message)
-                       : fmt::format("{}:{}: column '{}': {}", m_source, line, column, message));
-    if (full())
-      m_errors.push_back(fmt::format("{}: further errors not shown (the first {} are above)",
-                                     m_source, kMaxErrors));
-  }
+      : SpecimenErrors(std::move(source), errors), m_text(text) {}
 
   /// Reads the header against `columns`; `index[k]` = the field of column
   /// k, or -1 when absent. False when the header is unusable.
@@ -119,7 +119,6 @@ class Table {
   }
 
   int line() const { return m_line; }
-  const std::string& source() const { return m_source; }
 
  private:
   /// Splits the next line that is not blank or a comment.
@@ -146,8 +145,6 @@ class Table {
   }
 
   std::string_view m_text;
-  std::string m_source;
-  std::vector<std::string>& m_errors;
   std::size_t m_pos = 0;
   int m_line = 0;
   int m_headerLine = 0;
@@ -156,32 +153,45 @@ class Table {
 
 /// A finite real, or a message.
 std::optional<Real> realOf(Table& t, std::string_view column, std::string_view v) {
+  return parseReal(t, t.line(), column, v);
+}
+
+std::optional<std::uint32_t> tagOf(Table& t, std::string_view column, std::string_view v) {
+  return parseTag(t, t.line(), column, v);
+}
+
+}  // namespace
+
+std::optional<Real> parseReal(SpecimenErrors& t, int line, std::string_view column,
+                              std::string_view v) {
   Real x = 0;
   const char* first = v.data();
   if (!v.empty() && v.front() == '+') ++first;
   const auto [end, ec] = std::from_chars(first, v.data() + v.size(), x);
   if (v.empty() || ec != std::errc() || end != v.data() + v.size()) {
-    t.error(t.line(), column, fmt::format("'{}' is not a number", shownValue(v)));
+    t.error(line, column, fmt::format("'{}' is not a number", shownValue(v)));
     return std::nullopt;
   }
   if (!std::isfinite(x)) {
-    t.error(t.line(), column, fmt::format("'{}' is not a finite number", shownValue(v)));
+    t.error(line, column, fmt::format("'{}' is not a finite number", shownValue(v)));
     return std::nullopt;
   }
   return x;
 }
 
-/// A tag: an integer in [0, 2^32).
-std::optional<std::uint32_t> tagOf(Table& t, std::string_view column, std::string_view v) {
+std::optional<std::uint32_t> parseTag(SpecimenErrors& t, int line, std::string_view column,
+                                      std::string_view v) {
   std::uint64_t x = 0;
   const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
   if (v.empty() || ec != std::errc() || end != v.data() + v.size() || x > 0xffffffffu) {
-    t.error(t.line(), column,
+    t.error(line, column,
             fmt::format("'{}' is not a tag (an integer from 0 to 4294967295)", shownValue(v)));
     return std::nullopt;
   }
   return static_cast<std::uint32_t>(x);
 }
+
+namespace {
 
 bool tooLarge(std::size_t size, std::size_t maxBytes, const std::string& source,
               std::vector<std::string>& errors) {
@@ -194,7 +204,7 @@ bool tooLarge(std::size_t size, std::size_t maxBytes, const std::string& source,
 /// Overlaps beyond the tolerance. Cells of side 2 r_max (two overlapping
 /// discs lie in the same or neighbouring cells), found by sorting the
 /// particles by cell: no grid over the bounding box, however sparse.
-void checkOverlaps(Table& t, const std::vector<CsvParticle>& rows, Real tolerance) {
+void checkOverlaps(SpecimenErrors& t, const std::vector<CsvParticle>& rows, Real tolerance) {
   Real rMax = 0, x0 = rows.front().pos.x, y0 = rows.front().pos.y;
   for (const CsvParticle& p : rows) {
     rMax = std::max(rMax, p.radius);
@@ -238,8 +248,10 @@ void checkOverlaps(Table& t, const std::vector<CsvParticle>& rows, Real toleranc
   }
 }
 
-std::string readWhole(const std::filesystem::path& path, std::size_t maxBytes,
-                      std::vector<std::string>& errors) {
+}  // namespace
+
+std::string readSpecimenText(const std::filesystem::path& path, std::size_t maxBytes,
+                             std::vector<std::string>& errors) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (status.type() == std::filesystem::file_type::not_found) {
@@ -266,7 +278,78 @@ std::string readWhole(const std::filesystem::path& path, std::size_t maxBytes,
   return text.str();
 }
 
-}  // namespace
+void checkParticleRows(SpecimenErrors& t, std::vector<CsvParticle>& rows, Real overlapTolerance,
+                       std::string_view tagColumn) {
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const CsvParticle& a, const CsvParticle& b) { return a.tag < b.tag; });
+  const std::size_t before = t.count();
+  for (std::size_t k = 1; k < rows.size() && !t.full(); ++k)
+    if (rows[k].tag == rows[k - 1].tag) {
+      const CsvParticle& a = rows[k - 1];
+      const CsvParticle& b = rows[k];
+      t.error(std::max(a.line, b.line), tagColumn,
+              fmt::format("{} {} is already used on line {}", tagColumn.empty() ? "id" : "tag",
+                          b.tag, std::min(a.line, b.line)));
+    }
+  if (t.count() != before) return;
+  checkOverlaps(t, rows, overlapTolerance);
+}
+
+bool checkGroup(SpecimenErrors& t, int line, std::string_view column, const std::string& group,
+                const std::vector<std::string>& groups) {
+  if (group.empty()) {
+    t.error(line, column, "the group name is empty");
+    return false;
+  }
+  if (groups.empty() || std::find(groups.begin(), groups.end(), group) != groups.end()) return true;
+  std::string known;
+  for (const auto& g : groups) known += (known.empty() ? "'" : ", '") + g + "'";
+  t.error(line, column,
+          fmt::format("unknown group '{}': declare it as a [[group]] of the scenario "
+                      "(defined: {})",
+                      shownValue(group), known));
+  return false;
+}
+
+bool checkBondEnds(SpecimenErrors& t, const CsvParticles& particles, const CsvBond& b,
+                   std::string_view columnI, std::string_view columnJ) {
+  const auto known = [&](std::uint32_t tag) {
+    const auto it =
+        std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
+                         [](const CsvParticle& p, std::uint32_t v) { return p.tag < v; });
+    return it != particles.rows.end() && it->tag == tag;
+  };
+  const char* what = columnI.empty() ? "id" : "tag";
+  bool fine = true;
+  for (const auto& [tag, column] : {std::pair{b.tagI, columnI}, std::pair{b.tagJ, columnJ}})
+    if (!known(tag)) {
+      t.error(b.line, column,
+              fmt::format("no particle of {} has {} {}", particles.source, what, tag));
+      fine = false;
+    }
+  if (fine && b.tagI == b.tagJ) {
+    t.error(b.line, columnJ, fmt::format("a bond of particle {} with itself", b.tagI));
+    fine = false;
+  }
+  return fine;
+}
+
+void checkBondPairs(SpecimenErrors& t, const std::vector<CsvBond>& rows) {
+  std::vector<std::pair<std::uint64_t, int>> pairs;  // (lo << 32 | hi, line)
+  pairs.reserve(rows.size());
+  for (const CsvBond& b : rows) {
+    const std::uint64_t lo = std::min(b.tagI, b.tagJ), hi = std::max(b.tagI, b.tagJ);
+    pairs.emplace_back(lo << 32 | hi, b.line);
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t k = 1; k < pairs.size() && !t.full(); ++k)
+    if (pairs[k].first == pairs[k - 1].first)
+      t.error(std::max(pairs[k].second, pairs[k - 1].second), "",
+              fmt::format("the pair of tags {} and {} is already bonded on line {}", "tags",
+                          pairs[k].first >> 32, pairs[k].first & 0xffffffffu,
+                          std::min(pairs[k].second, pairs[k - 1].second)));
+}
 
 CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
                                const CsvReadOptions& options) {
@@ -307,19 +390,7 @@ CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
       fine = false;
     }
     p.group = std::string(f[std::size_t(at[Group])]);
-    if (p.group.empty()) {
-      t.error(p.line, "group", "the group name is empty");
-      fine = false;
-    } else if (!options.groups.empty() && std::find(options.groups.begin(), options.groups.end(),
-                                                    p.group) == options.groups.end()) {
-      std::string known;
-      for (const auto& g : options.groups) known += (known.empty() ? "'" : ", '") + g + "'";
-      t.error(p.line, "group",
-              fmt::format("unknown group '{}': declare it as a [[group]] of the scenario "
-                          "(defined: {})",
-                          shownValue(p.group), known));
-      fine = false;
-    }
+    fine &= checkGroup(t, p.line, "group", p.group, options.groups);
     if (at[Tag] >= 0) {
       const auto tag = tagOf(t, "tag", f[std::size_t(at[Tag])]);
       if (tag) p.tag = *tag;
@@ -332,17 +403,7 @@ CsvParticles parseParticlesCsv(std::string_view text, const std::string& source,
     t.error(t.line(), "", "the file lists no particles (only a header)");
     return out;
   }
-  std::stable_sort(out.rows.begin(), out.rows.end(),
-                   [](const CsvParticle& a, const CsvParticle& b) { return a.tag < b.tag; });
-  for (std::size_t k = 1; k < out.rows.size() && !t.full(); ++k)
-    if (out.rows[k].tag == out.rows[k - 1].tag) {
-      const CsvParticle& a = out.rows[k - 1];
-      const CsvParticle& b = out.rows[k];
-      t.error(std::max(a.line, b.line), "tag",
-              fmt::format("tag {} is already used on line {}", b.tag, std::min(a.line, b.line)));
-    }
-  if (!out.errors.empty()) return out;
-  checkOverlaps(t, out.rows, options.overlapTolerance);
+  checkParticleRows(t, out.rows, options.overlapTolerance, "tag");
   return out;
 }
 
@@ -358,13 +419,6 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
   for (const char* name : kBondColumnNames) columns.push_back({name, false});
   std::vector<int> at;
   if (!t.header(columns, at)) return out;
-  const auto known = [&](std::uint32_t tag) {
-    const auto it =
-        std::lower_bound(particles.rows.begin(), particles.rows.end(), tag,
-                         [](const CsvParticle& p, std::uint32_t v) { return p.tag < v; });
-    return it != particles.rows.end() && it->tag == tag;
-  };
-  std::vector<std::pair<std::uint64_t, int>> pairs;  // (lo << 32 | hi, line)
   std::vector<std::string_view> f;
   // A disc has at most six touching neighbours of its size: three bonds a
   // particle; far more is not a bond list of this specimen.
@@ -382,16 +436,7 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
     if (!ti || !tj) continue;
     b.tagI = *ti;
     b.tagJ = *tj;
-    bool fine = true;
-    for (const auto& [tag, column] : {std::pair{b.tagI, "tag_i"}, std::pair{b.tagJ, "tag_j"}})
-      if (!known(tag)) {
-        t.error(b.line, column, fmt::format("no particle of {} has tag {}", particles.source, tag));
-        fine = false;
-      }
-    if (fine && b.tagI == b.tagJ) {
-      t.error(b.line, "tag_j", fmt::format("a bond of particle {} with itself", b.tagI));
-      fine = false;
-    }
+    bool fine = checkBondEnds(t, particles, b, "tag_i", "tag_j");
     b.kind = std::string(f[std::size_t(at[Kind])]);
     if (b.kind.empty()) {
       t.error(b.line, "kind", "the bond kind label is empty");
@@ -427,26 +472,17 @@ CsvBonds parseBondsCsv(std::string_view text, const std::string& source,
       b.coeff[k] = *v;
     }
     if (!fine) continue;
-    const std::uint64_t lo = std::min(b.tagI, b.tagJ), hi = std::max(b.tagI, b.tagJ);
-    pairs.emplace_back(lo << 32 | hi, b.line);
     out.rows.push_back(std::move(b));
   }
   if (!out.errors.empty()) return out;
-  std::stable_sort(pairs.begin(), pairs.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (std::size_t k = 1; k < pairs.size() && !t.full(); ++k)
-    if (pairs[k].first == pairs[k - 1].first)
-      t.error(std::max(pairs[k].second, pairs[k - 1].second), "",
-              fmt::format("the pair of tags {} and {} is already bonded on line {}",
-                          pairs[k].first >> 32, pairs[k].first & 0xffffffffu,
-                          std::min(pairs[k].second, pairs[k - 1].second)));
+  checkBondPairs(t, out.rows);
   return out;
 }
 
 CsvParticles readParticlesCsv(const std::filesystem::path& path, const CsvReadOptions& options) {
   CsvParticles out;
   out.source = path.string();
-  const std::string text = readWhole(path, options.maxBytes, out.errors);
+  const std::string text = readSpecimenText(path, options.maxBytes, out.errors);
   if (!out.errors.empty()) return out;
   return parseParticlesCsv(text, path.string(), options);
 }
@@ -455,7 +491,7 @@ CsvBonds readBondsCsv(const std::filesystem::path& path, const CsvParticles& par
                       std::size_t maxBytes) {
   CsvBonds out;
   out.source = path.string();
-  const std::string text = readWhole(path, maxBytes, out.errors);
+  const std::string text = readSpecimenText(path, maxBytes, out.errors);
   if (!out.errors.empty()) return out;
   return parseBondsCsv(text, path.string(), particles, maxBytes);
 }

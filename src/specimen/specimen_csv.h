@@ -39,6 +39,8 @@ struct CsvParticle {
   std::uint32_t tag = 0;  ///< the file's tag; its row position (from 0) when there is no tag column
   Vec2 vel;
   Real spin = 0;
+  /// The disc density a file gives (unit: kg/m^3; LAMMPS data files), 0 = none.
+  Real density = 0;
   int line = 0;  ///< line of the file it came from (1 = the header)
 };
 
@@ -91,6 +93,45 @@ struct CsvReadOptions {
   std::size_t maxRows = 20'000'000;  ///< the code's particle limit
   Real overlapTolerance = kCsvOverlapTolerance;
 };
+
+/// Problems found in a specimen file, as "file:line: column 'c': message"
+/// (no column part when `column` is empty); at most kSpecimenMaxErrors.
+inline constexpr std::size_t kSpecimenMaxErrors = 20;
+class SpecimenErrors {
+ public:
+  SpecimenErrors(std::string source, std::vector<std::string>& errors)
+      : m_source(std::move(source)), m_errors(errors) {}
+  bool full() const { return m_errors.size() >= kSpecimenMaxErrors; }
+  std::size_t count() const { return m_errors.size(); }
+  void error(int line, std::string_view column, const std::string& message);
+  const std::string& source() const { return m_source; }
+
+ private:
+  std::string m_source;
+  std::vector<std::string>& m_errors;
+};
+
+/// What every specimen format shares (the CSV lists here, the LAMMPS data
+/// file of specimen_lammps.h): a finite real; a tag, an integer in [0, 2^32).
+std::optional<Real> parseReal(SpecimenErrors& t, int line, std::string_view column,
+                              std::string_view v);
+std::optional<std::uint32_t> parseTag(SpecimenErrors& t, int line, std::string_view column,
+                                      std::string_view v);
+/// A group name that is one of `groups` (any non-empty name when `groups` is empty).
+bool checkGroup(SpecimenErrors& t, int line, std::string_view column, const std::string& group,
+                const std::vector<std::string>& groups);
+/// Sorts the rows by tag; refuses a tag used twice and, if there is none,
+/// two particles overlapping by more than overlapTolerance x the smaller radius.
+void checkParticleRows(SpecimenErrors& t, std::vector<CsvParticle>& rows, Real overlapTolerance,
+                       std::string_view tagColumn);
+/// A bond's ends are tags of `particles` (sorted by tag), and two particles.
+bool checkBondEnds(SpecimenErrors& t, const CsvParticles& particles, const CsvBond& b,
+                   std::string_view columnI, std::string_view columnJ);
+/// No pair bonded twice, in either order.
+void checkBondPairs(SpecimenErrors& t, const std::vector<CsvBond>& rows);
+/// The whole text of a regular file of at most maxBytes; empty with a message otherwise.
+std::string readSpecimenText(const std::filesystem::path& path, std::size_t maxBytes,
+                             std::vector<std::string>& errors);
 
 /// Parse the text of a particle file. Columns x, y, radius, group are
 /// required; tag, vx, vy, spin optional; any order; `#` lines and blank

@@ -5,4 +5,5 @@ set(DEBOND_TEST_LIBS debond_scenario debond_setup)
 debond_add_test_exe(debond_tests_exchange
   exchange/test_round_trip.cpp
   exchange/test_bond_columns.cpp
+  exchange/test_lammps.cpp
 )

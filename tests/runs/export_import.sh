@@ -50,8 +50,12 @@ fi
 "$debond" export "$tmp/a" --format csv -o "$tmp/y" > /dev/null 2>&1 || { echo "export to a new folder failed"; fail=1; }
 "$debond" export "$tmp/x" --format csv > "$tmp/x4.log" 2>&1; rc=$?
 [ "$rc" -eq 2 ] && grep -q "no checkpoint.dbw, final.dbw or specimen.dbw" "$tmp/x4.log" || { echo "export of a folder that is no run: exit $rc"; cat "$tmp/x4.log"; fail=1; }
-"$debond" export "$tmp/a" --format lammps -o "$tmp/z" > /dev/null 2>&1; rc=$?
-[ "$rc" -eq 2 ] && [ ! -e "$tmp/z" ] || { echo "export --format lammps: exit $rc (expected 2)"; fail=1; }
+"$debond" export "$tmp/a" --format lammps -o "$tmp/z" > /dev/null 2>&1 || { echo "export --format lammps failed"; fail=1; }
+grep -q "^Atoms # bpm/sphere$" "$tmp/z/specimen.data" || { echo "specimen.data has no bpm/sphere Atoms"; fail=1; }
+"$debond" export "$tmp/a" --format lammps -o "$tmp/z" > "$tmp/z2.log" 2>&1; rc=$?
+[ "$rc" -eq 2 ] && grep -q "specimen.data exists" "$tmp/z2.log" || { echo "second lammps export: exit $rc (expected 2)"; fail=1; }
+"$debond" export "$tmp/a" --format xyz -o "$tmp/v" > /dev/null 2>&1; rc=$?
+[ "$rc" -ne 0 ] && [ ! -e "$tmp/v" ] || { echo "export --format xyz: exit $rc (expected a refusal)"; fail=1; }
 
 # Import under the same materials and bond rules.
 cat > "$tmp/y/imported.toml" <<'TOML'
