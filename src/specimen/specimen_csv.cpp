@@ -346,7 +346,7 @@ void checkBondPairs(SpecimenErrors& t, const std::vector<CsvBond>& rows) {
   for (std::size_t k = 1; k < pairs.size() && !t.full(); ++k)
     if (pairs[k].first == pairs[k - 1].first)
       t.error(std::max(pairs[k].second, pairs[k - 1].second), "",
-              fmt::format("the pair of tags {} and {} is already bonded on line {}", "tags",
+              fmt::format("the pair of tags {} and {} is already bonded on line {}",
                           pairs[k].first >> 32, pairs[k].first & 0xffffffffu,
                           std::min(pairs[k].second, pairs[k - 1].second)));
 }

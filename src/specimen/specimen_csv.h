@@ -69,10 +69,10 @@ struct CsvBond {
   std::string kind;
   std::string model;
   std::string state;  ///< "intact", "yielded" or "broken"
+  int line = 0;
   /// Per-bond coefficients by BondColumn; unset (no column, or an empty
   /// field) = the rule's value.
   std::array<std::optional<Real>, kBondColumnCount> coeff{};
-  int line = 0;
 };
 
 struct CsvParticles {
