@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "setup/bond_columns.h"
+
 namespace debond {
 
 SpecimenRows specimenRows(const World& w) {
@@ -21,6 +23,8 @@ SpecimenRows specimenRows(const World& w) {
     row.tag = t;
     row.vel = P.vel[p];
     row.spin = P.spin[p];
+    // The disc's density from its mass: rho = m / (pi r^2 t).
+    row.density = P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness);
     out.particles.push_back(std::move(row));
   }
   forEachStore(w.bonds, [&](const auto& store) {
@@ -31,6 +35,7 @@ SpecimenRows specimenRows(const World& w) {
       row.tagJ = store.tagJ[b];
       row.kind = w.bondKindNames.at(store.kind[b]);
       row.model = std::string(M::kName);
+      setBondColumns(store.coeffs[b], row);
       switch (store.state[b].status) {
         case BondStatus::Intact:
           row.state = "intact";

@@ -30,9 +30,9 @@ sed -i "s#MATERIALS#$root/scenarios/materials#" "$tmp/packed.toml"
 "$debond" export "$tmp/a" --format csv -o "$tmp/x" > "$tmp/x.log" 2>&1 || { cat "$tmp/x.log"; echo "export failed"; exit 1; }
 grep -q "final.dbw" "$tmp/x.log" || { cat "$tmp/x.log"; echo "export did not read final.dbw"; fail=1; }
 [ "$(head -1 "$tmp/x/particles.csv")" = "x,y,radius,group,tag,vx,vy,spin" ] || { echo "particles.csv header"; fail=1; }
-[ "$(head -1 "$tmp/x/bonds.csv")" = "tag_i,tag_j,kind,model,state" ] || { echo "bonds.csv header"; fail=1; }
+[ "$(head -1 "$tmp/x/bonds.csv")" = "tag_i,tag_j,kind,model,state,kn,ks,k_rot,fn_c,fs_c,moment_arm,tan_phi,up_max" ] || { echo "bonds.csv header"; fail=1; }
 [ "$(wc -l < "$tmp/x/bonds.csv")" -gt 100 ] || { echo "bonds.csv has too few bonds"; fail=1; }
-grep -q ",matrix,softening_bond,intact$" "$tmp/x/bonds.csv" || { echo "bonds.csv rows"; fail=1; }
+grep -Eq ",matrix,softening_bond,intact,[0-9.e+-]+,[0-9.e+-]+,,[0-9.e+-]+,[0-9.e+-]+,,,[0-9.e+-]+$" "$tmp/x/bonds.csv" || { echo "bonds.csv rows"; fail=1; }
 
 # Never over an existing file: exit 2 with the path, the files unchanged.
 before=$(md5sum "$tmp/x/particles.csv" "$tmp/x/bonds.csv")
@@ -50,8 +50,12 @@ fi
 "$debond" export "$tmp/a" --format csv -o "$tmp/y" > /dev/null 2>&1 || { echo "export to a new folder failed"; fail=1; }
 "$debond" export "$tmp/x" --format csv > "$tmp/x4.log" 2>&1; rc=$?
 [ "$rc" -eq 2 ] && grep -q "no checkpoint.dbw, final.dbw or specimen.dbw" "$tmp/x4.log" || { echo "export of a folder that is no run: exit $rc"; cat "$tmp/x4.log"; fail=1; }
-"$debond" export "$tmp/a" --format lammps -o "$tmp/z" > /dev/null 2>&1; rc=$?
-[ "$rc" -eq 2 ] && [ ! -e "$tmp/z" ] || { echo "export --format lammps: exit $rc (expected 2)"; fail=1; }
+"$debond" export "$tmp/a" --format lammps -o "$tmp/z" > /dev/null 2>&1 || { echo "export --format lammps failed"; fail=1; }
+grep -q "^Atoms # bpm/sphere$" "$tmp/z/specimen.data" || { echo "specimen.data has no bpm/sphere Atoms"; fail=1; }
+"$debond" export "$tmp/a" --format lammps -o "$tmp/z" > "$tmp/z2.log" 2>&1; rc=$?
+[ "$rc" -eq 2 ] && grep -q "specimen.data exists" "$tmp/z2.log" || { echo "second lammps export: exit $rc (expected 2)"; fail=1; }
+"$debond" export "$tmp/a" --format xyz -o "$tmp/v" > /dev/null 2>&1; rc=$?
+[ "$rc" -ne 0 ] && [ ! -e "$tmp/v" ] || { echo "export --format xyz: exit $rc (expected a refusal)"; fail=1; }
 
 # Import under the same materials and bond rules.
 cat > "$tmp/y/imported.toml" <<'TOML'
@@ -76,7 +80,7 @@ rm "$tmp/b/final.dbw"
 "$debond" export "$tmp/b" --format csv -o "$tmp/w" > "$tmp/w.log" 2>&1 || { cat "$tmp/w.log"; echo "re-export failed"; exit 1; }
 grep -q "specimen.dbw" "$tmp/w.log" || { echo "re-export did not read specimen.dbw"; fail=1; }
 cmp -s "$tmp/y/particles.csv" "$tmp/w/particles.csv" || { echo "re-exported particles differ:"; diff "$tmp/y/particles.csv" "$tmp/w/particles.csv" | head -5; fail=1; }
-cut -d, -f1-4 "$tmp/y/bonds.csv" > "$tmp/y.bonds"; cut -d, -f1-4 "$tmp/w/bonds.csv" > "$tmp/w.bonds"
+cut -d, -f1-4,6- "$tmp/y/bonds.csv" > "$tmp/y.bonds"; cut -d, -f1-4,6- "$tmp/w/bonds.csv" > "$tmp/w.bonds"
 cmp -s "$tmp/y.bonds" "$tmp/w.bonds" || { echo "re-exported bonds differ:"; diff "$tmp/y.bonds" "$tmp/w.bonds" | head -5; fail=1; }
 
 # A bad list: its own file and line in the message, exit 2, no run folder.
