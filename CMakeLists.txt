@@ -87,6 +87,9 @@ include(src/dcb/sources.cmake)
 include(app/sources.cmake)
 include(app/dcb.cmake)
 include(cmake/install.cmake)
+# The Python module links the static libraries into a shared object.
+set_target_properties(debond_core debond_specimen debond_io debond_scenario debond_setup
+  debond_calibrate debond_report debond_dcb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(DEBOND_BUILD_TESTS)
   enable_testing()
@@ -97,3 +100,4 @@ endif()
 if(DEBOND_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python)

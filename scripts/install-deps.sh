@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev libcairo2-dev nlohmann-json3-dev
   python3 python3-matplotlib python3-vtk9
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 if [ "${1:-}" = "--dev" ]; then
   packages+=(clang-format clang-14 libfuzzer-14-dev libclang-rt-14-dev)
