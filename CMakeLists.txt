@@ -91,7 +91,7 @@ include(app/dcb.cmake)
 include(cmake/install.cmake)
 # The Python module links the static libraries into a shared object.
 set_target_properties(debond_core debond_specimen debond_io debond_scenario debond_setup
-  debond_calibrate debond_report debond_dcb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  debond_calibrate debond_report debond_run debond_dcb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(DEBOND_BUILD_TESTS)
   enable_testing()

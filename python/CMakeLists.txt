@@ -34,7 +34,7 @@ set(DEBOND_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 pybind11_add_module(debond_python MODULE NO_EXTRAS _debond.cpp)
 set_target_properties(debond_python PROPERTIES OUTPUT_NAME _debond CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY ${DEBOND_PYTHON_DIR}/debond)
-target_link_libraries(debond_python PRIVATE debond_report debond_scenario)
+target_link_libraries(debond_python PRIVATE debond_run debond_report debond_scenario)
 
 # The package's Python files, copied at every build where they changed, and
 # the paths the package needs to know (the program, the source tree).

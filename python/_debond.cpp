@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "report/world_report.h"
+#include "run/run_driver.h"
 #include "scenario/parse.h"
 #include "setup/build_world.h"
 #include "world/world.h"
@@ -305,6 +306,46 @@ py::dict bondStores(py::handle owner, Core& c) {
   return out;
 }
 
+/// A run of the library's driver with the GIL held: `fn(info)` every
+/// `every` steps (False ends the run), and Ctrl-C ends it too (the
+/// KeyboardInterrupt is raised after the driver has written its files).
+/// Returns (code, folder, messages).
+template <class Call>
+py::tuple driverRun(bool quiet, std::int64_t every, py::object fn, Call call) {
+  RunHooks hooks;
+  hooks.out = quiet ? nullptr : stdout;
+  RunProgress last;
+  hooks.progress = [&](const RunProgress& p) { last = p; };
+  std::optional<py::error_already_set> raised;
+  // Signals are looked at every 1000 steps where no callback is asked for.
+  hooks.callbackEvery = fn.is_none() ? 1000 : every;
+  hooks.callback = [&](World& w, std::int64_t steps) {
+    if (PyErr_CheckSignals() != 0) {
+      raised.emplace();
+      return false;
+    }
+    if (fn.is_none()) return true;
+    try {
+      py::dict info;
+      info["steps"] = steps;
+      info["time"] = w.time;
+      info["step_count"] = w.stepCount;
+      info["fraction"] = last.fraction;
+      info["force"] = last.force;
+      info["displacement"] = last.displacement;
+      return !fn(info).is(py::bool_(false));
+    } catch (py::error_already_set& e) {
+      raised.emplace(std::move(e));
+      return false;
+    }
+  };
+  std::fflush(stdout);
+  RunOutcome outcome = call(hooks);
+  std::fflush(stdout);
+  if (raised) throw std::move(*raised);
+  return py::make_tuple(outcome.code, outcome.dir.string(), outcome.messages);
+}
+
 }  // namespace
 }  // namespace debond
 
@@ -325,6 +366,24 @@ PYBIND11_MODULE(_debond, m) {
       py::arg("path"), py::arg("overrides"),
       "(resolved TOML text or None, diagnostics as (file, line, column, key, message, text))");
 
+  m.def(
+      "run_scenario",
+      [](const std::string& scenario, const std::vector<std::string>& overrides,
+         const std::string& out, bool force, const std::string& sourceDir, bool quiet,
+         std::int64_t every, py::object fn) {
+        RunRequest r{scenario, overrides, out, force, sourceDir};
+        return driverRun(quiet, every, fn, [&](const RunHooks& h) { return runScenario(r, h); });
+      },
+      py::arg("scenario"), py::arg("overrides"), py::arg("out"), py::arg("force"),
+      py::arg("source_dir"), py::arg("quiet"), py::arg("every"), py::arg("fn"));
+  m.def(
+      "resume_run",
+      [](const std::string& dir, const std::string& sourceDir, bool quiet, std::int64_t every,
+         py::object fn) {
+        return driverRun(quiet, every, fn,
+                         [&](const RunHooks& h) { return resumeRun(dir, sourceDir, h); });
+      },
+      py::arg("dir"), py::arg("source_dir"), py::arg("quiet"), py::arg("every"), py::arg("fn"));
   m.def(
       "set_threads", [](int n) { omp_set_num_threads(n); }, py::arg("n"));
   m.def("threads", [] { return omp_get_max_threads(); });

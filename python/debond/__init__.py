@@ -11,7 +11,6 @@ history as NumPy arrays, or run it into a run folder as `debond run` does.
 See docs/python.md for the whole interface.
 """
 import os
-import subprocess
 import tempfile
 from collections import namedtuple
 
@@ -21,12 +20,17 @@ from ._toml import dumps as _dumps_toml
 
 __all__ = [
     "Simulation", "ScenarioError", "BuildError", "RunFailed", "Diagnostic", "run",
-    "read_history", "parse", "set_threads", "threads", "version",
+    "resume", "read_history", "parse", "toml", "set_threads", "threads", "version",
 ]
 
 version = _debond.version
 set_threads = _debond.set_threads
 threads = _debond.threads
+# One OpenMP thread unless OMP_NUM_THREADS says otherwise, as the debond
+# program does (DESIGN.md: at a few thousand particles the fork/join of a
+# parallel step costs more than it gains on few cores).
+if not os.environ.get("OMP_NUM_THREADS"):
+    set_threads(1)
 
 class Diagnostic(namedtuple("Diagnostic", "file line column key message")):
     """One mistake in a scenario; str() is the line `debond run` prints,
@@ -299,32 +303,65 @@ class Simulation:
                 f"step {self.step_count}, t = {self.time:.4g} s>")
 
 
-def run(scenario, out=None, set=None, force=False, threads=None, quiet=False):
-    """Run a scenario into a run folder as `debond run` does (the same files:
-    history.csv, summary.json, pictures, final.dbw). Returns the folder.
-    Raises ScenarioError for a bad scenario, RunFailed when the run fails."""
+def _driver_result(code, folder, messages):
+    if code == 2:
+        raise BuildError(messages)
+    if code != 0:
+        e = RunFailed("\n".join(messages) or f"the run failed (exit code {code})")
+        e.folder = folder or None
+        raise e
+    return folder
+
+
+def _with_threads(n, fn):
+    if not n:
+        return fn()
+    before = threads()
+    set_threads(int(n))
+    try:
+        return fn()
+    finally:
+        set_threads(before)
+
+
+def run(scenario, out=None, set=None, force=False, threads=None, quiet=False, every=None,
+        callback=None):
+    """Run a scenario file into a run folder as `debond run` does, with the
+    library's run driver: the same files (history.csv, summary.json, the
+    pictures, final.dbw, the plot) and the same report on stdout (none when
+    `quiet`). Returns the run folder.
+
+    `out` is `-o` (default runs/<name>, with a free suffix), `force` is
+    `--force`, `set` the --set overrides, `threads` the OpenMP threads of this
+    run. `callback(info)` is called every `every` steps with a dict (steps,
+    step_count, time, fraction, force, displacement); returning False ends the
+    run there (summary.json's status "stopped by the caller ..."). Raises ScenarioError for a
+    bad scenario and BuildError when it cannot be built or the folder cannot
+    be made (nothing written then), RunFailed when the run fails (its partial
+    results are in the error's `.folder`)."""
     if isinstance(scenario, dict):
-        raise TypeError("debond.run takes a scenario file; save the dict with Simulation first")
-    parse(scenario, set)  # the scenario's mistakes as a ScenarioError
-    cmd = [_paths.program]
-    if threads:
-        cmd += ["--threads", str(int(threads))]
-    cmd += ["run", os.fspath(scenario)]
-    if out is not None:
-        cmd += ["-o", os.fspath(out)]
-    if force:
-        cmd.append("--force")
-    for o in _overrides(set):
-        cmd += ["--set", o]
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if not quiet and p.stdout:
-        print(p.stdout, end="")
-    if p.returncode == 2:
-        raise BuildError([line for line in p.stderr.splitlines() if line])
-    if p.returncode != 0:
-        raise RunFailed(p.stderr.strip() or f"debond run exited with {p.returncode}")
-    folder = None
-    for line in p.stdout.splitlines():
-        if line.startswith("wrote "):
-            folder = line[len("wrote "):].strip()
-    return folder if folder is not None else (os.fspath(out) if out is not None else None)
+        raise TypeError("debond.run takes a scenario file (a dict: write it with debond.toml)")
+    scenario = os.fspath(scenario)
+    overrides = _overrides(set)
+    parse(scenario, overrides)  # the scenario's mistakes as a ScenarioError
+    if callback is not None and (every is None or int(every) < 1):
+        raise ValueError("run: a callback needs every >= 1")
+    result = _with_threads(threads, lambda: _debond.run_scenario(
+        scenario, overrides, "" if out is None else os.fspath(out), bool(force),
+        _paths.source_dir, bool(quiet), int(every or 0), callback))
+    return _driver_result(*result)
+
+
+def resume(folder, threads=None, quiet=False, every=None, callback=None):
+    """Continue a stopped run from its checkpoint.dbw, as `debond resume`
+    does; the files are those an uninterrupted run writes. Returns the folder."""
+    if callback is not None and (every is None or int(every) < 1):
+        raise ValueError("resume: a callback needs every >= 1")
+    result = _with_threads(threads, lambda: _debond.resume_run(
+        os.fspath(folder), _paths.source_dir, bool(quiet), int(every or 0), callback))
+    return _driver_result(*result)
+
+
+def toml(tree):
+    """The TOML text of a scenario given as a dict (what Simulation parses)."""
+    return _dumps_toml(tree)
