@@ -88,7 +88,8 @@ def main(argv=None):
     print(f"wrote {fig}")
     for v, h in histories.items():
         k = abs(h["force_x_N"]).argmax()
-        print(f"{v}: peak {h['force_x_N'][k] * 1e-3:.3g} kN/m at {h['disp_m'][k] * 1e6:.2f} um")
+        peak = h["force_x_N"][k] * 1e-3 + 0.0  # no "-0"
+        print(f"{v}: peak {peak:.3g} kN/m at {h['disp_m'][k] * 1e6:.2f} um")
     return 0
 
 
