@@ -191,10 +191,12 @@ py::tuple advance(Core& c, std::int64_t limit, double untilDisp, double untilTim
   const std::int64_t first = c.steps;
   auto scenarioDone = [&](Real disp) {
     if (!scenarioStop) return false;
-    if (stop.steps > 0 && c.steps >= stop.steps) return true;
-    if (stop.displacement > 0 && disp >= stop.displacement) return true;
-    if (stop.time > 0 && w.time >= stop.time) return true;
-    return false;
+    // As the run driver decides it: the fraction of each condition reaching 1.
+    double f = 0;
+    if (stop.steps > 0) f = std::max(f, double(c.steps) / double(stop.steps));
+    if (stop.displacement > 0) f = std::max(f, double(disp / stop.displacement));
+    if (stop.time > 0) f = std::max(f, double(w.time / stop.time));
+    return f >= 1;
   };
   std::int64_t taken = 0;
   std::string reason = "steps";
