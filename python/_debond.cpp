@@ -251,6 +251,9 @@ py::tuple advance(Core& c, std::int64_t limit, double untilDisp, double untilTim
     if (stopNow) break;
     if ((c.steps - first) % 256 == 0 && PyErr_CheckSignals() != 0) throw py::error_already_set();
   }
+  // The run's end by its scenario: the final row, unless the last step wrote
+  // it, as the run driver ends history.csv.
+  if (reason == "scenario" && w.stepCount != c.lastRowStep) c.record();
   return py::make_tuple(taken, 0u, std::string(), reason);
 }
 

@@ -236,14 +236,14 @@ def test_a_blow_up_raises_run_failed(here, program, tmp_path):
 
 
 def test_history_is_the_command_lines_history(root, tmp_path, program):
-    over = {"stop.steps": 60, "output.record_every": 20}
+    over = {"stop.steps": 60, "output.record_every": 25}
     sim = debond.Simulation(root / "tests/runs/tension-small.toml", set=over)
-    assert sim.record_every == 20
+    assert sim.record_every == 25
     sim.run_until()
     h = sim.history
     assert list(h) == sim.columns
-    assert len(h["step"]) == 4  # the start and every 20 steps
-    assert np.array_equal(h["step"], [0, 20, 40, 60])
+    # The start, every 25 steps, and the end of the run.
+    assert np.array_equal(h["step"], [0, 25, 50, 60])
     out = tmp_path / "run"
     cmd = [program, "run", str(root / "tests/runs/tension-small.toml"), "-o", str(out)]
     for k, v in over.items():
