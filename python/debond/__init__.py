@@ -17,6 +17,7 @@ from collections import namedtuple
 from . import _debond, _paths
 from ._history import read_history
 from ._toml import dumps as _dumps_toml
+from ._toml import value as _toml_value
 
 __all__ = [
     "Simulation", "ScenarioError", "BuildError", "RunFailed", "Diagnostic", "run",
@@ -31,6 +32,7 @@ threads = _debond.threads
 # parallel step costs more than it gains on few cores).
 if not os.environ.get("OMP_NUM_THREADS"):
     set_threads(1)
+
 
 class Diagnostic(namedtuple("Diagnostic", "file line column key message")):
     """One mistake in a scenario; str() is the line `debond run` prints,
@@ -84,16 +86,12 @@ def _overrides(values):
     return [str(v) for v in values]
 
 
-def _toml_value(v):
-    from ._toml import value
-    return value(v)
-
-
 def _diagnostics(raw, rename=None):
     out = []
     for file, line, column, key, message, _text in raw:
-        if rename and file == rename[0]:
-            file = rename[1]
+        if rename:
+            file = file.replace(*rename)
+            message = message.replace(*rename)
         out.append(Diagnostic(file, line, column, key, message))
     return out
 
@@ -106,6 +104,8 @@ class _ScenarioFile:
         self.text = None
         self.tmp = None
         if isinstance(scenario, dict):
+            if "name" not in scenario:  # not the temporary file's name
+                scenario = {"name": "scenario", **scenario}
             self.text = _dumps_toml(scenario)
             base = os.path.abspath(base_dir if base_dir is not None else os.getcwd())
             fd, self.tmp = tempfile.mkstemp(prefix=".debond-scenario-", suffix=".toml", dir=base)
@@ -156,7 +156,7 @@ class Simulation:
             if core is None:
                 if diags:
                     raise ScenarioError(_diagnostics(diags, f.rename), f.text)
-                raise BuildError(errors)
+                raise BuildError([e.replace(*f.rename) if f.rename else e for e in errors])
         self._core = core
 
     # --- files ---------------------------------------------------------------

@@ -155,6 +155,10 @@ def test_a_scenario_from_a_dict(here):
         "stop": {"steps": 400},
     }
     sim = debond.Simulation(tree, base_dir=here)
+    assert sim.name == "dict-discs"
+    del tree["name"]
+    assert debond.Simulation(tree, base_dir=here).name == "scenario"
+    assert not list(here.glob(".debond-scenario-*"))  # the temporary file is gone
     ref = two_discs(here)
     sim.run(300)
     ref.run(300)
