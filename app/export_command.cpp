@@ -17,6 +17,7 @@
 
 #include "app/commands.h"
 #include "io/atomic_file.h"
+#include "scenario/parse.h"
 #include "setup/specimen_export.h"
 #include "specimen/specimen_lammps.h"
 #include "world/world_file.h"
@@ -71,7 +72,20 @@ int exportCommand(const ExportOptions& opt) {
     fmt::print(stderr, "debond: {}\n", err);
     return 2;
   }
-  const SpecimenRows rows = specimenRows(w);
+  // The masses of a run carry its density scaling; the exported densities
+  // are the materials' (the run's resolved scenario says the scale).
+  Real densityScale = 1;
+  if (fs::is_regular_file(dir / "scenario.toml")) {
+    const ParseResult parsed = parseScenario((dir / "scenario.toml").string(), {});
+    if (parsed.scenario)
+      densityScale = parsed.scenario->densityScale;
+    else if (opt.format == "lammps")
+      fmt::print(stderr,
+                 "debond: warning: {} does not parse (its files moved?): the densities written "
+                 "include any density scaling of the run\n",
+                 (dir / "scenario.toml").string());
+  }
+  const SpecimenRows rows = specimenRows(w, densityScale);
   for (const auto* names : {&w.groupNames, &w.bondKindNames})
     for (const std::string& n : *names)
       if (unsafeName(n)) {

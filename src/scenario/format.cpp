@@ -167,11 +167,13 @@ void writeSpecimen(Writer& w, const SpecimenDef& sp) {
     };
     list("atom_types", sp.atomTypes);
     list("bond_types", sp.bondTypes);
+    w.line("max_overlap", num(sp.maxOverlap), "of the smaller radius");
     return;
   }
   if (sp.kind == SpecimenDef::Kind::Csv) {
     w.line("particles", quote(sp.particles));
     if (!sp.bonds.empty()) w.line("bonds", quote(sp.bonds));
+    w.line("max_overlap", num(sp.maxOverlap), "of the smaller radius");
     return;
   }
   w.line("region", region(sp.region), "m");

@@ -311,6 +311,10 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
     for (const char* k : {"particles", "bonds"})
       r.notHere(k, notHere + " (it is a key of kind 'csv')");
   }
+  if (csv || lammps)
+    r.real("max_overlap", sp.maxOverlap, quantity::kNumber, Bounds::range(0, 1, false, true));
+  else
+    r.notHere("max_overlap", notHere + " (it is a key of kinds 'csv' and 'lammps')");
   if (lammps) {
     sp.dataAt = r.position("data");
     path("data", sp.data, Need::Required, "a LAMMPS data file");

@@ -85,9 +85,12 @@ struct SpecimenDef {
   std::string data;                    ///< LAMMPS data file (kind Lammps), absolute path
   std::vector<std::string> atomTypes;  ///< group of LAMMPS atom type k + 1 (no type labels)
   std::vector<std::string> bondTypes;  ///< bond kind of LAMMPS bond type k + 1
-  SourcePos at, regionAt, fileAt;      ///< [specimen], its region, its file
-  SourcePos particlesAt, bondsAt;      ///< its particle and bond lists
-  SourcePos dataAt;                    ///< its LAMMPS data file
+  /// Kinds Csv and Lammps: the largest overlap accepted between two listed
+  /// particles, as a fraction of the smaller radius.
+  Real maxOverlap = 0.01;
+  SourcePos at, regionAt, fileAt;  ///< [specimen], its region, its file
+  SourcePos particlesAt, bondsAt;  ///< its particle and bond lists
+  SourcePos dataAt;                ///< its LAMMPS data file
 
   friend bool operator==(const SpecimenDef&, const SpecimenDef&) = default;
 };

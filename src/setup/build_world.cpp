@@ -643,6 +643,7 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
   if (!out.errors.empty()) return out;
   CsvReadOptions options;
   options.maxRows = static_cast<std::size_t>(kMaxParticles);
+  options.overlapTolerance = def.specimen.maxOverlap;
   for (const auto& g : def.groups) options.groups.push_back(g.name);
   // The rows of either format; each message names its file and line.
   CsvParticles rows;

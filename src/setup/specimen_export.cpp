@@ -10,7 +10,7 @@
 
 namespace debond {
 
-SpecimenRows specimenRows(const World& w) {
+SpecimenRows specimenRows(const World& w, Real densityScale) {
   SpecimenRows out;
   const ParticleStore& P = w.particles;
   out.particles.reserve(P.size());
@@ -23,8 +23,9 @@ SpecimenRows specimenRows(const World& w) {
     row.tag = t;
     row.vel = P.vel[p];
     row.spin = P.spin[p];
-    // The disc's density from its mass: rho = m / (pi r^2 t).
-    row.density = P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness);
+    // The disc's density from its mass: rho = m / (pi r^2 t), unscaled.
+    row.density =
+        P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness) / densityScale;
     out.particles.push_back(std::move(row));
   }
   forEachStore(w.bonds, [&](const auto& store) {

@@ -240,7 +240,8 @@ void checkOverlaps(SpecimenErrors& t, const std::vector<CsvParticle>& rows, Real
           const CsvParticle& second = p.line < q.line ? q : p;
           t.error(second.line, "",
                   fmt::format("particle (tag {}) overlaps particle of line {} (tag {}) by "
-                              "{:.6g} m, {:.3g} of the smaller radius; at most {:g} is allowed",
+                              "{:.6g} m, {:.3g} of the smaller radius; at most {:g} is allowed "
+                              "(specimen.max_overlap)",
                               second.tag, first.line, first.tag, overlap,
                               overlap / std::min(p.radius, q.radius), tolerance));
         }

@@ -27,9 +27,11 @@ namespace debond {
 /// limit (20 million) at ~25 bytes a row, far below what exhausts memory.
 inline constexpr std::size_t kCsvMaxBytes = std::size_t(512) << 20;
 
-/// Overlap beyond this fraction of the smaller radius is refused: a packed
-/// specimen touches, it does not interpenetrate.
-inline constexpr Real kCsvOverlapTolerance = 1e-3;
+/// Overlap beyond this fraction of the smaller radius is refused (the
+/// scenario's specimen.max_overlap): a specimen under load overlaps by a
+/// fraction of a per cent where its contacts carry force; much more is a
+/// slip of units or a particle listed twice.
+inline constexpr Real kCsvOverlapTolerance = 0.01;
 
 /// One particle row (SI units: m, m/s, rad/s).
 struct CsvParticle {

@@ -5,6 +5,8 @@
 // with specimen.kind = "csv" under the same materials and bond rules is the
 // same world: the same particles by tag, the same bonds, and the same forces
 // over the first steps. And what set-up refuses in a list, at its file and line.
+#include <sstream>
+
 #include "exchange_fixture.h"
 
 namespace debond {
@@ -196,4 +198,36 @@ TEST_F(Exchange, RefusesBulkDensity) {
 }
 
 }  // namespace
+// A specimen under load overlaps where its contacts carry force: two 1 um
+// discs 0.5 % of a radius into each other (the state of a loaded run) are
+// accepted by default, 2 % is refused with the key that would accept it, and
+// accepted with that key raised. The same holds for a LAMMPS data file,
+// which shares the check.
+TEST_F(Exchange, OverlapsUpToMaxOverlapAreAcceptedBeyondThemRefusedNamingTheKey) {
+  auto pair = [](double gap) {
+    std::ostringstream x;
+    x.precision(17);
+    x << 2e-6 - gap;
+    return "x,y,radius,group\n0,0,1e-6,fibre\n" + x.str() + ",0,1e-6,matrix\n";
+  };
+  write("loaded.csv", pair(0.005e-6));
+  EXPECT_TRUE(build("a.toml", csvScenario("particles = \"loaded.csv\"\n")).errors.empty());
+  write("pressed.csv", pair(0.02e-6));
+  const BuildResult refused = build("b.toml", csvScenario("particles = \"pressed.csv\"\n"), true);
+  ASSERT_EQ(refused.errors.size(), 1u) << all(refused);
+  EXPECT_TRUE(anyHas(refused, "pressed.csv:3: particle (tag 1) overlaps particle of line 2"))
+      << all(refused);
+  EXPECT_TRUE(anyHas(refused, "at most 0.01 is allowed (specimen.max_overlap)")) << all(refused);
+  EXPECT_TRUE(build("c.toml", csvScenario("particles = \"pressed.csv\"\nmax_overlap = 0.05\n"))
+                  .errors.empty());
+  const BuildResult misplaced =
+      build("d.toml",
+            "name = \"packed\"\n" + std::string(kGroups) +
+                "[specimen]\nkind = \"hexagonal\"\nradius = \"1 um\"\nmax_overlap = 0.05\n"
+                "region = { shape = \"rectangle\", min = [0, 0], max = [\"9 um\", \"9 um\"] }\n" +
+                kMaterials,
+            true);
+  EXPECT_TRUE(anyHas(misplaced, "it is a key of kinds 'csv' and 'lammps'")) << all(misplaced);
+}
+
 }  // namespace debond

@@ -52,6 +52,11 @@ fi
 [ "$rc" -eq 2 ] && grep -q "no checkpoint.dbw, final.dbw or specimen.dbw" "$tmp/x4.log" || { echo "export of a folder that is no run: exit $rc"; cat "$tmp/x4.log"; fail=1; }
 "$debond" export "$tmp/a" --format lammps -o "$tmp/z" > /dev/null 2>&1 || { echo "export --format lammps failed"; fail=1; }
 grep -q "^Atoms # bpm/sphere$" "$tmp/z/specimen.data" || { echo "specimen.data has no bpm/sphere Atoms"; fail=1; }
+# The densities written are the material's, whatever density scaling the run used.
+"$debond" --threads 1 run "$tmp/packed.toml" -o "$tmp/s" --set world.density_scale=100 > /dev/null 2>&1 || { echo "scaled run failed"; fail=1; }
+"$debond" export "$tmp/s" --format lammps -o "$tmp/zs" > /dev/null 2>&1 || { echo "export of the scaled run failed"; fail=1; }
+awk '/^Atoms/{a=1;next} /^(Velocities|Bonds)/{a=0} a&&NF>=8{d=$5; if (d<1199.999||d>1200.001) bad++; n++} END{exit !(n>0 && bad==0)}' "$tmp/zs/specimen.data" \
+  || { echo "the scaled run's export does not give epoxy's 1200 kg/m^3"; grep -A3 "^Atoms" "$tmp/zs/specimen.data"; fail=1; }
 "$debond" export "$tmp/a" --format lammps -o "$tmp/z" > "$tmp/z2.log" 2>&1; rc=$?
 [ "$rc" -eq 2 ] && grep -q "specimen.data exists" "$tmp/z2.log" || { echo "second lammps export: exit $rc (expected 2)"; fail=1; }
 "$debond" export "$tmp/a" --format xyz -o "$tmp/v" > /dev/null 2>&1; rc=$?
