@@ -6,12 +6,16 @@
 // Checks, against closed forms: at every step the force between them is
 // kn * overlap (the velocity change of each disc is kn * overlap * dt / m),
 // and the total momentum stays zero. With a scenario file as argument it
-// also parses it. Exit 0 when all holds, 1 otherwise.
+// also parses it, and with an output folder after it runs 20 steps of it
+// into that folder through the library's run driver, as `debond run` does.
+// Exit 0 when all holds, 1 otherwise.
+#include <debond/run/run_driver.h>
 #include <debond/scenario/parse.h>
 #include <debond/world/world.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 int main(int argc, char** argv) {
   using namespace debond;
@@ -63,6 +67,21 @@ int main(int argc, char** argv) {
       ++failures;
     }
     if (!res.scenario) ++failures;
+  }
+  if (argc > 2) {
+    RunRequest request;
+    request.scenario = argv[1];
+    request.overrides = {"stop.steps=20"};
+    request.outDir = argv[2];
+    RunHooks quiet;
+    quiet.out = nullptr;
+    const RunOutcome run = runScenario(request, quiet);
+    if (run.code != 0) fail("runScenario exit code", run.code, 0);
+    for (const char* f : {"history.csv", "summary.json", "final.dbw", "stage3-end.png"})
+      if (!std::filesystem::is_regular_file(run.dir / f)) {
+        std::fprintf(stderr, "FAIL: the run folder %s has no %s\n", run.dir.c_str(), f);
+        ++failures;
+      }
   }
   std::printf("debond %s: %s\n", DEBOND_VERSION, failures ? "FAILED" : "two discs as expected");
   return failures ? 1 : 0;

@@ -18,13 +18,14 @@ step() {  # step NAME COMMAND...: run it quietly, show its output on failure
 step install "$cmake" --install "$build" --prefix "$prefix"
 for f in include/debond/world/world.h include/debond/laws/linear_slip.h \
          lib/cmake/debond/debondConfig.cmake lib/cmake/debond/debondConfigVersion.cmake \
+         include/debond/run/run_driver.h share/debond/scripts/plot_history.py \
          share/debond/scenarios/main.toml bin/debond; do
   [ -e "$prefix/$f" ] || { echo "FAILED: the install has no $f"; exit 1; }
 done
 step configure "$cmake" -S "$here" -B "$tmp/consumer-build" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_PREFIX_PATH="$prefix"
 step build "$cmake" --build "$tmp/consumer-build"
-"$tmp/consumer-build/consumer" "$prefix/share/debond/scenarios/main.toml" || {
+"$tmp/consumer-build/consumer" "$prefix/share/debond/scenarios/main.toml" "$tmp/run" || {
   echo "FAILED: the consumer program"; exit 1; }
 # The installed program runs from the prefix too.
 step program "$prefix/bin/debond" --help
