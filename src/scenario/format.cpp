@@ -153,6 +153,11 @@ void writeSpecimen(Writer& w, const SpecimenDef& sp) {
   static const char* const kKinds[] = {"random", "hexagonal", "square", "file", "csv", "lammps"};
   w.header("[specimen]");
   w.line("kind", quote(kKinds[static_cast<int>(sp.kind)]));
+  static const char* const kReorder[] = {"auto", "always", "never"};
+  if (sp.kind == SpecimenDef::Kind::File || sp.kind == SpecimenDef::Kind::Csv ||
+      sp.kind == SpecimenDef::Kind::Lammps)
+    w.line("reorder", quote(kReorder[static_cast<int>(sp.reorder)]),
+           "along a Hilbert curve at set-up when scattered");
   if (sp.kind == SpecimenDef::Kind::File) {
     w.line("file", quote(sp.file));
     return;

@@ -311,6 +311,15 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
     for (const char* k : {"particles", "bonds"})
       r.notHere(k, notHere + " (it is a key of kind 'csv')");
   }
+  if (file || csv || lammps) {
+    using Reorder = SpecimenDef::Reorder;
+    r.choice("reorder", sp.reorder,
+             std::vector<std::pair<std::string, Reorder>>{
+                 {"auto", Reorder::Auto}, {"always", Reorder::Always}, {"never", Reorder::Never}},
+             Need::Optional);
+  } else {
+    r.notHere("reorder", notHere + " (it is a key of kinds 'file', 'csv' and 'lammps')");
+  }
   if (csv || lammps)
     r.real("max_overlap", sp.maxOverlap, quantity::kNumber, Bounds::range(0, 1, false, true));
   else

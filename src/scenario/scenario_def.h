@@ -88,6 +88,11 @@ struct SpecimenDef {
   /// Kinds Csv and Lammps: the largest overlap accepted between two listed
   /// particles, as a fraction of the smaller radius.
   Real maxOverlap = 0.01;
+  /// Kinds File, Csv and Lammps: re-order the particles along a Hilbert
+  /// curve at set-up: when their order is scattered in space (Auto), always,
+  /// or never.
+  enum class Reorder { Auto, Always, Never };
+  Reorder reorder = Reorder::Auto;
   SourcePos at, regionAt, fileAt;  ///< [specimen], its region, its file
   SourcePos particlesAt, bondsAt;  ///< its particle and bond lists
   SourcePos dataAt;                ///< its LAMMPS data file

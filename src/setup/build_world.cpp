@@ -242,6 +242,32 @@ void chooseLoadingSource(const ScenarioDef& def, std::vector<std::uint32_t> sour
 
 /// Boundary conditions, density scaling, walls and the blade: everything of
 /// a scenario that acts on an existing specimen.
+/// Specimens read from a file keep the file's order, which another code may
+/// have left scattered in space: then every interaction loop jumps through
+/// memory. Above a few thousand particles (where the arrays leave the
+/// caches) a scattered order is re-sorted along a Hilbert curve once, at
+/// set-up (specimen.reorder). Tags, and so every output, are unchanged; the
+/// order of the force sums changes, as with world.sort_interval.
+constexpr std::size_t kReorderMinParticles = 4096;
+constexpr Real kReorderScatter = 1.0 / 16;
+
+void reorderIfScattered(const ScenarioDef& def, BuildResult& out) {
+  using Reorder = SpecimenDef::Reorder;
+  World& w = out.world;
+  if (!out.errors.empty() || def.specimen.reorder == Reorder::Never || w.particles.size() < 2)
+    return;
+  const Real scatter = orderScatter(w);
+  if (def.specimen.reorder == Reorder::Auto &&
+      (w.particles.size() < kReorderMinParticles || scatter <= kReorderScatter))
+    return;
+  sortAlongCurve(w);
+  w.needsRebuild = true;
+  out.notes.push_back(fmt::format(
+      "particles re-ordered along a Hilbert curve (median index gap of the neighbour pairs {:.3f} "
+      "of the count before, {:.3f} after; specimen.reorder)",
+      scatter, orderScatter(w)));
+}
+
 void applyLoading(const ScenarioDef& def, BuildResult& out) {
   World& w = out.world;
   auto fail = [&](std::string msg) { out.errors.push_back(std::move(msg)); };
@@ -540,6 +566,7 @@ BuildResult buildFromSpecimenFile(const ScenarioDef& def, BuildResult out) {
   out.notes.push_back(
       fmt::format("specimen from {}: {} particles", def.specimen.file, out.world.particles.size()));
   applyLoading(def, out);
+  reorderIfScattered(def, out);
   return out;
 }
 
@@ -703,6 +730,7 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
   out.specimen = encodeWorld(w);
   out.notes.push_back(fmt::format("specimen from {}: {} particles", rows.source, P.size()));
   applyLoading(def, out);
+  reorderIfScattered(def, out);
   return out;
 }
 

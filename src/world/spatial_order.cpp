@@ -55,6 +55,20 @@ std::uint64_t pairKey(std::uint32_t i, std::uint32_t j) { return (std::uint64_t(
 
 }  // namespace
 
+Real orderScatter(const World& w) {
+  const std::size_t n = w.particles.size();
+  std::vector<std::uint32_t> gaps;
+  auto add = [&](std::uint32_t i, std::uint32_t j) { gaps.push_back(i > j ? i - j : j - i); };
+  forEachStore(w.bonds, [&](const auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b) add(store.i[b], store.j[b]);
+  });
+  for (const IndexPair& p : w.contacts.pair) add(p.i, p.j);
+  if (gaps.empty() || n == 0) return 0;
+  const auto mid = gaps.begin() + std::ptrdiff_t(gaps.size() / 2);
+  std::nth_element(gaps.begin(), mid, gaps.end());
+  return Real(*mid) / Real(n);
+}
+
 void sortAlongCurve(World& w) {
   ParticleStore& P = w.particles;
   const std::size_t n = P.size();

@@ -187,6 +187,11 @@ std::string describeStatus(const World& w, std::uint32_t status);
 /// neighbour lists stay valid (the next rebuild merges as usual).
 void sortAlongCurve(World& w);
 
+/// How scattered the particle order is: the median over the bonds and the
+/// contact candidates of |i - j| / n (0 for no pair). About 1/3 for a random
+/// order; a packing built row by row or along a curve is far below 1/16.
+Real orderScatter(const World& w);
+
 /// Wall point that disc-wall contact c acts at, or false when the contact is
 /// left to the neighbouring segment: a contact at a shared polyline vertex is
 /// evaluated once, and not at all when the disc already touches the face of

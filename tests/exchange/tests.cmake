@@ -6,4 +6,5 @@ debond_add_test_exe(debond_tests_exchange
   exchange/test_round_trip.cpp
   exchange/test_bond_columns.cpp
   exchange/test_lammps.cpp
+  exchange/test_reorder.cpp
 )
