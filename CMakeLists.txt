@@ -87,7 +87,6 @@ include(src/dcb/sources.cmake)
 include(src/report/sources.cmake)
 include(src/run/sources.cmake)
 include(app/sources.cmake)
-include(app/dcb.cmake)
 include(cmake/install.cmake)
 # The Python module links the static libraries into a shared object.
 set_target_properties(debond_core debond_specimen debond_io debond_scenario debond_setup

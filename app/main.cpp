@@ -2,7 +2,7 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // The `debond` command line: run, resume, check, info, export, calibrate, tension,
-// study.
+// dcb, study.
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +12,7 @@
 
 #include "app/calibrate_command.h"
 #include "app/commands.h"
+#include "dcb/dcb_driver.h"
 
 #ifndef DEBOND_SOURCE_DIR
 #define DEBOND_SOURCE_DIR "."
@@ -92,6 +93,33 @@ int main(int argc, char** argv) {
   tensionCmd->add_flag("--force", tension.force,
                        "if the output folder exists, use the next free suffix");
 
+  debond::DcbRequest dcb;
+  dcb.sourceDir = DEBOND_SOURCE_DIR;
+  double dcbOpeningMm = 0, dcbFromMm = 0.5, dcbRampMs = 0.5;
+  std::vector<double> dcbProfilesMm;
+  auto* dcbCmd = app.add_subcommand(
+      "dcb", "run a double cantilever beam: arm tension test, DCB, beam theory (paper Figs. 7-9)");
+  dcbCmd->add_option("scenario", dcb.scenario, "scenario file (TOML, type dcb)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  dcbCmd->add_option("-o,--output", dcb.outDir, "output folder (default runs/<name>)");
+  dcbCmd->add_option("--set", dcb.overrides, "override a key");
+  dcbCmd->add_flag("--force", dcb.force, "if the output folder exists, use the next free suffix");
+  dcbCmd->add_option("--opening", dcbOpeningMm,
+                     "target opening in mm (default: 2 x [stop] displacement)");
+  dcbCmd->add_option("--profiles", dcbProfilesMm,
+                     "openings in mm for the interface forces (default: sixths of the target)");
+  dcbCmd
+      ->add_option("--quasi-static-from", dcbFromMm,
+                   "opening in mm from which kinetic/strain is checked")
+      ->capture_default_str();
+  dcbCmd
+      ->add_option("--ramp", dcbRampMs,
+                   "smooth start: time in ms over which the pulled ends reach their velocity")
+      ->capture_default_str();
+  dcbCmd->add_flag("!--no-plot", dcb.plot, "do not draw the plots");
+  dcbCmd->add_option("--threads", threads, "OpenMP threads");
+
   debond::StudyOptions study;
   study.sourceDir = DEBOND_SOURCE_DIR;
   auto* studyCmd =
@@ -131,6 +159,13 @@ int main(int argc, char** argv) {
       return debond::calibrateCommand(calibrate);
     }
     if (*tensionCmd) return debond::tensionCommand(tension);
+    if (*dcbCmd) {
+      dcb.opening = dcbOpeningMm * 1e-3;
+      dcb.quasiStaticFrom = dcbFromMm * 1e-3;
+      dcb.rampTime = dcbRampMs * 1e-3;
+      for (double p : dcbProfilesMm) dcb.profiles.push_back(p * 1e-3);
+      return debond::runDcbScenario(dcb, debond::terminalHooks()).code;
+    }
     if (*studyCmd) return debond::studyCommand(study);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "debond: error: %s\n", e.what());

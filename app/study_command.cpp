@@ -5,12 +5,14 @@
 // the runs, as scenario files, named variants of one scenario and a grid of
 // --set overrides (their cartesian product); every run is validated with the
 // scenario parser before anything is written. The runs are independent
-// `debond run` (or `debond tension`) processes of this same executable, one
-// thread each, as many at a time as there are cores; each one's output goes
-// to run.log in its folder. Running the study again skips the completed
-// runs, resumes the ones with a checkpoint and starts the rest. At the end it
+// `debond run` (or `debond tension`, `debond dcb`) processes of this same
+// executable, one thread each, as many at a time as there are cores; each
+// one's output goes to run.log in its folder. Running the study again skips
+// the completed runs, resumes the ones with a checkpoint and starts the rest
+// (a DCB has no checkpoint: an unfinished one starts again). At the end it
 // writes summary.csv (one row per run) and the overlaid curves, both
-// atomically, by scripts/plot_history.py.
+// atomically, by scripts/plot_history.py, then runs the study's
+// post-processing script, if it names one, on the completed runs.
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <spawn.h>
@@ -73,6 +75,8 @@ struct Study {
   std::string command = "run";
   std::vector<StudyRun> runs;
   std::vector<PlotSpec> plots;
+  std::string post;         ///< post-processing script, as the program opens it; empty: none
+  std::string postDisplay;  ///< as the study file wrote it
 };
 
 Diagnostic at(const std::string& file, const toml::source_region& r, std::string key) {
@@ -214,7 +218,19 @@ std::optional<Study> readStudy(const std::string& file, const std::vector<std::s
   st.name = fs::path(file).stem().string();
   if (top.text("name", st.name) && !goodName(st.name))
     top.error("name", "a study name is a folder name: letters, digits and . _ + - =");
-  top.choice<std::string>("command", st.command, {{"run", "run"}, {"tension", "tension"}});
+  top.choice<std::string>("command", st.command,
+                          {{"run", "run"}, {"tension", "tension"}, {"dcb", "dcb"}});
+  // A script run at the end on the completed runs: relative to the study
+  // file's folder, as the scenarios are.
+  if (top.text("post", st.postDisplay)) {
+    const fs::path p =
+        fs::path(st.postDisplay).is_absolute() ? fs::path(st.postDisplay) : base / st.postDisplay;
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec))
+      top.error("post", fmt::format("no post-processing script '{}'", p.string()));
+    else
+      st.post = p.lexically_normal().string();
+  }
 
   std::vector<Override> common = readSets(top, "set", file);
   for (std::size_t i = 0; i < cliSets.size(); ++i) {
@@ -394,11 +410,11 @@ std::optional<Study> readStudy(const std::string& file, const std::vector<std::s
   }
 
   // Plots.
-  const bool tension = st.command == "tension";
+  const bool tension = st.command == "tension", dcb = st.command == "dcb";
   auto defaults = [&](PlotSpec& p) {
     p.file = tension ? "tension.csv" : "history.csv";
-    p.x = tension ? "strain" : "disp_m";
-    p.y = {tension ? "stress_Pa" : "force_x_N"};
+    p.x = tension ? "strain" : dcb ? "opening_m" : "disp_m";
+    p.y = {tension ? "stress_Pa" : dcb ? "force_N" : "force_x_N"};
   };
   if (const toml::array* plots = top.array("plot")) {
     std::set<std::string> outs;
@@ -724,6 +740,18 @@ int studyCommand(const StudyOptions& opt) {
     }
     return s;
   };
+  // The post-processing script's command line: the study folder, then the
+  // completed runs' folders (a .py script by /usr/bin/python3, as the plots).
+  auto postCommand = [&](bool completedOnly) {
+    std::vector<std::string> args;
+    if (st.post.empty()) return args;
+    if (fs::path(st.post).extension() == ".py") args.push_back("/usr/bin/python3");
+    args.insert(args.end(), {st.post, dir.string()});
+    for (const auto& r : st.runs)
+      if (!completedOnly || inspect(dir / r.name, st.command).action == Action::Done)
+        args.push_back((dir / r.name).string());
+    return args;
+  };
   const char* actionName[] = {"done", "failed", "resume", "start", "restart", "blocked"};
 
   if (opt.dryRun) {
@@ -740,6 +768,8 @@ int studyCommand(const StudyOptions& opt) {
       fmt::print("  plot     {}: {} of {} vs {}\n", (dir / p.out).string(), fmt::join(p.y, ", "),
                  p.file, p.x);
     fmt::print("  table    {}\n", (dir / "summary.csv").string());
+    if (!st.post.empty())
+      fmt::print("  post     {} (on the completed runs)\n", quoted(postCommand(false)));
     fmt::print("dry run: nothing was run or written.\n");
     return 0;
   }
@@ -857,6 +887,17 @@ int studyCommand(const StudyOptions& opt) {
     else
       fmt::print(stderr, "debond: could not draw {} (no {} or no /usr/bin/python3 matplotlib)\n",
                  (dir / p.out).string(), p.file);
+  }
+  if (!st.post.empty()) {
+    const std::vector<std::string> args = postCommand(true);
+    if (args.size() > (args.front() == st.post ? 2u : 3u)) {
+      const pid_t pid = spawn(args, 2);
+      int status = 0;
+      if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        fmt::print(stderr, "debond: the post-processing script failed: {}\n", quoted(args));
+      else
+        fmt::print("ran {}\n", quoted(args));
+    }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!failures.empty()) {

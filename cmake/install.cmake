@@ -35,13 +35,14 @@ set_target_properties(debond_all PROPERTIES EXPORT_NAME debond)
 install(TARGETS ${DEBOND_EXPORTED_LIBS} debond_all EXPORT debondTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS debond debond_dcb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS debond RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY src/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/debond
   FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/debond/scenarios)
-# The plot script a run calls (run/run_driver.cpp looks here when the source
-# tree it was built from is gone).
-install(PROGRAMS scripts/plot_history.py DESTINATION ${CMAKE_INSTALL_DATADIR}/debond/scripts)
+# The plot scripts a run calls (run/run_driver.cpp, dcb/dcb_driver.cpp look
+# here when the source tree they were built from is gone).
+install(PROGRAMS scripts/plot_history.py scripts/plot_dcb.py
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/debond/scripts)
 
 install(EXPORT debondTargets NAMESPACE debond:: DESTINATION ${DEBOND_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/debondConfig.cmake.in

@@ -2,21 +2,26 @@
 # SPDX-License-Identifier: MIT
 # SPDX-FileCopyrightText: debond authors
 #
-# Plots of a DCB study written by debond_dcb (docs/virtual-tests.md section 4):
+# Plots of DCB runs written by `debond dcb` (docs/virtual-tests.md section 4),
+# drawn into OUT_DIR:
 #   force-opening.png   pulling force against total opening for every run,
 #                       with the beam-theory curve (simple, and the elastic
 #                       line of the corrected theory), the paper's Fig. 8;
 #   crack-length.png    crack length against opening, with beam theory;
+#   interface-traction.png  the interface normal stress (force over the
+#                       interface area a bond stands for) at the last opening,
+#                       every run on one plot: the distribution's convergence with R;
 #   interface-<run>.png normal force of the interface bonds (tension > 0)
 #                       against distance ahead of the current crack tip at
-#                       the recorded openings, the paper's Fig. 9;
-#   interface-traction.png  the same as a stress (force over the interface
-#                       area a bond stands for) at the last opening, every run
-#                       on one plot: the distribution's convergence with R.
-# Meant to be re-run and edited by hand. Run it with /usr/bin/python3: the
-# python3 on PATH may be a pyenv without matplotlib.
+#                       the recorded openings, the paper's Fig. 9 (interface.png
+#                       when OUT_DIR is the run's own folder).
+# `debond dcb` calls it on its run folder (OUT_DIR = RUN_DIR); studies/dcb.toml
+# names it as the study's post-processing script, which `debond study` calls
+# with the study folder and the completed run folders. Meant to be re-run and
+# edited by hand. Run it with /usr/bin/python3: the python3 on PATH may be a
+# pyenv without matplotlib.
 #
-# Usage: plot_dcb.py STUDY_DIR [RUN_NAME ...]   (default: every run folder)
+# Usage: plot_dcb.py OUT_DIR [RUN_DIR ...]   (default: every run folder in OUT_DIR)
 import argparse
 import csv
 import json
@@ -44,21 +49,21 @@ def label_of(summary):
     return f"R = {summary['radius_m'] * 1e3:g} mm"
 
 
-def plot_force_opening(study, runs, out):
+def plot_force_opening(runs, out):
     fig, ax = plt.subplots(figsize=(7, 4.8))
     theory = None
     top = 0
     for name in runs:
-        h = read_columns(os.path.join(study, name, "history.csv"))
-        s = json.load(open(os.path.join(study, name, "summary.json")))
+        h = read_columns(os.path.join(name, "history.csv"))
+        s = json.load(open(os.path.join(name, "summary.json")))
         ax.plot([d * 1e3 for d in h["opening_m"]], h["force_N"], lw=1, label=label_of(s))
         theory = theory or (name, s)
         top = max(top, s["results"]["quasi_static_peak_force_N"], s["results"]["peak_force_simple_N"])
     if theory:
         # The beam theory of the finest run (they differ only by the measured E).
-        name, s = min(((n, json.load(open(os.path.join(study, n, "summary.json")))) for n in runs),
+        name, s = min(((n, json.load(open(os.path.join(n, "summary.json")))) for n in runs),
                       key=lambda ns: ns[1]["radius_m"])
-        b = read_columns(os.path.join(study, name, "beam_theory.csv"))
+        b = read_columns(os.path.join(name, "beam_theory.csv"))
         e = s["beam_theory"]["modulus_Pa"] * 1e-9
         ax.plot([d * 1e3 for d in b["opening_m"]], b["force_N"], "k--", lw=1.5,
                 label=f"beam theory (E = {e:.1f} GPa)")
@@ -78,17 +83,17 @@ def plot_force_opening(study, runs, out):
     plt.close(fig)
 
 
-def plot_crack_length(study, runs, out):
+def plot_crack_length(runs, out):
     fig, ax = plt.subplots(figsize=(7, 4.2))
     last = None
     for name in runs:
-        h = read_columns(os.path.join(study, name, "history.csv"))
-        s = json.load(open(os.path.join(study, name, "summary.json")))
+        h = read_columns(os.path.join(name, "history.csv"))
+        s = json.load(open(os.path.join(name, "summary.json")))
         ax.plot([d * 1e3 for d in h["opening_m"]], [a * 1e3 for a in h["crack_length_m"]], lw=1,
                 label=label_of(s))
         last = name
     if last:
-        b = read_columns(os.path.join(study, last, "beam_theory.csv"))
+        b = read_columns(os.path.join(last, "beam_theory.csv"))
         ax.plot([d * 1e3 for d in b["opening_m"]], [a * 1e3 for a in b["crack_length_m"]], "k--",
                 lw=1.5, label="beam theory")
     ax.set_xlabel("opening (mm)")
@@ -101,9 +106,9 @@ def plot_crack_length(study, runs, out):
     plt.close(fig)
 
 
-def plot_interface(study, name, out):
-    c = read_columns(os.path.join(study, name, "interface.csv"))
-    s = json.load(open(os.path.join(study, name, "summary.json")))
+def plot_interface(name, out):
+    c = read_columns(os.path.join(name, "interface.csv"))
+    s = json.load(open(os.path.join(name, "summary.json")))
     fig, ax = plt.subplots(figsize=(7, 4.5))
     openings = sorted(set(c["opening_m"]))
     for d in openings:
@@ -123,11 +128,11 @@ def plot_interface(study, name, out):
     plt.close(fig)
 
 
-def plot_tractions(study, runs, out):
+def plot_tractions(runs, out):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for name in runs:
-        c = read_columns(os.path.join(study, name, "interface.csv"))
-        s = json.load(open(os.path.join(study, name, "summary.json")))
+        c = read_columns(os.path.join(name, "interface.csv"))
+        s = json.load(open(os.path.join(name, "summary.json")))
         last = max(c["opening_m"])
         rows = [k for k, o in enumerate(c["opening_m"]) if o == last and c["status"][k] != 2]
         ax.plot([c["eta_m"][k] * 1e3 for k in rows], [c["traction_Pa"][k] * 1e-6 for k in rows],
@@ -146,19 +151,27 @@ def plot_tractions(study, runs, out):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("study", help="study folder written by debond_dcb")
-    p.add_argument("runs", nargs="*", help="run folders inside it (default: all)")
+    p.add_argument("out", help="folder to draw into (a study folder, or a run folder)")
+    p.add_argument("runs", nargs="*",
+                   help="run folders (default: every folder in OUT_DIR with a summary.json)")
     a = p.parse_args()
-    runs = a.runs or sorted(d for d in os.listdir(a.study)
-                            if os.path.isfile(os.path.join(a.study, d, "summary.json")))
-    runs.sort(key=lambda n: -json.load(open(os.path.join(a.study, n, "summary.json")))["radius_m"])
-    plot_force_opening(a.study, runs, os.path.join(a.study, "force-opening.png"))
-    plot_crack_length(a.study, runs, os.path.join(a.study, "crack-length.png"))
-    plot_tractions(a.study, runs, os.path.join(a.study, "interface-traction.png"))
-    for name in runs:
-        plot_interface(a.study, name, os.path.join(a.study, f"interface-{name}.png"))
-    print(f"plots in {a.study}: force-opening.png, crack-length.png, interface-traction.png, "
-          + ", ".join(f"interface-{n}.png" for n in runs))
+    if a.runs:
+        # A name of a folder inside OUT_DIR is taken as that folder.
+        runs = [r if os.path.isdir(r) else os.path.join(a.out, r) for r in a.runs]
+    else:
+        runs = sorted(os.path.join(a.out, d) for d in os.listdir(a.out)
+                      if os.path.isfile(os.path.join(a.out, d, "summary.json")))
+    runs.sort(key=lambda n: -json.load(open(os.path.join(n, "summary.json")))["radius_m"])
+    plot_force_opening(runs, os.path.join(a.out, "force-opening.png"))
+    plot_crack_length(runs, os.path.join(a.out, "crack-length.png"))
+    plot_tractions(runs, os.path.join(a.out, "interface-traction.png"))
+    names = []
+    for run in runs:
+        own = os.path.realpath(run) == os.path.realpath(a.out)
+        names.append("interface.png" if own else f"interface-{os.path.basename(os.path.normpath(run))}.png")
+        plot_interface(run, os.path.join(a.out, names[-1]))
+    print(f"plots in {a.out}: force-opening.png, crack-length.png, interface-traction.png, "
+          + ", ".join(names))
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@
 // openings (Fig. 9); then compare the record with beam theory
 // (dcb/beam_theory.h): the elastic compliance before the crack grows, the
 // peak force, and the propagation branch. No files are written here: the
-// driver (app/dcb_main.cpp) and the tests take the result.
+// driver (dcb/dcb_driver.h) and the tests take the result.
 #pragma once
 
 #include <array>

@@ -16,6 +16,7 @@
 #include "io/json_summary.h"
 #include "io/progress.h"
 #include "report/world_report.h"
+#include "run/run_say.h"
 #include "run/run_state.h"
 #include "scenario/parse.h"
 #include "setup/build_world.h"
@@ -33,44 +34,6 @@ namespace debond {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// The run's voice: report lines to hooks.out, problems to hooks.err and
-/// into the outcome (without the program's "debond: " prefix).
-struct Say {
-  const RunHooks& hooks;
-  RunOutcome& outcome;
-
-  template <class... A>
-  void out(fmt::format_string<A...> f, A&&... a) {
-    if (hooks.out) fmt::print(hooks.out, f, std::forward<A>(a)...);
-  }
-  void problem(const std::string& line) {
-    if (hooks.err) fmt::print(hooks.err, "{}\n", line);
-    constexpr std::string_view prefix = "debond: ";
-    outcome.messages.push_back(line.starts_with(prefix) ? line.substr(prefix.size()) : line);
-  }
-  void warn(const std::string& line) {
-    if (hooks.err) fmt::print(hooks.err, "{}\n", line);
-  }
-  /// A failed parse's diagnostics (file:line:column: key: message).
-  RunOutcome scenarioErrors(const ParseResult& parsed) {
-    for (const auto& d : parsed.errors) problem(formatDiagnostic(d));
-    if (hooks.err)
-      fmt::print(hooks.err, "debond: {} problem(s) in the scenario; nothing was run or written.\n",
-                 parsed.errors.size());
-    return outcome.fail(2);
-  }
-};
-
-/// Where scripts/plot_history.py is: the caller's folder, else the source
-/// tree of the build, else the installed copy.
-std::string sourceOrDefault(const std::string& dir) {
-  if (!dir.empty()) return dir;
-  std::error_code ec;
-  if (fs::exists(fs::path(DEBOND_SOURCE_DIR) / "scripts" / "plot_history.py", ec))
-    return DEBOND_SOURCE_DIR;
-  return DEBOND_DATA_DIR;
-}
 
 std::string formatSeconds(double s) { return Progress::formatSeconds(s); }
 
@@ -349,6 +312,28 @@ std::string outputFolderProblem(const fs::path& base, bool suffix) {
   return {};
 }
 
+std::string scriptsRoot(const std::string& dir) {
+  if (!dir.empty()) return dir;
+  std::error_code ec;
+  if (fs::exists(fs::path(DEBOND_SOURCE_DIR) / "scripts" / "plot_history.py", ec))
+    return DEBOND_SOURCE_DIR;
+  return DEBOND_DATA_DIR;
+}
+
+fs::path makeFreshRunFolder(const fs::path& base, bool suffix, bool forceGiven,
+                            std::string& problem) {
+  try {
+    if (!base.parent_path().empty()) fs::create_directories(base.parent_path());
+    return makeRunDirectory(base, suffix ? ExistingRunDir::AddSuffix : ExistingRunDir::Refuse);
+  } catch (const std::exception& e) {
+    // Taken since outputFolderProblem: --force would take the next free name.
+    const bool taken = !forceGiven && fs::exists(base);
+    problem = fmt::format("{}{}", e.what(),
+                          taken ? " (or use --force to write to the next free name)" : "");
+    return {};
+  }
+}
+
 RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
   RunOutcome outcome;
   Say say{hooks, outcome};
@@ -391,16 +376,11 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
 
   // Fresh run folder; never overwrite. An explicit -o folder that exists is
   // refused unless --force, which then takes the next free suffix.
-  fs::path dir;
-  try {
-    if (!base.parent_path().empty()) fs::create_directories(base.parent_path());
-    const bool suffix = opt.outDir.empty() || opt.force;
-    dir = makeRunDirectory(base, suffix ? ExistingRunDir::AddSuffix : ExistingRunDir::Refuse);
-  } catch (const std::exception& e) {
-    // Taken since the check above: --force would take the next free name.
-    const bool taken = !opt.force && fs::exists(base);
-    say.problem(fmt::format("debond: {}{}", e.what(),
-                            taken ? " (or use --force to write to the next free name)" : ""));
+  std::string problem;
+  const fs::path dir =
+      makeFreshRunFolder(base, opt.outDir.empty() || opt.force, opt.force, problem);
+  if (dir.empty()) {
+    say.problem(fmt::format("debond: {}", problem));
     return outcome.fail(2);
   }
   writeFileAtomic(dir / "scenario.toml", formatScenario(def));
@@ -442,7 +422,7 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
     pvd.write(dir / "particles.pvd");
   }
   outcome.dir = dir;
-  outcome.code = drive(dir, def, opt.scenario, w, st, history, sourceOrDefault(opt.sourceDir), say);
+  outcome.code = drive(dir, def, opt.scenario, w, st, history, scriptsRoot(opt.sourceDir), say);
   return outcome;
 }
 
@@ -498,7 +478,7 @@ RunOutcome resumeRun(const fs::path& dir, const std::string& sourceDir, const Ru
           st.step, st.estimatedSteps);
   outcome.dir = dir;
   outcome.code = drive(dir, def, (dir / "scenario.toml").string(), w, st, *history,
-                       sourceOrDefault(sourceDir), say);
+                       scriptsRoot(sourceDir), say);
   return outcome;
 }
 

@@ -77,4 +77,15 @@ RunOutcome resumeRun(const std::filesystem::path& dir, const std::string& source
 /// taken), or a file standing where a folder must be.
 std::string outputFolderProblem(const std::filesystem::path& base, bool suffix);
 
+/// Makes the fresh run folder `base` (and its parents), or with `suffix` the
+/// next free name beside it. Returns the folder, or an empty path and the
+/// reason in `problem` (with the --force hint where a name was taken since
+/// outputFolderProblem and `forceGiven` is false).
+std::filesystem::path makeFreshRunFolder(const std::filesystem::path& base, bool suffix,
+                                         bool forceGiven, std::string& problem);
+
+/// Where the plot scripts' scripts/ folder is: `sourceDir` when given, else
+/// the source tree of the build, else the installed copy (P/share/debond).
+std::string scriptsRoot(const std::string& sourceDir);
+
 }  // namespace debond

@@ -1,51 +1,26 @@
 // SPDX-License-Identifier: MIT
 // SPDX-FileCopyrightText: debond authors
-//
-// `debond_dcb`: the DCB study (docs/virtual-tests.md section 4, paper Figs. 7-9) in
-// one command. For each scenario given (one per particle radius), it first
-// measures the arms' modulus by a tension test of one arm (dcb/arm_tension.h),
-// then runs the DCB (dcb/dcb_run.h) and compares it with beam theory. A study
-// folder (never reused) gets one folder per scenario with history.csv,
-// interface.csv (the forces of every interface bond at the chosen openings),
-// beam_theory.csv (the analytic force-opening curve) and summary.json, plus
-// study.csv (one row per run) and the plots drawn by scripts/plot_dcb.py:
-// force-opening.png (Fig. 8) and interface-<name>.png (Fig. 9).
-#include <fmt/format.h>
-#include <omp.h>
+#include "dcb/dcb_driver.h"
 
-#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
-#include "dcb/arm_tension.h"
-#include "dcb/dcb_run.h"
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
 #include "io/json_summary.h"
-#include "io/progress.h"
+#include "run/run_say.h"
 #include "scenario/parse.h"
 #include "setup/build_world.h"
 
-#ifndef DEBOND_SOURCE_DIR
-#define DEBOND_SOURCE_DIR "."
-#endif
-
 namespace debond {
-namespace {
 
 namespace fs = std::filesystem;
 
-struct StudyOptions {
-  std::vector<std::string> scenarios;
-  std::vector<std::string> overrides;
-  std::string outDir = "runs/dcb/study";
-  Real opening = 0;               ///< (unit: m); 0 = 2 x [stop] displacement
-  std::vector<Real> profiles;     ///< (unit: m); empty = 1/6, 2/6, ..., 1 of the opening
-  Real quasiStaticFrom = 0.5e-3;  ///< (unit: m)
-  Real rampTime = 0;              ///< smooth start (unit: s); 0 = none
-  bool plot = true;
-};
+namespace {
 
 void writeHistory(const fs::path& path, const DcbResult& r) {
   CsvWriter csv = CsvWriter::create(path, {"time_s",
@@ -157,37 +132,66 @@ nlohmann::json comparisonJson(const DcbComparison& c) {
           {"end_imbalance_over_input", c.endImbalanceOverInput}};
 }
 
-/// One scenario: arm modulus, DCB run, comparison, files. Returns the row of
-/// study.csv, or an empty vector on failure.
-std::vector<double> runOne(const std::string& file, const StudyOptions& opt, const fs::path& study,
-                           std::string& name) {
+}  // namespace
+
+DcbOutcome runDcbScenario(const DcbRequest& opt, const RunHooks& hooks) {
+  DcbOutcome outcome;
+  Say say{hooks, outcome};
+  const std::string& file = opt.scenario;
   const ParseResult parsed = parseScenario(file, opt.overrides);
   if (!parsed.scenario) {
-    for (const auto& d : parsed.errors) fmt::print(stderr, "{}\n", formatDiagnostic(d));
-    return {};
+    say.scenarioErrors(parsed);
+    return outcome;
   }
   const ScenarioDef& def = *parsed.scenario;
-  name = def.name;
+  const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
+  const bool suffix = opt.outDir.empty() || opt.force;
+  // As runScenario: the folder is checked before the specimen is packed and
+  // made only once the specimen and the arm's modulus are known to be good.
+  if (const std::string why = outputFolderProblem(base, suffix); !why.empty()) {
+    say.problem(fmt::format("debond: {}", why));
+    outcome.fail(2);
+    return outcome;
+  }
+  auto refuse = [&](const std::vector<std::string>& errors, bool named, int code) {
+    for (const auto& e : errors) say.problem(named ? e : fmt::format("{}: {}", file, e));
+    say.warn(code == 2 ? "debond: the scenario cannot be built; nothing was run or written."
+                       : "debond: the arm tension test failed; nothing was written.");
+    outcome.fail(code);
+    return outcome;
+  };
+  say.out("debond {}: {} ({})\n", DEBOND_VERSION, def.name, file);
   BuildResult built = buildWorld(def);
-  for (const auto& e : built.errors) fmt::print(stderr, "{}: {}\n", file, e);
-  if (!built.errors.empty()) return {};
+  if (!built.errors.empty()) return refuse(built.errors, true, 2);  // each names its file
   World& w = built.world;
   const DcbGeometry g = dcbGeometry(w, built.loading);
-  for (const auto& e : g.errors) fmt::print(stderr, "{}: {}\n", file, e);
-  if (!g.errors.empty()) return {};
+  if (!g.errors.empty()) return refuse(g.errors, false, 2);
   const std::string armGroup = w.groupNames[std::size_t(g.upperGroup)];
-  fmt::print("{}: {} particles, R = {} mm, dt = {:.3e} s, opening rate {} m/s\n", def.name,
-             w.particles.size(), def.specimen.radius * 1e3, w.dt, g.openingRate);
+  say.out("  {} particles, R = {} mm, dt = {:.3e} s, opening rate {} m/s\n", w.particles.size(),
+          def.specimen.radius * 1e3, w.dt, g.openingRate);
 
-  // 1. The arm's modulus, measured in the same code.
+  // 1. The arm's modulus, measured in the same code. A test that could not
+  // start is bad input; one that ran and measured nothing, a failed run.
   const ArmTensionResult arm = measureArmModulus(def, armGroup);
-  for (const auto& e : arm.errors) fmt::print(stderr, "{}: {}\n", file, e);
-  if (!arm.ok()) return {};
-  fmt::print(
+  outcome.arm = arm;
+  if (!arm.ok()) return refuse(arm.errors, false, arm.steps > 0 ? 1 : 2);
+  say.out(
       "  arm tension test: E = {:.4g} GPa (grip strain: {:.4g} GPa), h = {:.4g} mm, "
       "{} steps, {:.1f} s\n",
       arm.modulus * 1e-9, arm.gripModulus * 1e-9, arm.armThickness * 1e3, arm.steps,
       arm.wallSeconds);
+
+  // Fresh run folder; never overwrite (an existing -o folder only with --force,
+  // which takes the next free suffix).
+  std::string problem;
+  const fs::path dir = makeFreshRunFolder(base, suffix, opt.force, problem);
+  if (dir.empty()) {
+    say.problem(fmt::format("debond: {}", problem));
+    outcome.fail(2);
+    return outcome;
+  }
+  outcome.dir = dir;
+  writeFileAtomic(dir / "scenario.toml", formatScenario(def));
 
   // 2. The DCB.
   DcbOptions o;
@@ -197,11 +201,16 @@ std::vector<double> runOne(const std::string& file, const StudyOptions& opt, con
   o.rampTime = opt.rampTime;
   if (o.profileOpenings.empty())
     for (int k = 1; k <= 6; ++k) o.profileOpenings.push_back(o.targetOpening * k / 6);
-  Progress progress("force [N]");
-  o.onSample = [&](const DcbSample& s, double f) { progress.update(f, s.step, s.force); };
+  constexpr const char* kQuantity = "force [N]";
+  o.onSample = [&](const DcbSample& s, double f) {
+    if (hooks.progress) hooks.progress({f, s.step, s.force, s.opening, false, kQuantity});
+  };
   const DcbResult r = runDcb(w, built.loading, o);
-  progress.finish();
-  for (const auto& e : r.errors) fmt::print(stderr, "{}: {}\n", file, e);
+  if (hooks.progress) {
+    const DcbSample last = r.samples.empty() ? DcbSample{} : r.samples.back();
+    hooks.progress({std::min(1.0, double(last.opening / o.targetOpening)), r.steps, last.force,
+                    last.opening, true, kQuantity});
+  }
 
   // 3. Beam theory with the measured modulus; the interface's G from its rule.
   DcbBeamTheory t;
@@ -217,11 +226,8 @@ std::vector<double> runOne(const std::string& file, const StudyOptions& opt, con
   const Real spacing = 2 * def.specimen.radius;
   const DcbComparison c =
       compareWithBeamTheory(r, t, opt.quasiStaticFrom, std::max(1e-3, 2 * spacing));
+  outcome.comparison = c;
 
-  // One folder per run, never reused (two scenarios of the same name get -2).
-  const fs::path dir = makeRunDirectory(study / def.name, ExistingRunDir::AddSuffix);
-  name = dir.filename().string();
-  writeFileAtomic(dir / "scenario.toml", formatScenario(def));
   writeHistory(dir / "history.csv", r);
   writeInterface(dir / "interface.csv", r);
   writeBeamTheory(dir / "beam_theory.csv", t, c.initialCrack, g.length - g.loadLine,
@@ -256,145 +262,51 @@ std::vector<double> runOne(const std::string& file, const StudyOptions& opt, con
   s["status"] = r.status;
   writeJsonFile(dir / "summary.json", s);
 
-  fmt::print(
+  say.out(
       "  peak {:.4g} N at {:.3g} mm, quasi-static peak {:.4g} N at {:.3g} mm (beam theory {:.4g} "
-      "N, "
-      "corrected {:.4g} N); elastic compliance {:.4g} um/N (simple {:.4g}, corrected {:.4g})\n",
+      "N, corrected {:.4g} N); elastic compliance {:.4g} um/N (simple {:.4g}, corrected {:.4g})\n",
       c.peakForce, c.peakOpening * 1e3, c.quasiStaticPeakForce, c.quasiStaticPeakOpening * 1e3,
       c.peakSimple, c.peakCorrected, c.compliance * 1e6, c.complianceSimple * 1e6,
       c.complianceCorrected * 1e6);
-  fmt::print(
+  say.out(
       "  crack {:.3g} -> {:.3g} mm (beam theory {:.3g} mm); propagation branch from {:.3g} mm: "
       "mean error {:+.2f} %, max {:.2f} % over {} bins of {:.2g} mm (one sample: {:.1f} %)\n",
       c.initialCrack * 1e3, c.finalCrackLength * 1e3, c.finalCrackLengthTheory * 1e3,
       c.propagationFrom * 1e3, 100 * c.propagationMeanError, 100 * c.propagationMaxError,
       c.propagationBins, c.propagationBin * 1e3, 100 * c.propagationRawMaxError);
-  fmt::print(
+  say.out(
       "  damping dissipated {:.3g} % of the input; softening {:.4g} J = {:.4g} J/m^2 of new "
       "crack\n",
       r.samples.empty() || r.samples.back().input <= 0
           ? 0.0
           : 100 * r.samples.back().damping / r.samples.back().input,
       r.samples.empty() ? 0.0 : r.samples.back().softening, c.dissipatedPerArea);
-  fmt::print(
+  say.out(
       "  max kinetic/strain from {:.2g} mm: {:.3g}; |imbalance|/input at the end: {:.2e}; "
       "wall time {:.1f} s\n",
       opt.quasiStaticFrom * 1e3, c.maxKineticOverStrain, c.endImbalanceOverInput, r.wallSeconds);
-  if (!r.ok()) return {};
-  return {def.specimen.radius,
-          double(r.particleCount),
-          r.timeStep,
-          double(r.steps),
-          r.wallSeconds,
-          arm.modulus,
-          c.initialCrack,
-          c.peakForce,
-          c.peakOpening,
-          c.quasiStaticPeakForce,
-          c.quasiStaticPeakOpening,
-          c.peakSimple,
-          c.peakCorrected,
-          c.compliance,
-          c.complianceSimple,
-          c.complianceCorrected,
-          double(c.propagationSamples),
-          c.propagationMeanError,
-          c.propagationMaxError,
-          c.finalCrackLength,
-          c.finalCrackLengthTheory,
-          c.dissipatedPerArea,
-          c.maxKineticOverStrain,
-          c.endImbalanceOverInput};
+
+  // The run's plots, by the script the user can edit and re-run.
+  bool plotted = false;
+  if (opt.plot) {
+    const std::string cmd =
+        fmt::format("/usr/bin/python3 '{}/scripts/plot_dcb.py' '{}' '{}' > /dev/null 2>&1",
+                    scriptsRoot(opt.sourceDir), dir.string(), dir.string());
+    plotted = std::system(cmd.c_str()) == 0;
+  }
+  if (!r.ok()) {
+    for (const auto& e : r.errors) say.problem(fmt::format("debond: {}: {}", file, e));
+    say.out("  partial results in {}\n", dir.string());
+    outcome.fail(1);
+    return outcome;
+  }
+  say.out("wrote {}\n", dir.string());
+  if (plotted)
+    say.out("  plots:           {}\n",
+            (dir / "force-opening.png").string() + ", crack-length.png, interface.png");
+  say.out("  history:         {}\n  summary:         {}\n", (dir / "history.csv").string(),
+          (dir / "summary.json").string());
+  return outcome;
 }
 
-int study(const StudyOptions& opt) {
-  fs::path dir;
-  try {
-    dir = makeRunDirectory(opt.outDir, ExistingRunDir::AddSuffix);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "debond_dcb: {}\n", e.what());
-    return 2;
-  }
-  fmt::print("debond_dcb {}: study in {}\n", DEBOND_VERSION, dir.string());
-  CsvWriter table = CsvWriter::create(dir / "study.csv",
-                                      {"radius_m",
-                                       "particles",
-                                       "time_step_s",
-                                       "steps",
-                                       "wall_time_s",
-                                       "arm_modulus_Pa",
-                                       "initial_crack_m",
-                                       "peak_force_N",
-                                       "peak_opening_m",
-                                       "quasi_static_peak_force_N",
-                                       "quasi_static_peak_opening_m",
-                                       "peak_simple_N",
-                                       "peak_corrected_N",
-                                       "compliance_m_per_N",
-                                       "compliance_simple_m_per_N",
-                                       "compliance_corrected_m_per_N",
-                                       "propagation_samples",
-                                       "propagation_mean_error",
-                                       "propagation_max_error",
-                                       "final_crack_length_m",
-                                       "final_crack_length_theory_m",
-                                       "dissipated_per_area_J_per_m2",
-                                       "max_kinetic_over_strain",
-                                       "end_imbalance_over_input"},
-                                      1);
-  int failures = 0;
-  std::vector<std::string> names;
-  for (const auto& file : opt.scenarios) {
-    std::string name;
-    const std::vector<double> row = runOne(file, opt, dir, name);
-    if (row.empty())
-      ++failures;
-    else
-      table.writeRow(row), names.push_back(name);
-  }
-  table.close();
-  if (opt.plot && !names.empty()) {
-    std::string cmd = fmt::format("/usr/bin/python3 '{}/scripts/plot_dcb.py' '{}'",
-                                  DEBOND_SOURCE_DIR, dir.string());
-    for (const auto& n : names) cmd += " '" + n + "'";
-    if (std::system(cmd.c_str()) != 0) fmt::print(stderr, "debond_dcb: the plot script failed\n");
-  }
-  fmt::print("wrote {}\n", dir.string());
-  return failures ? 1 : 0;
-}
-
-}  // namespace
 }  // namespace debond
-
-int main(int argc, char** argv) {
-  CLI::App app{
-      "debond_dcb: the double cantilever beam study (paper Figs. 7-9) against beam theory"};
-  debond::StudyOptions opt;
-  int threads = 1;
-  double openingMm = 0, fromMm = 0.5, rampMs = 0.5;
-  std::vector<double> profilesMm;
-  app.add_option("scenarios", opt.scenarios, "DCB scenario files, one per radius")
-      ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("-o,--output", opt.outDir, "study folder; the next free suffix if it exists")
-      ->capture_default_str();
-  app.add_option("--set", opt.overrides, "override a key of every scenario");
-  app.add_option("--opening", openingMm, "target opening in mm (default: 2 x [stop] displacement)");
-  app.add_option("--profiles", profilesMm,
-                 "openings in mm for the interface forces (default: sixths of the target)");
-  app.add_option("--quasi-static-from", fromMm,
-                 "opening in mm from which kinetic/strain is checked")
-      ->capture_default_str();
-  app.add_option("--ramp", rampMs,
-                 "smooth start: time in ms over which the pulled ends reach their velocity")
-      ->capture_default_str();
-  app.add_option("--threads", threads, "OpenMP threads")->capture_default_str();
-  app.add_flag("!--no-plot", opt.plot, "do not draw the plots");
-  CLI11_PARSE(app, argc, argv);
-  if (threads > 0) omp_set_num_threads(threads);
-  opt.opening = openingMm * 1e-3;
-  opt.quasiStaticFrom = fromMm * 1e-3;
-  opt.rampTime = rampMs * 1e-3;
-  for (double p : profilesMm) opt.profiles.push_back(p * 1e-3);
-  return debond::study(opt);
-}
