@@ -1,2 +1,7 @@
 add_executable(debond_bench bench_main.cpp)
 target_link_libraries(debond_bench PRIVATE debond_scenes CLI11::CLI11)
+add_executable(debond_bond_stage_bench bond_stage_bench.cpp)
+target_link_libraries(debond_bond_stage_bench PRIVATE debond_scenes CLI11::CLI11)
+# The yardstick B1 is compared with: a bare parallel-bond and leapfrog loop.
+add_executable(debond_naive_bond_kernel naive_bond_kernel.cpp)
+target_compile_options(debond_naive_bond_kernel PRIVATE -O3 -march=native -ffast-math)

@@ -6,6 +6,9 @@
 #   (t1 / (2 t2)), peak RSS per particle (one case per process);
 #   the microbond vertical 7 degree case (real density, 0.1 m/s): time steps
 #   per second and the projected wall time of the full 50 um run.
+#   the yardstick beside B1: the bare bond kernel (bench/naive_bond_kernel.cpp)
+#   on 10 080 discs, one thread, median of three, and the ratio B1 / naive
+#   with B1 at 10 000 discs on one thread (written to naive.csv).
 # Quick look: bench/run_all.sh build --quick (10 000 discs only).
 set -euo pipefail
 build=${1:-build}
@@ -32,6 +35,14 @@ for n in "${sizes[@]}"; do
   done
 done
 
+# The yardstick, right after the B1 rows of this run.
+naive=()
+for r in 1 2 3; do
+  naive+=("$("$build/bench/debond_naive_bond_kernel" 140 72 10000 |
+    sed -n 's/.*ns\/particle-step \([0-9.]*\).*/\1/p')")
+done
+naive_ns=$(printf '%s\n' "${naive[@]}" | sort -g | sed -n 2p)
+
 # The microbond case: a short run of the paper scenario at real density.
 mb="$build/bench/microbond-v7"
 for t in 1 2; do
@@ -40,7 +51,7 @@ for t in 1 2; do
     -o "$mb-$t" --set stop.steps=20000 >/dev/null
 done
 
-/usr/bin/python3 - "$csv" "$mb" "$out/microbond.csv" <<'PY'
+/usr/bin/python3 - "$csv" "$mb" "$out/microbond.csv" "$naive_ns" "$out/naive.csv" <<'PY'
 import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 t = {(r["case"], int(r["particles"]), int(r["threads"])): r for r in rows}
@@ -54,6 +65,13 @@ for (c, n, th), r in sorted(t.items(), key=lambda k: (k[0][1], k[0][0], k[0][2])
     two_ns = float(two["ns_per_particle_step"]) if two else float("nan")
     eff = one / (2 * two_ns) if two else float("nan")
     print(f"{c:<5}{n:>10}{one:>14.2f}{two_ns:>14.2f}{eff:>11.0%} {float(r['peak_rss_bytes_per_particle']):>11.0f}")
+naive = float(sys.argv[4])
+b1 = float(t[("B1", 10000, 1)]["ns_per_particle_step"])
+print(f"naive bond kernel (10 080 discs, 1 thread): {naive:.2f} ns/p-step; "
+      f"B1 10 000 / naive = {b1 / naive:.2f}")
+with open(sys.argv[5], "w") as f:
+    f.write("naive_ns_per_particle_step,b1_ns_per_particle_step,ratio\n")
+    f.write(f"{naive:.2f},{b1:.2f},{b1 / naive:.3f}\n")
 with open(sys.argv[3], "w") as f:
     f.write("threads,particles,steps,wall_s,steps_per_s,time_step_s,full_run_steps,projected_full_run_s\n")
     for th in (1, 2):
@@ -67,4 +85,4 @@ with open(sys.argv[3], "w") as f:
         print(f"microbond vertical 7 deg, {th} thread(s): {steps_per_s:.0f} steps/s, "
               f"{full:.3g} steps for 50 um at 0.1 m/s: projected {proj/60:.0f} min")
 PY
-echo "wrote $csv and $out/microbond.csv"
+echo "wrote $csv, $out/microbond.csv and $out/naive.csv"

@@ -88,24 +88,37 @@ struct ContactBond {
     return std::max(strainEnergy(c, s) + work, Real(0));
   }
 
+  /// The elastic part of step(): the trial forces of an intact bond into
+  /// `q`, true when they stay below both strengths (step() then keeps them).
+  /// Written for lanes of a vector loop (see ParallelBond::elasticStep).
+  static bool elasticStep(const Coeffs& c, const ContactFrame& f, const BondState& s,
+                          FrameForce& q) {
+    q.normal = s.normal + c.kn * f.dUn;
+    q.shear = s.shear - c.ks * f.dUs;
+    q.moment = 0;
+    const Real tension = -q.normal;
+    return !((tension >= c.fnc) | (std::abs(q.shear) >= c.fsc));
+  }
+  /// The state an elastic step leaves.
+  static void keepElastic(BondState& s, const FrameForce& q) {
+    s.normal = q.normal;
+    s.shear = q.shear;
+  }
+
   static BondStepResult step(const Coeffs& c, const ContactFrame& f, BondState& s) {
     BondStepResult r;
     if (s.status == BondStatus::Broken) return r;
-    const Real normal = s.normal + c.kn * f.dUn;
-    const Real shear = s.shear - c.ks * f.dUs;
-    const Real tension = -normal;
-    if (tension >= c.fnc || std::abs(shear) >= c.fsc) {
-      r.dissipated = breakRelease(c, s, f);
-      r.broke = true;
-      s.dissipated += r.dissipated;
-      s.normal = s.shear = s.moment = 0;
-      s.status = BondStatus::Broken;
+    FrameForce q;
+    if (elasticStep(c, f, s, q)) {
+      keepElastic(s, q);
+      r.force = q;
       return r;
     }
-    s.normal = normal;
-    s.shear = shear;
-    r.force.normal = normal;
-    r.force.shear = shear;
+    r.dissipated = breakRelease(c, s, f);
+    r.broke = true;
+    s.dissipated += r.dissipated;
+    s.normal = s.shear = s.moment = 0;
+    s.status = BondStatus::Broken;
     return r;
   }
 

@@ -119,27 +119,42 @@ struct ParallelBond {
     return std::max(strainEnergy(c, s) + work, Real(0));
   }
 
+  /// The elastic part of step(): the trial forces of an intact bond into
+  /// `q`, true when they stay below both strengths (step() then keeps them).
+  /// Written for lanes of a vector loop (no branch, no store): the bond
+  /// stage evaluates it over runs of bonds and finishes the others with
+  /// step(), which calls it first, so both paths do the same operations.
+  static bool elasticStep(const Coeffs& c, const ContactFrame& f, const BondState& s,
+                          FrameForce& q) {
+    q.normal = s.normal + c.kn * f.dUn;
+    q.shear = s.shear - c.ks * f.dUs;
+    q.moment = s.moment - c.kRot * f.dTheta;
+    const bool tensileFailure = -q.normal + c.momentArm * std::abs(q.moment) >= c.tensileForce;
+    const bool shearFailure =
+        std::abs(q.shear) >= std::max(c.shearForce + c.shearSlope * q.normal, Real(0));
+    return !(tensileFailure | shearFailure);
+  }
+  /// The state an elastic step leaves.
+  static void keepElastic(BondState& s, const FrameForce& q) {
+    s.normal = q.normal;
+    s.shear = q.shear;
+    s.moment = q.moment;
+  }
+
   static BondStepResult step(const Coeffs& c, const ContactFrame& f, BondState& s) {
     BondStepResult r;
     if (s.status == BondStatus::Broken) return r;
-    const Real normal = s.normal + c.kn * f.dUn;
-    const Real shear = s.shear - c.ks * f.dUs;
-    const Real moment = s.moment - c.kRot * f.dTheta;
-    const bool tensileFailure = -normal + c.momentArm * std::abs(moment) >= c.tensileForce;
-    const bool shearFailure =
-        std::abs(shear) >= std::max(c.shearForce + c.shearSlope * normal, Real(0));
-    if (tensileFailure || shearFailure) {
-      r.dissipated = breakRelease(c, s, f);
-      r.broke = true;
-      s.dissipated += r.dissipated;
-      s.normal = s.shear = s.moment = 0;
-      s.status = BondStatus::Broken;
+    FrameForce q;
+    if (elasticStep(c, f, s, q)) {
+      keepElastic(s, q);
+      r.force = q;
       return r;
     }
-    s.normal = normal;
-    s.shear = shear;
-    s.moment = moment;
-    r.force = {normal, shear, moment};
+    r.dissipated = breakRelease(c, s, f);
+    r.broke = true;
+    s.dissipated += r.dissipated;
+    s.normal = s.shear = s.moment = 0;
+    s.status = BondStatus::Broken;
     return r;
   }
 

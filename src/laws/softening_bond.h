@@ -156,24 +156,64 @@ struct SofteningBond {
     return std::max(strainEnergy(c, s) + work, Real(0));
   }
 
+  /// Steps 1-3 up to the cheap strength test: the trial forces and what
+  /// the test compares.
+  struct Trial {
+    Real normal = 0;          ///< trial Fn (unit: N)
+    Real shear = 0;           ///< trial Fs (unit: N)
+    Real tension = 0;         ///< T = max(-Fn, 0) (unit: N)
+    Real shearMagnitude = 0;  ///< |Fs| (unit: N)
+    Real force2 = 0;          ///< F^2 (unit: N^2)
+    Real weakest = 0;         ///< the weaker softened strength (unit: N)
+  };
+  static Trial trial(const Coeffs& c, const ContactFrame& f, const BondState& s) {
+    Trial t;
+    t.normal = s.normal + c.kn * f.dUn;
+    t.shear = s.shear - c.ks * f.dUs;
+    t.tension = std::max(-t.normal, Real(0));
+    t.shearMagnitude = std::abs(t.shear);
+    const Real softened = s.plasticDisp > 0 ? std::max(1 - s.plasticDisp / c.upMax, Real(0)) : 1;
+    t.weakest = std::min(c.fnc, c.fsc) * softened;
+    t.force2 = t.tension * t.tension + t.shearMagnitude * t.shearMagnitude;
+    return t;
+  }
+
+  /// The cheap elastic test of step(): the trial forces of an intact bond
+  /// into `q`, true when they stay below the weaker of the two strengths
+  /// (elastic at any force angle; step() then keeps them). Written for lanes
+  /// of a vector loop (see ParallelBond::elasticStep); step() calls it first.
+  static bool elasticStep(const Coeffs& c, const ContactFrame& f, const BondState& s,
+                          FrameForce& q) {
+    const Trial t = trial(c, f, s);
+    q.normal = t.normal;
+    q.shear = t.shear;
+    q.moment = 0;
+    return t.force2 <= t.weakest * t.weakest;
+  }
+  /// The state an elastic step leaves.
+  static void keepElastic(BondState& s, const FrameForce& q) {
+    s.normal = q.normal;
+    s.shear = q.shear;
+  }
+
   static BondStepResult step(const Coeffs& c, const ContactFrame& f, BondState& s) {
     BondStepResult r;
     if (s.status == BondStatus::Broken) return r;
     // 1-3. Trial elastic update, resultant, angle and softened strength.
-    const Real normalTrial = s.normal + c.kn * f.dUn;
-    const Real shearTrial = s.shear - c.ks * f.dUs;
-    const Real tTrial = std::max(-normalTrial, Real(0));
-    const Real sTrial = std::abs(shearTrial);
     // Cheap test first (no hypot, no atan2): below the weaker of the two
     // strengths the step is elastic at any force angle.
-    const Real softened = s.plasticDisp > 0 ? std::max(1 - s.plasticDisp / c.upMax, Real(0)) : 1;
-    const Real weakest = std::min(c.fnc, c.fsc) * softened;
-    const Real f2 = tTrial * tTrial + sTrial * sTrial;
-    if (f2 <= weakest * weakest ||
-        std::sqrt(f2) <= strength(c, std::atan2(sTrial, tTrial), s.plasticDisp)) {
-      s.normal = normalTrial;
-      s.shear = shearTrial;
-      r.force = {normalTrial, shearTrial, 0};
+    FrameForce q;
+    if (elasticStep(c, f, s, q)) {
+      keepElastic(s, q);
+      r.force = q;
+      return r;
+    }
+    const Trial t = trial(c, f, s);
+    const Real normalTrial = t.normal, shearTrial = t.shear;
+    const Real tTrial = t.tension, sTrial = t.shearMagnitude;
+    if (std::sqrt(t.force2) <= strength(c, std::atan2(sTrial, tTrial), s.plasticDisp)) {
+      keepElastic(s, q);
+      r.force = q;
       return r;
     }
     // 4. Return to the softened surface: bracket [0, 1], Illinois regula falsi.

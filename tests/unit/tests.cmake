@@ -1,5 +1,5 @@
 set(DEBOND_TEST_LIBS debond_scenes)
-debond_add_test_exe(debond_tests_unit unit/test_frame_and_grid.cpp unit/test_determinism.cpp unit/test_world_file.cpp unit/test_spatial_order.cpp unit/test_run_guards.cpp unit/test_progress.cpp)
+debond_add_test_exe(debond_tests_unit unit/test_frame_and_grid.cpp unit/test_determinism.cpp unit/test_world_file.cpp unit/test_spatial_order.cpp unit/test_run_guards.cpp unit/test_progress.cpp unit/test_bond_vector_path.cpp)
 debond_add_test_exe(debond_tests_engine physics/test_contact_physics.cpp physics/test_wall_motion.cpp)
 debond_add_test_exe(debond_tests_allocation unit/test_no_allocation.cpp)
 debond_add_test_exe(debond_tests_filebytes unit/test_file_bytes.cpp)
