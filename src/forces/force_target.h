@@ -61,10 +61,7 @@ struct ForceTarget {
   /// the contributions to each particle in record order: the same bits.
   void deliver(std::size_t r, std::uint32_t i, std::uint32_t j, const ContactFrame& f,
                const FrameForce& q) const {
-    deliver(r, i, j, ForceRecord{forceOnJ(f, q), momentOnI(f, q), momentOnJ(f, q)});
-  }
-  /// The same with the interaction's forces already in world axes.
-  void deliver(std::size_t r, std::uint32_t i, std::uint32_t j, const ForceRecord& rec) const {
+    const ForceRecord rec{forceOnJ(f, q), momentOnI(f, q), momentOnJ(f, q)};
     if (!scatter) {
       records[r] = rec;
       return;
