@@ -191,7 +191,9 @@ void compareStage(World& w, BondStore<M> store) {
       broke +=
           a.state[k].status == BondStatus::Broken && store.state[k].status != a.state[k].status;
     }
-    if (scatter) EXPECT_GT(broke, 0);
+    if (scatter) {
+      EXPECT_GT(broke, 0);
+    }
     for (std::size_t r = 0; r < ra.size(); ++r) {
       EXPECT_EQ(ra[r].fj.x, rb[r].fj.x);
       EXPECT_EQ(ra[r].fj.y, rb[r].fj.y);
