@@ -209,10 +209,10 @@ std::vector<double> runOne(const std::string& file, const StudyOptions& opt, con
   t.width = def.thickness;
   t.armThickness = g.armThickness;
   for (const BondDef& b : def.bonds)
-    if (b.groupA != b.groupB && b.model == "softening_bond") {
+    if (const auto* q = std::get_if<SofteningBond::Params>(&b.params); q && b.groupA != b.groupB) {
       t.fractureEnergy =
-          b.fractureEnergy > 0 ? b.fractureEnergy : 0.5 * b.tensileStress * b.maxPlasticDisp;
-      t.foundationModulus = b.modulus;
+          q->fractureEnergy > 0 ? q->fractureEnergy : 0.5 * q->tensileStress * q->maxPlasticDisp;
+      t.foundationModulus = q->modulus;
     }
   const Real spacing = 2 * def.specimen.radius;
   const DcbComparison c =

@@ -12,8 +12,10 @@
 
 namespace debond {
 
-using BondStores =
-    std::tuple<BondStore<ContactBond>, BondStore<ParallelBond>, BondStore<SofteningBond>>;
+/// One store per model of laws/law_table.h, in its order.
+template <class... M>
+std::tuple<BondStore<M>...> bondStoresOf(BondModelList<M...>);
+using BondStores = decltype(bondStoresOf(BondModels{}));
 
 /// Calls fn(store) for each bond store.
 template <class Fn>

@@ -218,17 +218,23 @@ BondDef bondDef(const CalibrationTargets& t, const MicroParams& p) {
   b.groupA = b.groupB = t.group;
   b.kind = t.kind;
   b.model = t.model;
-  b.modulus = p.bondModulus;
-  b.stiffnessRatio = p.stiffnessRatio;
   if (t.softening()) {
-    b.tensileStress = p.tensile;
-    b.shearStress = p.shear;
-    b.maxPlasticDisp = p.maxPlasticDisp;
+    SofteningBond::Params q;
+    q.modulus = p.bondModulus;
+    q.stiffnessRatio = p.stiffnessRatio;
+    q.tensileStress = p.tensile;
+    q.shearStress = p.shear;
+    q.maxPlasticDisp = p.maxPlasticDisp;
+    b.params = q;
   } else {
-    b.tensileStrength = p.tensile;
-    b.shearStrength = p.shear;
-    b.radiusMultiplier = p.radiusMultiplier;
-    b.momentFactor = p.momentFactor;
+    ParallelBond::Params q;
+    q.modulus = p.bondModulus;
+    q.stiffnessRatio = p.stiffnessRatio;
+    q.tensileStrength = p.tensile;
+    q.shearStrength = p.shear;
+    q.radiusMultiplier = p.radiusMultiplier;
+    q.momentFactor = p.momentFactor;
+    b.params = q;
   }
   return b;
 }

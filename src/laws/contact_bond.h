@@ -23,6 +23,7 @@
 
 #include "laws/bond_common.h"
 #include "laws/linear_slip.h"
+#include "laws/param_keys.h"
 
 namespace debond {
 
@@ -38,6 +39,18 @@ struct ContactBond {
     Real stiffnessRatio = 1;   ///< kratio = Kn / Ks, > 0
     Real tensileStrength = 0;  ///< Fnc (unit: N), > 0
     Real shearStrength = 0;    ///< Fsc (unit: N), > 0
+
+    /// The scenario keys (laws/param_keys.h), in reading and writing order.
+    template <class V>
+    static void keys(V& v, Params& p) {
+      stiffnessKeys(v, p, ParamUnit::Stiffness);
+      const ParamRange positive = ParamRange::positive();
+      v.key({"tensile_strength", ParamUnit::Force, positive, ParamNeed::Required},
+            p.tensileStrength);
+      v.key({"shear_strength", ParamUnit::Force, positive, ParamNeed::Required}, p.shearStrength);
+    }
+
+    friend bool operator==(const Params&, const Params&) = default;
 
     std::vector<std::string> validate() const {
       std::vector<std::string> e;

@@ -5,12 +5,14 @@
 // group, never once per contact). Code that must handle every model, such as
 // the bond stores, the scenario keys or the checkpoint, iterates this list
 // with forEachBondModel; code that reads a scenario key maps it to a model
-// with visitBondModel. Adding a model is one include and one line below.
+// with visitBondModel. Adding a model is one include and one entry in
+// BondModels below.
 #pragma once
 
 #include <concepts>
 #include <cstddef>
 #include <string_view>
+#include <variant>
 
 #include "laws/bond_common.h"
 #include "laws/contact_bond.h"
@@ -25,15 +27,42 @@ struct BondModelTag {
   using Model = M;
 };
 
+/// A compile-time list of bond models. The engine uses BondModels below; a
+/// test may make a longer one (with a law of its own) for the templates that
+/// take a list, such as the scenario's bond keys (scenario/bond_keys.h).
+template <class... M>
+struct BondModelList {
+  /// The parameters of one of the models.
+  using Params = std::variant<typename M::Params...>;
+  static constexpr std::size_t kSize = sizeof...(M);
+  /// Calls f(BondModelTag<M>{}) for every model, in the list's order.
+  template <class F>
+  static constexpr void forEach(F&& f) {
+    (f(BondModelTag<M>{}), ...);
+  }
+  /// Every model's kName differs from the others'.
+  static constexpr bool namesUnique() {
+    const std::string_view names[] = {M::kName...};
+    for (std::size_t i = 0; i < kSize; ++i)
+      for (std::size_t j = i + 1; j < kSize; ++j)
+        if (names[i] == names[j]) return false;
+    return true;
+  }
+};
+
+/// The bond models, in this fixed order: adding a model is one line here.
+using BondModels = BondModelList<ContactBond, ParallelBond, SofteningBond>;
+
+/// Parameters of one of the models of BondModels.
+using BondParams = BondModels::Params;
+
 /// Calls f(BondModelTag<M>{}) for every bond model, in this fixed order.
 template <class F>
 constexpr void forEachBondModel(F&& f) {
-  f(BondModelTag<ContactBond>{});
-  f(BondModelTag<ParallelBond>{});
-  f(BondModelTag<SofteningBond>{});
+  BondModels::forEach(f);
 }
 
-inline constexpr std::size_t kBondModelCount = 3;
+inline constexpr std::size_t kBondModelCount = BondModels::kSize;
 
 /// Calls f(BondModelTag<M>{}) for the model whose kName is `name`; returns
 /// false when no model has that name. For scenario parsing, not for the step.
@@ -56,13 +85,13 @@ concept RotationalStiffness = requires(const typename M::Coeffs& c) {
   { M::rotStiffness(c) } -> std::convertible_to<Real>;
 };
 
-static_assert(BondModel<ContactBond> && RotationalStiffness<ContactBond>);
-static_assert(BondModel<ParallelBond> && RotationalStiffness<ParallelBond>);
-static_assert(BondModel<SofteningBond> && RotationalStiffness<SofteningBond>);
+template <class... M>
+constexpr bool allModels(BondModelList<M...>*) {
+  return ((BondModel<M> && RotationalStiffness<M>)&&...);
+}
+static_assert(allModels(static_cast<BondModels*>(nullptr)));
 
 /// Scenario keys must be unique.
-static_assert(ContactBond::kName != ParallelBond::kName &&
-              ContactBond::kName != SofteningBond::kName &&
-              ParallelBond::kName != SofteningBond::kName);
+static_assert(BondModels::namesUnique());
 
 }  // namespace debond

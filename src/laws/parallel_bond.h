@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "laws/bond_common.h"
+#include "laws/param_keys.h"
 
 namespace debond {
 
@@ -45,6 +46,33 @@ struct ParallelBond {
     Real frictionAngle = 0;     ///< phi (unit: rad), in [0, pi/2); with cohesion only
     Real radiusMultiplier = 1;  ///< lambda (no unit), > 0: Rb = lambda min(Ri, Rj)
     Real momentFactor = 1;      ///< beta (no unit), in [0, 1]: moment's share of sigma
+
+    /// The scenario keys (laws/param_keys.h), in reading and writing order.
+    template <class V>
+    static void keys(V& v, Params& p) {
+      stiffnessKeys(v, p, ParamUnit::StiffnessPerArea);
+      constexpr std::string_view stresses = "; parallel_bond strengths are stresses";
+      v.key({"tensile_strength", ParamUnit::Pressure, ParamRange::positive(), ParamNeed::Required,
+             stresses},
+            p.tensileStrength);
+      v.key({.name = "shear_strength", .unit = ParamUnit::Pressure, .hint = stresses},
+            p.shearStrength);
+      v.key({.name = "cohesion", .unit = ParamUnit::Pressure}, p.cohesion);
+      v.exactlyOne("shear_strength", "cohesion");
+      v.key({.name = "friction_angle_deg",
+             .unit = ParamUnit::AngleDeg,
+             .range = ParamRange::between(0, kPi / 2, false, true)},
+            p.frictionAngle);
+      v.needs("friction_angle_deg", "cohesion", "it sets tau_c = c - sigma_n tan(phi)");
+      v.key({.name = "radius_multiplier", .range = ParamRange::positive(), .symbol = "lambda"},
+            p.radiusMultiplier);
+      v.key({.name = "moment_factor",
+             .range = ParamRange::between(0, 1, false, false),
+             .symbol = "beta"},
+            p.momentFactor);
+    }
+
+    friend bool operator==(const Params&, const Params&) = default;
 
     std::vector<std::string> validate() const {
       std::vector<std::string> e;

@@ -40,6 +40,7 @@
 
 #include "laws/bond_common.h"
 #include "laws/linear_slip.h"
+#include "laws/param_keys.h"
 
 namespace debond {
 
@@ -60,6 +61,29 @@ struct SofteningBond {
     Real shearStress = 0;      ///< tau_c (unit: Pa), >= 0; Fsc = tau_c A
     Real maxPlasticDisp = 0;   ///< Up_max (unit: m), >= 0; or fractureEnergy
     Real fractureEnergy = 0;   ///< G (unit: J/m^2), >= 0; Up_max = 2 G A / Fnc (Eq. 9)
+
+    /// The scenario keys (laws/param_keys.h), in reading and writing order.
+    template <class V>
+    static void keys(V& v, Params& p) {
+      stiffnessKeys(v, p, ParamUnit::Stiffness);
+      v.key({.name = "tensile_strength",
+             .unit = ParamUnit::Force,
+             .hint = "; for a stress use 'tensile_stress'"},
+            p.tensileStrength);
+      v.key({.name = "tensile_stress", .unit = ParamUnit::Pressure}, p.tensileStress);
+      v.exactlyOne("tensile_strength", "tensile_stress");
+      v.key({.name = "shear_strength",
+             .unit = ParamUnit::Force,
+             .hint = "; for a stress use 'shear_stress'"},
+            p.shearStrength);
+      v.key({.name = "shear_stress", .unit = ParamUnit::Pressure}, p.shearStress);
+      v.exactlyOne("shear_strength", "shear_stress");
+      v.key({.name = "max_plastic_disp", .unit = ParamUnit::Length}, p.maxPlasticDisp);
+      v.key({.name = "fracture_energy", .unit = ParamUnit::EnergyPerArea}, p.fractureEnergy);
+      v.exactlyOne("max_plastic_disp", "fracture_energy");
+    }
+
+    friend bool operator==(const Params&, const Params&) = default;
 
     std::vector<std::string> validate() const {
       std::vector<std::string> e;

@@ -13,6 +13,7 @@
 
 #include <cstdlib>
 
+#include "scenario/bond_keys.h"
 #include "scenario/parse.h"
 
 namespace debond {
@@ -117,36 +118,13 @@ struct Writer {
 };
 
 void writeBond(Writer& w, const BondDef& b) {
-  const bool parallel = b.model == "parallel_bond";
-  const char* stiffnessUnit = parallel ? "Pa/m" : "N/m";
-  const char* strengthUnit = parallel ? "Pa" : "N";
   w.header("[[bonds.rule]]");
   w.line("groups", stringArray({b.groupA, b.groupB}));
   w.line("kind", quote(b.kind));
   w.line("model", quote(b.model));
   if (b.region) w.line("region", region(*b.region), "m; contact points inside are bonded");
-  if (b.modulus > 0) w.line("modulus", num(b.modulus), "Pa");
-  if (b.stiffness > 0) w.line("stiffness", num(b.stiffness), stiffnessUnit);
-  if (b.shearStiffness > 0) w.line("shear_stiffness", num(b.shearStiffness), stiffnessUnit);
-  w.line("stiffness_ratio", num(b.stiffnessRatio), "Kn / Ks");
-  if (b.model == "contact_bond") {
-    w.line("tensile_strength", num(b.tensileStrength), "N");
-    w.line("shear_strength", num(b.shearStrength), "N");
-  } else if (parallel) {
-    w.line("tensile_strength", num(b.tensileStrength), strengthUnit);
-    if (b.shearStrength > 0) w.line("shear_strength", num(b.shearStrength), strengthUnit);
-    if (b.cohesion > 0) w.line("cohesion", num(b.cohesion), "Pa");
-    if (b.frictionAngle > 0) w.line("friction_angle_deg", degrees(b.frictionAngle), "deg");
-    w.line("radius_multiplier", num(b.radiusMultiplier), "lambda");
-    w.line("moment_factor", num(b.momentFactor), "beta");
-  } else {
-    if (b.tensileStrength > 0) w.line("tensile_strength", num(b.tensileStrength), "N");
-    if (b.tensileStress > 0) w.line("tensile_stress", num(b.tensileStress), "Pa");
-    if (b.shearStrength > 0) w.line("shear_strength", num(b.shearStrength), "N");
-    if (b.shearStress > 0) w.line("shear_stress", num(b.shearStress), "Pa");
-    if (b.maxPlasticDisp > 0) w.line("max_plastic_disp", num(b.maxPlasticDisp), "m");
-    if (b.fractureEnergy > 0) w.line("fracture_energy", num(b.fractureEnergy), "J/m^2");
-  }
+  writeBondLawKeys(b.params, [&w](std::string_view key, const std::string& value,
+                                  std::string_view unit) { w.line(key, value, unit); });
 }
 
 void writeSpecimen(Writer& w, const SpecimenDef& sp) {
@@ -199,6 +177,9 @@ void writeVelocity(Writer& w, Vec2 velocity, const std::vector<VelocityPoint>& t
 }
 
 }  // namespace
+
+std::string formatReal(Real v) { return num(v); }
+std::string formatDegrees(Real rad) { return degrees(rad); }
 
 std::string formatScenario(const ScenarioDef& s) {
   Writer w;

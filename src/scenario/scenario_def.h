@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/vec2.h"
+#include "laws/law_table.h"
 #include "walls/motion.h"
 
 namespace debond {
@@ -92,26 +93,15 @@ struct SpecimenDef {
   friend bool operator==(const SpecimenDef&, const SpecimenDef&) = default;
 };
 
-/// One bond rule: which groups, which model, its parameters (SI units).
-/// Only the fields of the chosen model are used; the parser rejects others.
+/// One bond rule: which groups, which model, its parameters (SI units): the
+/// law's own Params, whose keys the law declares (laws/param_keys.h).
 struct BondDef {
   std::string groupA, groupB;  ///< group names ("*" = any)
   std::string kind;            ///< label for counts and pictures (e.g. "interface")
-  std::string model;           ///< "contact_bond", "parallel_bond" or "softening_bond"
-  Real modulus = 0;            ///< (unit: Pa)
-  Real stiffness = 0;          ///< Kn (N/m) or kn_b (Pa/m) when no modulus
-  Real shearStiffness = 0;     ///< Ks (N/m) or ks_b (Pa/m); 0 = stiffness / stiffnessRatio
-  Real stiffnessRatio = 1;
-  Real tensileStrength = 0;   ///< force (N) for contact/softening, stress (Pa) for parallel
-  Real shearStrength = 0;     ///< as above
-  Real tensileStress = 0;     ///< softening: sigma_c (unit: Pa)
-  Real shearStress = 0;       ///< softening: tau_c (unit: Pa)
-  Real maxPlasticDisp = 0;    ///< softening: Up_max (unit: m)
-  Real fractureEnergy = 0;    ///< softening: G (unit: J/m^2)
-  Real radiusMultiplier = 1;  ///< parallel: lambda
-  Real momentFactor = 1;      ///< parallel: beta
-  Real cohesion = 0;          ///< parallel: c (unit: Pa); > 0 replaces shearStrength
-  Real frictionAngle = 0;     ///< parallel: phi with cohesion (unit: rad)
+  /// The model's name, a kName of laws/law_table.h; read from the scenario it
+  /// is the name of the law `params` holds (set-up refuses a mismatch).
+  std::string model;
+  BondParams params;  ///< the law's parameters
   /// Bond only the pairs whose contact point lies inside (e.g. the DCB's
   /// initial crack leaves part of the interface unbonded); none = anywhere.
   std::optional<RegionDef> region;

@@ -79,9 +79,18 @@ ParallelBond::Coeffs coeffsOf(const ParallelBond::Params& rule, const CsvBond& r
   return c;
 }
 
+/// Whether model M takes per-bond columns (has a coeffsOf above).
+template <class M>
+constexpr bool kHasColumns = requires(const typename M::Params& p, const CsvBond& row) {
+  coeffsOf(p, row, 1.0, 1.0, 1.0);
+};
+
 }  // namespace
 
 bool bondColumnApplies(std::string_view model, BondColumn column) {
+  bool columns = false;
+  visitBondModel(model, [&](auto tag) { columns = kHasColumns<typename decltype(tag)::Model>; });
+  if (!columns) return false;  // a model without columns takes the rule's parameters only
   switch (column) {
     case C::Kn:
     case C::Ks:
@@ -110,7 +119,7 @@ void installBondWithColumns(World& w, std::uint32_t i, std::uint32_t j, const Bo
         using Params = std::decay_t<decltype(params)>;
         forEachBondModel([&](auto tag) {
           using M = typename decltype(tag)::Model;
-          if constexpr (std::is_same_v<typename M::Params, Params>)
+          if constexpr (std::is_same_v<typename M::Params, Params> && kHasColumns<M>)
             std::get<BondStore<M>>(w.bonds).coeffs.back() =
                 coeffsOf(params, row, P.radius[i], P.radius[j], w.settings.thickness);
         });

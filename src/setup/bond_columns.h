@@ -16,7 +16,8 @@
 
 namespace debond {
 
-/// Whether a coefficient column applies to the bond model named `model`.
+/// Whether a coefficient column applies to the bond model named `model`
+/// (never, for a model that has no columns: its bonds take the rule's values).
 bool bondColumnApplies(std::string_view model, BondColumn column);
 
 /// Bond particles i and j (indices, i < j) with the rule's model, as
@@ -30,5 +31,8 @@ void installBondWithColumns(World& w, std::uint32_t i, std::uint32_t j, const Bo
 void setBondColumns(const ContactBond::Coeffs& c, CsvBond& row);
 void setBondColumns(const ParallelBond::Coeffs& c, CsvBond& row);
 void setBondColumns(const SofteningBond::Coeffs& c, CsvBond& row);
+/// A model without per-bond columns leaves them all unset.
+template <class Coeffs>
+void setBondColumns(const Coeffs&, CsvBond&) {}
 
 }  // namespace debond

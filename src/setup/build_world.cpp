@@ -121,42 +121,20 @@ LinearContactParams combine(const MaterialDef& a, const MaterialDef& b) {
   return p;
 }
 
-/// The fields every bond model shares: stiffness (a modulus, else a direct
-/// stiffness), stiffness ratio, an explicit shear stiffness, strengths.
-template <class Params>
-Params stiffnessAndStrength(const BondDef& b) {
-  Params p;
-  p.modulus = b.modulus;
-  p.normalStiffness = b.modulus > 0 ? 0 : b.stiffness;
-  p.stiffnessRatio = b.stiffnessRatio;
-  p.shearStiffness = b.shearStiffness;
-  p.tensileStrength = b.tensileStrength;
-  p.shearStrength = b.shearStrength;
-  return p;
-}
-
-/// The law's parameters of a rule, or an error for a model no law has (a
-/// BondDef made in code rather than read from a scenario, whose parser
-/// refuses unknown names).
-std::optional<BondParams> toBondParams(const BondDef& b) {
-  if (b.model == ParallelBond::kName) {
-    auto p = stiffnessAndStrength<ParallelBond::Params>(b);
-    p.cohesion = b.cohesion;
-    p.frictionAngle = b.frictionAngle;
-    p.radiusMultiplier = b.radiusMultiplier;
-    p.momentFactor = b.momentFactor;
-    return p;
-  }
-  if (b.model == ContactBond::kName) return stiffnessAndStrength<ContactBond::Params>(b);
-  if (b.model != SofteningBond::kName) return std::nullopt;
-  auto p = stiffnessAndStrength<SofteningBond::Params>(b);
-  if (b.tensileStress > 0) p.tensileStrength = 0;
-  if (b.shearStress > 0) p.shearStrength = 0;
-  p.tensileStress = b.tensileStress;
-  p.shearStress = b.shearStress;
-  p.maxPlasticDisp = b.fractureEnergy > 0 ? 0 : b.maxPlasticDisp;
-  p.fractureEnergy = b.fractureEnergy;
-  return p;
+/// Whether a rule's model name is the law its parameters are for (a BondDef
+/// made in code can name a model no law has; the parser refuses such names).
+bool modelMatchesParams(const BondDef& b) {
+  return std::visit(
+      [&](const auto& p) {
+        bool same = false;
+        forEachBondModel([&](auto tag) {
+          using M = typename decltype(tag)::Model;
+          if constexpr (std::is_same_v<typename M::Params, std::decay_t<decltype(p)>>)
+            same = M::kName == b.model;
+        });
+        return same;
+      },
+      b.params);
 }
 
 std::vector<std::string> validateBondParams(const BondParams& p) {
@@ -408,13 +386,12 @@ std::vector<BondRule> bondRulesOf(const ScenarioDef& def, BuildResult& out) {
     r.groupA = groupId(b.groupA);
     r.groupB = groupId(b.groupB);
     r.kind = b.kind.empty() ? b.groupA + "-" + b.groupB : b.kind;
-    const std::optional<BondParams> params = toBondParams(b);
-    if (!params) {
+    if (!modelMatchesParams(b)) {
       out.errors.push_back(
           at(b.at, fmt::format("bond rule '{}': unknown bond model '{}'", r.kind, b.model)));
       continue;
     }
-    r.params = *params;
+    r.params = b.params;
     if (b.region) r.where = [region = toRegion(*b.region)](Vec2 x) { return region.contains(x); };
     for (auto& e : validateBondParams(r.params))
       out.errors.push_back(at(b.at, fmt::format("bond rule '{}': {}", r.kind, e)));

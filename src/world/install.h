@@ -20,9 +20,6 @@
 
 namespace debond {
 
-/// Parameters of one of the models of laws/law_table.h.
-using BondParams = std::variant<ContactBond::Params, ParallelBond::Params, SofteningBond::Params>;
-
 /// Which bond joins a pair of groups. kAnyGroup matches every group.
 struct BondRule {
   static constexpr std::int32_t kAnyGroup = -1;

@@ -82,8 +82,9 @@ TEST(Calibration, GlassOnAShortStripReachesItsModulusAndPoissonRatio) {
   EXPECT_EQ(s.bonds[0].model, "parallel_bond");
   EXPECT_EQ(s.bonds[0].groupA, "fibre");
   EXPECT_EQ(s.bonds[0].kind, "fibre");
-  EXPECT_NEAR(s.bonds[0].modulus / out.params.bondModulus, 1, 1e-6);
-  EXPECT_NEAR(s.bonds[0].stiffnessRatio / out.params.stiffnessRatio, 1, 1e-6);
+  const auto& pb = std::get<ParallelBond::Params>(s.bonds[0].params);
+  EXPECT_NEAR(pb.modulus / out.params.bondModulus, 1, 1e-6);
+  EXPECT_NEAR(pb.stiffnessRatio / out.params.stiffnessRatio, 1, 1e-6);
   EXPECT_NEAR(s.materials[0].contactModulus / out.params.bondModulus, 1, 1e-6);
   EXPECT_EQ(s.materials[0].density, 2540);
   fs::remove_all(dir);

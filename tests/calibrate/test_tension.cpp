@@ -60,9 +60,11 @@ ScenarioDef latticeStrip(int rows, int columns, Real kn, Real ks, Real v) {
   b.groupA = b.groupB = "disc";
   b.kind = "disc";
   b.model = "contact_bond";
-  b.stiffness = kn;
-  b.shearStiffness = ks;
-  b.tensileStrength = b.shearStrength = 1e12;  // never breaks
+  ContactBond::Params q;
+  q.normalStiffness = kn;
+  q.shearStiffness = ks;
+  q.tensileStrength = q.shearStrength = 1e12;  // never breaks
+  b.params = q;
   s.bonds.push_back(b);
   const Real grip = 5.5 * kR;  // three discs of the even rows, two of the odd ones
   for (int side = 0; side < 2; ++side) {

@@ -85,7 +85,8 @@ TEST(DcbArm, TensionModulusOfTheSquareLatticeIsTheBondModulus) {
   const ScenarioDef def = coarseDef();
   const ArmTensionResult arm = measureArmModulus(def, "upper");
   ASSERT_TRUE(arm.ok()) << arm.errors.front();
-  EXPECT_NEAR(arm.modulus, def.bonds.front().modulus, 0.01 * def.bonds.front().modulus);
+  const Real eb = std::get<ParallelBond::Params>(def.bonds.front().params).modulus;
+  EXPECT_NEAR(arm.modulus, eb, 0.01 * eb);
   EXPECT_NEAR(arm.gripModulus, arm.modulus, 0.01 * arm.modulus);
   EXPECT_NEAR(arm.armThickness, 1e-3, 1e-9);
   EXPECT_LT(arm.kineticOverStrain, 1e-3);
@@ -112,8 +113,9 @@ class DcbCoarse : public ::testing::Test {
     theory_->modulus = arm_->modulus;
     theory_->width = def_->thickness;
     theory_->armThickness = run_->geometry.armThickness;
-    theory_->fractureEnergy = interfaceRule(*def_).fractureEnergy;
-    theory_->foundationModulus = interfaceRule(*def_).modulus;
+    const auto& q = std::get<SofteningBond::Params>(interfaceRule(*def_).params);
+    theory_->fractureEnergy = q.fractureEnergy;
+    theory_->foundationModulus = q.modulus;
     comparison_ = new DcbComparison(compareWithBeamTheory(*run_, *theory_, 0.5e-3, 1e-3));
   }
   static void TearDownTestSuite() {

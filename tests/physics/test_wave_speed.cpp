@@ -54,9 +54,11 @@ ScenarioDef latticeBar(int rows, int columns, const MaterialDef& material) {
   b.groupA = b.groupB = "bar";
   b.kind = "bar";
   b.model = "contact_bond";
-  b.stiffness = material.contactStiffness;
-  b.shearStiffness = 0.5 * material.contactStiffness;
-  b.tensileStrength = b.shearStrength = 1e12;  // never breaks
+  ContactBond::Params q;
+  q.normalStiffness = material.contactStiffness;
+  q.shearStiffness = 0.5 * material.contactStiffness;
+  q.tensileStrength = q.shearStrength = 1e12;  // never breaks
+  b.params = q;
   s.bonds.push_back(b);
   s.stop.displacement = 1;
   return s;

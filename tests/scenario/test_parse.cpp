@@ -102,15 +102,15 @@ TEST(ScenarioParse, MicrobondFileGivesSiValues) {
   ASSERT_EQ(s.bonds.size(), 3u);  // included rules first, in include order
   EXPECT_EQ(s.bonds[0].model, "parallel_bond");
   EXPECT_EQ(s.bonds[0].kind, "fibre");
-  EXPECT_EQ(s.bonds[0].tensileStrength, 1e9);
+  EXPECT_EQ(std::get<ParallelBond::Params>(s.bonds[0].params).tensileStrength, 1e9);
   EXPECT_EQ(s.bonds[1].model, "softening_bond");
   EXPECT_EQ(s.bonds[1].kind, "matrix");
-  EXPECT_EQ(s.bonds[1].tensileStress, 62e6);
-  EXPECT_EQ(s.bonds[1].fractureEnergy, 100);
+  EXPECT_EQ(std::get<SofteningBond::Params>(s.bonds[1].params).tensileStress, 62e6);
+  EXPECT_EQ(std::get<SofteningBond::Params>(s.bonds[1].params).fractureEnergy, 100);
   EXPECT_EQ(s.bonds[2].groupA, "fibre");
   EXPECT_EQ(s.bonds[2].groupB, "matrix");
   EXPECT_EQ(s.bonds[2].kind, "interface");
-  EXPECT_EQ(s.bonds[2].modulus, 3.3e9);
+  EXPECT_EQ(std::get<SofteningBond::Params>(s.bonds[2].params).modulus, 3.3e9);
 
   ASSERT_EQ(s.boundaries.size(), 2u);
   EXPECT_EQ(s.boundaries[0].name, "held_end");
@@ -156,8 +156,8 @@ TEST(ScenarioParse, DcbFileCoversTheOtherVariants) {
   EXPECT_EQ(lower.parts[1].center, (Vec2{20e-3, 0}));
   EXPECT_FALSE(lower.parts[2].upperHalf);
   EXPECT_EQ(s.bondGapTolerance, 0);
-  const BondDef& pb = s.bonds[0];
-  EXPECT_EQ(pb.stiffness, 2.4e16);
+  const auto& pb = std::get<ParallelBond::Params>(s.bonds[0].params);
+  EXPECT_EQ(pb.normalStiffness, 2.4e16);
   EXPECT_EQ(pb.shearStiffness, 1e16);
   EXPECT_EQ(pb.cohesion, 500e6);
   EXPECT_DOUBLE_EQ(pb.frictionAngle, kPi / 6);
@@ -165,8 +165,8 @@ TEST(ScenarioParse, DcbFileCoversTheOtherVariants) {
   EXPECT_EQ(pb.momentFactor, 0.5);
   EXPECT_EQ(s.bonds[1].groupB, "*");
   EXPECT_EQ(s.bonds[1].kind, "lower_any");
-  EXPECT_EQ(s.bonds[1].shearStrength, 500);
-  EXPECT_EQ(s.bonds[2].maxPlasticDisp, 2e-6);
+  EXPECT_EQ(std::get<ContactBond::Params>(s.bonds[1].params).shearStrength, 500);
+  EXPECT_EQ(std::get<SofteningBond::Params>(s.bonds[2].params).maxPlasticDisp, 2e-6);
   EXPECT_FALSE(s.bonds[0].region.has_value());
   ASSERT_TRUE(s.bonds[2].region.has_value());  // the initial crack: no interface bonds before 20 mm
   EXPECT_EQ(s.bonds[2].region->shape, RegionDef::Shape::Rectangle);
@@ -219,7 +219,7 @@ TEST(ScenarioOverride, ReplacesCreatesAndWinsOverFiles) {
   EXPECT_EQ(s.specimen.seed, 8u);  // the later override wins
   EXPECT_EQ(s.blade.style, "vertical");
   EXPECT_EQ(s.gravity, (Vec2{0, 0}));
-  EXPECT_EQ(s.bonds[2].tensileStress, 40e6);
+  EXPECT_EQ(std::get<SofteningBond::Params>(s.bonds[2].params).tensileStress, 40e6);
   EXPECT_EQ(s.stop.time, 1e-3);
   EXPECT_EQ(s.stop.displacement, 50e-6);
   EXPECT_EQ(s.thickness, 2e-3);  // over a value that came from an include

@@ -5,6 +5,7 @@
 set(DEBOND_TEST_LIBS debond_scenario debond_setup)
 debond_add_test_exe(debond_tests_scenario
   scenario/test_bad_scenarios.cpp
+  scenario/test_bond_law_keys.cpp
   scenario/test_bond_model_names.cpp
   scenario/test_file_specimen.cpp
   scenario/test_hostile.cpp
