@@ -137,19 +137,19 @@ TEST(SpecimenCsv, RefusesUnknownGroup) {
 }
 
 TEST(SpecimenCsv, RefusesOverlapBeyondToleranceNamingBothRows) {
-  // Radii 1 and 2: a tolerance of 1e-3 of the smaller radius is 1e-3.
+  // Radii 1 and 2: the default tolerance, 1e-2 of the smaller radius, is 1e-2.
   const auto at = [](const char* x) {
     return std::string("x,y,radius,group\n0,0,1,a\n20,0,1,a\n") + x + ",0,2,a\n";
   };
-  EXPECT_TRUE(particles(at("2.9995")).errors.empty());             // overlap 5e-4
-  const std::string e = onlyError(particles(at("2.998")).errors);  // overlap 2e-3
+  EXPECT_TRUE(particles(at("2.995")).errors.empty());             // overlap 5e-3
+  const std::string e = onlyError(particles(at("2.98")).errors);  // overlap 2e-2
   EXPECT_TRUE(has(e, "p.csv:4: particle (tag 2) overlaps particle of line 2 (tag 0)")) << e;
 }
 
 TEST(SpecimenCsv, FindsOverlapsAcrossCellsAndInAColumn) {
   // Cells are 2 r_max wide: these two lie in neighbouring cells, diagonally.
   std::string e =
-      onlyError(particles("x,y,radius,group\n0,0,1,a\n1.999,1.999,1,a\n3.41,3.41,1,a\n").errors);
+      onlyError(particles("x,y,radius,group\n0,0,1,a\n1.999,1.999,1,a\n3.40,3.40,1,a\n").errors);
   EXPECT_TRUE(has(e, "p.csv:4: particle (tag 2) overlaps particle of line 3 (tag 1)")) << e;
   // A column of touching discs, one pair of them overlapping.
   std::string text = "x,y,radius,group\n";
