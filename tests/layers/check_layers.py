@@ -10,8 +10,8 @@ line describes them). A file may include files of its own layer and of any
 layer on a lower line, never a layer on its own line or above it.
 
 A layer `x` is the folder src/x, or the top-level folder x where src/x does not
-exist (app, scenes, bench, fuzz, tests). Every tracked .h/.cpp under src/,
-app/, scenes/, bench/, fuzz/ and tests/ is scanned for #include "...". An
+exist (app, scenes, bench, fuzz, tests, python). Every tracked .h/.cpp under src/,
+app/, scenes/, bench/, fuzz/, tests/ and python/ is scanned for #include "...". An
 include `x/...` belongs to layer x; an include without a folder names a file
 beside the includer (its own layer) or a header generated at build time (not
 part of any layer, skipped).
@@ -26,7 +26,7 @@ import re
 import subprocess
 import sys
 
-SCANNED = ("src", "app", "scenes", "bench", "fuzz", "tests")
+SCANNED = ("src", "app", "scenes", "bench", "fuzz", "tests", "python")
 EXTENSIONS = (".h", ".cpp")
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 NAME = re.compile(r"^[a-z][a-z0-9_]*$")
