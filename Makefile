@@ -4,9 +4,9 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 RUN_DIR ?= runs
-# One thread: at 7 600 particles the per-step fork/join of two threads costs
-# more than it gains on a 2-core machine (see DESIGN.md, Performance).
-RUN_THREADS ?= 1
+# Two threads where there are two cores: the main job (7 460 particles) steps
+# in 44.9 s on two against 54.5 s on one, the same history bit for bit.
+RUN_THREADS ?= $(shell n=$$(nproc); [ $$n -ge 2 ] && echo 2 || echo 1)
 
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 600
