@@ -42,6 +42,27 @@ struct BondStepResult {
   bool broke = false;    ///< broke during this step
 };
 
+/// One step of a brittle bond model M, elastic until its strength test
+/// (M::elasticStep) fails, then broken at once with M::breakRelease booked
+/// as dissipated: the step of the contact bond and of the parallel bond.
+template <class M>
+BondStepResult brittleStep(const typename M::Coeffs& c, const ContactFrame& f, BondState& s) {
+  BondStepResult r;
+  if (s.status == BondStatus::Broken) return r;
+  FrameForce q;
+  if (M::elasticStep(c, f, s, q)) {
+    M::keepElastic(s, q);
+    r.force = q;
+    return r;
+  }
+  r.dissipated = M::breakRelease(c, s, f);
+  r.broke = true;
+  s.dissipated += r.dissipated;
+  s.normal = s.shear = s.moment = 0;
+  s.status = BondStatus::Broken;
+  return r;
+}
+
 /// A bond model: plain parameters, per-bond constants derived once at
 /// installation from the two radii, and one pure step function.
 template <class M>

@@ -119,20 +119,7 @@ struct ContactBond {
   }
 
   static BondStepResult step(const Coeffs& c, const ContactFrame& f, BondState& s) {
-    BondStepResult r;
-    if (s.status == BondStatus::Broken) return r;
-    FrameForce q;
-    if (elasticStep(c, f, s, q)) {
-      keepElastic(s, q);
-      r.force = q;
-      return r;
-    }
-    r.dissipated = breakRelease(c, s, f);
-    r.broke = true;
-    s.dissipated += r.dissipated;
-    s.normal = s.shear = s.moment = 0;
-    s.status = BondStatus::Broken;
-    return r;
+    return brittleStep<ContactBond>(c, f, s);
   }
 
   /// Translational stiffness the bond adds to each of its particles (dt estimate).

@@ -170,20 +170,7 @@ struct ParallelBond {
   }
 
   static BondStepResult step(const Coeffs& c, const ContactFrame& f, BondState& s) {
-    BondStepResult r;
-    if (s.status == BondStatus::Broken) return r;
-    FrameForce q;
-    if (elasticStep(c, f, s, q)) {
-      keepElastic(s, q);
-      r.force = q;
-      return r;
-    }
-    r.dissipated = breakRelease(c, s, f);
-    r.broke = true;
-    s.dissipated += r.dissipated;
-    s.normal = s.shear = s.moment = 0;
-    s.status = BondStatus::Broken;
-    return r;
+    return brittleStep<ParallelBond>(c, f, s);
   }
 
   /// Translational stiffness the bond adds to each particle: (kn_b + ks_b) A.

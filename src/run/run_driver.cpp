@@ -35,8 +35,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string formatSeconds(double s) { return Progress::formatSeconds(s); }
-
 int kindIndex(const World& w, const std::string& name) {
   for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
     if (w.bondKindNames[k] == name) return int(k);
@@ -266,7 +264,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     }
   }
   say.out("  steps: {}   wall time: {} (stepping {})   peak force: {:.4g} N at {}\n", st.step,
-          formatSeconds(wall), formatSeconds(st.steppingSeconds), st.peakForce,
+          Progress::formatSeconds(wall), Progress::formatSeconds(st.steppingSeconds), st.peakForce,
           formatLength(st.peakDisp));
   updateStrainEnergy(w);
   say.out("  quasi-static check: kinetic / strain energy at the end = {:.3g}\n",
@@ -352,7 +350,7 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
   say.out("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
   BuildResult built = buildWorld(def);
   if (!built.errors.empty()) {
-    for (const auto& e : built.errors) say.problem(fmt::format("{}", e));  // each names its file
+    for (const auto& e : built.errors) say.problem(e);  // each names its file
     say.warn("debond: the scenario cannot be built; nothing was run or written.");
     return outcome.fail(2);
   }
@@ -437,7 +435,7 @@ RunOutcome resumeRun(const fs::path& dir, const std::string& sourceDir, const Ru
   }
   const ParseResult parsed = parseScenario((dir / "scenario.toml").string(), {});
   if (!parsed.scenario) {
-    for (const auto& d : parsed.errors) say.problem(fmt::format("{}", formatDiagnostic(d)));
+    for (const auto& d : parsed.errors) say.problem(formatDiagnostic(d));
     return outcome.fail(2);
   }
   const ScenarioDef& def = *parsed.scenario;
