@@ -2,7 +2,6 @@
 # The engine: core math, particles, contact detection, laws, bonds, walls,
 # energy and the world step.
 add_library(debond_core STATIC
-  src/particles/particle_store.cpp
   src/particles/integrate.cpp
   src/collide/cell_grid.cpp
   src/collide/contact_stage.cpp

@@ -6,16 +6,19 @@
 // records afterwards in a fixed order.
 #pragma once
 
-#include "core/vec2.h"
+#include "core/dim.h"
 
 namespace debond {
 
 /// Force that one interaction applies: fj on j, -fj on i; moments on each.
-struct ForceRecord {
-  Vec2 fj;
-  Real mi;
-  Real mj;
+template <class D>
+struct ForceRecordT {
+  typename D::Vec fj;
+  typename D::Spin mi;
+  typename D::Spin mj;
 };
+using ForceRecord = ForceRecordT<Dim2>;
+using ForceRecord3 = ForceRecordT<Dim3>;
 static_assert(sizeof(ForceRecord) == 32);
 
 }  // namespace debond
