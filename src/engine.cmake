@@ -7,6 +7,7 @@ add_library(debond_core STATIC
   src/collide/cell_grid.cpp
   src/collide/contact_stage.cpp
   src/walls/wall_stage.cpp
+  src/walls/wall_geometry3.cpp
   src/world/world.cpp
   src/world/invariants.cpp
   src/world/spatial_order.cpp

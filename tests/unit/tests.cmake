@@ -3,3 +3,4 @@ debond_add_test_exe(debond_tests_unit unit/test_frame_and_grid.cpp unit/test_det
 debond_add_test_exe(debond_tests_engine physics/test_contact_physics.cpp physics/test_wall_motion.cpp)
 debond_add_test_exe(debond_tests_allocation unit/test_no_allocation.cpp)
 debond_add_test_exe(debond_tests_filebytes unit/test_file_bytes.cpp)
+debond_add_test_exe(debond_tests_walls3 unit/test_walls3.cpp)
