@@ -255,6 +255,7 @@ WallPoint3 closestOnPlane(Vec3 origin, Vec3 normal, Vec3 x) {
 
 WallPoint3 closestOnPolygon(std::span<const Vec3> v, std::span<const Vec3> inward, Vec3 normal,
                             Vec3 x, Real tolerance) {
+  DEBOND_ASSERT(!v.empty() && v.size() == inward.size(), "a polygon has vertices");
   WallPoint3 r;
   r.height = dot(normal, x - v[0]);
   const Vec3 p = x - r.height * normal;  // x projected onto the plane
@@ -268,7 +269,8 @@ WallPoint3 closestOnPolygon(std::span<const Vec3> v, std::span<const Vec3> inwar
     // On or beyond edge k's line: the closest point of the segment. For a
     // convex polygon the nearest of these segments holds the closest point.
     const Vec3 a = v[k], e = v[(k + 1) % n] - a;
-    const Real t = std::clamp(dot(p - a, e) / lengthSq(e), Real(0), Real(1));
+    const Real len2 = lengthSq(e);
+    const Real t = len2 > 0 ? std::clamp(dot(p - a, e) / len2, Real(0), Real(1)) : 0;
     const Vec3 q = a + t * e;
     const Real d2 = lengthSq(p - q);
     if (d2 < best) {
@@ -325,6 +327,7 @@ void findWallCandidates3(std::span<const Wall3> walls, std::span<const Vec3> cen
   };
   for (std::uint32_t wi = 0; wi < walls.size(); ++wi) {
     const Wall3& w = walls[wi];
+    DEBOND_ASSERT(w.finalized, "finalizeWall3 after the last facet");
     near.clear();
     for (std::uint32_t s = 0; s < centres.size(); ++s)
       if (inside(centres[s] - w.displacement, w.boxLo, w.boxHi, grow)) near.push_back(s);

@@ -85,12 +85,13 @@ enum class WallFeature : std::uint8_t {
 
 /// The closest point of a facet to a point x (a sphere centre).
 struct WallPoint3 {
-  Vec3 point;     ///< closest point of the facet, current geometry (unit: m)
-  Vec3 normal;    ///< unit, from `point` towards x (the facet normal when x is on the facet)
-  Real distance;  ///< |x - point| (unit: m)
-  Real height;  ///< signed distance of x from the facet's plane, > 0 on the outward side (unit: m)
-  WallFeature feature;
-  std::uint32_t index;  ///< edge or vertex number within the facet (0 for Face)
+  Vec3 point;         ///< closest point of the facet, current geometry (unit: m)
+  Vec3 normal;        ///< unit, from `point` towards x (the facet normal when x is on the facet)
+  Real distance = 0;  ///< |x - point| (unit: m)
+  /// Signed distance of x from the facet's plane, > 0 on the outward side (unit: m).
+  Real height = 0;
+  WallFeature feature = WallFeature::Face;
+  std::uint32_t index = 0;  ///< edge or vertex number within the facet (0 for Face)
 };
 
 /// Closest point of the plane through `origin` with unit normal `normal` to x.
