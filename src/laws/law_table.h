@@ -14,10 +14,14 @@
 #include <string_view>
 #include <variant>
 
+#include "core/dim.h"
 #include "laws/bond_common.h"
 #include "laws/contact_bond.h"
+#include "laws/contact_bond3.h"
 #include "laws/parallel_bond.h"
+#include "laws/parallel_bond3.h"
 #include "laws/softening_bond.h"
+#include "laws/softening_bond3.h"
 
 namespace debond {
 
@@ -93,5 +97,43 @@ static_assert(allModels(static_cast<BondModels*>(nullptr)));
 
 /// Scenario keys must be unique.
 static_assert(BondModels::namesUnique());
+
+/// The 3D bond models, in the order of BondModels: the same names and the
+/// same Params (so the same scenario keys), 3D coefficients and step.
+using BondModels3 = BondModelList<ContactBond3, ParallelBond3, SofteningBond3>;
+
+template <class... M>
+constexpr bool allModels3(BondModelList<M...>*) {
+  return (BondModel3<M> && ...);
+}
+static_assert(allModels3(static_cast<BondModels3*>(nullptr)));
+static_assert(BondModels3::namesUnique());
+
+/// Model k of BondModels3 pairs with model k of BondModels: same kName and Params.
+template <class... M2, class... M3>
+constexpr bool sameModels(BondModelList<M2...>*, BondModelList<M3...>*) {
+  if constexpr (sizeof...(M2) != sizeof...(M3)) {
+    return false;
+  } else {
+    return ((M2::kName == M3::kName && std::same_as<typename M2::Params, typename M3::Params> &&
+             M2::kReplacesContact == M3::kReplacesContact) &&
+            ...);
+  }
+}
+static_assert(sameModels(static_cast<BondModels*>(nullptr), static_cast<BondModels3*>(nullptr)));
+
+/// The bond models of a dimension: BondModelsOf<Dim2> or BondModelsOf<Dim3>.
+template <class D>
+struct BondModelsFor;
+template <>
+struct BondModelsFor<Dim2> {
+  using type = BondModels;
+};
+template <>
+struct BondModelsFor<Dim3> {
+  using type = BondModels3;
+};
+template <class D>
+using BondModelsOf = typename BondModelsFor<D>::type;
 
 }  // namespace debond

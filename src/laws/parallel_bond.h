@@ -115,10 +115,30 @@ struct ParallelBond {
   };
   static_assert(sizeof(Coeffs) == 64);
 
+  /// kn_b (unit: Pa/m) of a bond between radii ri and rj: Eb / (Ri + Rj)
+  /// from a modulus. Shared with the 3D bond (parallel_bond3.h).
+  static Real normalStiffnessPerArea(const Params& p, Real ri, Real rj) {
+    return p.modulus > 0 ? p.modulus / (ri + rj) : p.normalStiffness;
+  }
+  /// ks_b (unit: Pa/m) given kn_b.
+  static Real shearStiffnessPerArea(const Params& p, Real knb) {
+    return p.shearStiffness > 0 ? p.shearStiffness : knb / p.stiffnessRatio;
+  }
+  /// The shear strength test's force c A (or tau_c A) and slope tan(phi)
+  /// (or 0) for a bond of cross-section `area`: |Fs| >= max(force + slope Fn, 0).
+  static Real shearStrengthForce(const Params& p, Real area) {
+    // PFC 5: tau_c = c - sigma_n tan(phi) with sigma_n = -Fn / A (tension
+    // positive), so tau_c A = c A + Fn tan(phi).
+    return p.cohesion > 0 ? p.cohesion * area : p.shearStrength * area;
+  }
+  static Real shearStrengthSlope(const Params& p) {
+    return p.cohesion > 0 ? std::tan(p.frictionAngle) : 0;
+  }
+
   static Coeffs derive(const Params& p, Real ri, Real rj, Real thickness) {
     Coeffs c;
-    const Real knb = p.modulus > 0 ? p.modulus / (ri + rj) : p.normalStiffness;
-    const Real ksb = p.shearStiffness > 0 ? p.shearStiffness : knb / p.stiffnessRatio;
+    const Real knb = normalStiffnessPerArea(p, ri, rj);
+    const Real ksb = shearStiffnessPerArea(p, knb);
     const Real radius = p.radiusMultiplier * std::min(ri, rj);
     const Real area = 2 * radius * thickness;
     const Real inertia = (2.0 / 3.0) * radius * radius * radius * thickness;
@@ -127,10 +147,8 @@ struct ParallelBond {
     c.kRot = knb * inertia;
     c.tensileForce = p.tensileStrength * area;
     c.momentArm = p.momentFactor * radius * area / inertia;
-    // PFC 5: tau_c = c - sigma_n tan(phi) with sigma_n = -Fn / A (tension
-    // positive), so tau_c A = c A + Fn tan(phi).
-    c.shearForce = p.cohesion > 0 ? p.cohesion * area : p.shearStrength * area;
-    c.shearSlope = p.cohesion > 0 ? std::tan(p.frictionAngle) : 0;
+    c.shearForce = shearStrengthForce(p, area);
+    c.shearSlope = shearStrengthSlope(p);
     return c;
   }
 

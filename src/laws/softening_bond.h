@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -121,11 +122,17 @@ struct SofteningBond {
         thickness);
     c.ks = p.shearStiffness > 0 ? p.shearStiffness : c.kn / p.stiffnessRatio;
     c.area = (ri + rj) * thickness;
+    setStrengths(p, c);
+    return c;
+  }
+
+  /// The strengths Fnc, Fsc and Up_max from the parameters and c.area (the
+  /// part of derive() the 3D bond shares, softening_bond3.h).
+  static void setStrengths(const Params& p, Coeffs& c) {
     c.fnc = p.tensileStress > 0 ? p.tensileStress * c.area : p.tensileStrength;
     c.fsc = p.shearStress > 0 ? p.shearStress * c.area : p.shearStrength;
     // Eq. 9: G = sigma_c Up_max / 2, sigma_c = Fnc / A.
     c.upMax = p.fractureEnergy > 0 ? 2 * p.fractureEnergy * c.area / c.fnc : p.maxPlasticDisp;
-    return c;
   }
 
   /// Unsoftened strength at force angle alpha in [0, pi/2] (unit: N), Eq. 12.
@@ -220,6 +227,54 @@ struct SofteningBond {
     s.shear = q.shear;
   }
 
+  /// What steps 3-6 decide for a trial past the cheap test.
+  enum class Outcome : std::uint8_t {
+    Elastic,  ///< below the softened strength at its own angle: keep the trial
+    Plastic,  ///< returned to the softened surface: `point`, `dissipated`
+    Broken,   ///< the strength is exhausted within this step
+  };
+  struct Softening {
+    Outcome outcome = Outcome::Elastic;
+    ReturnPoint point;    ///< the final magnitudes (Plastic)
+    Real dissipated = 0;  ///< area under the softening line (Plastic; unit: J)
+  };
+
+  /// Steps 3-6 on magnitudes, the whole law but the directions, shared by
+  /// the 2D and the 3D bond: the trial's tension T, shear magnitude |Fs|,
+  /// F^2 = T^2 + |Fs|^2, and the plastic displacement so far.
+  static Softening soften(const Coeffs& c, Real tTrial, Real sTrial, Real force2, Real up) {
+    Softening out;
+    if (std::sqrt(force2) <= strength(c, std::atan2(sTrial, tTrial), up)) return out;
+    // 4. Return to the softened surface: bracket [0, 1], Illinois regula falsi.
+    Real a = 0, fa = returnPoint(c, tTrial, sTrial, up, 0).residual;
+    Real b = 1;
+    ReturnPoint p = returnPoint(c, tTrial, sTrial, up, 1);
+    Real fb = p.residual;
+    if (fb >= 0) {
+      // 5. The strength is exhausted within this step.
+      out.outcome = Outcome::Broken;
+      return out;
+    }
+    const Real tol = 1e-13 * std::max(c.fnc, c.fsc);
+    for (int it = 0; it < 100 && std::abs(p.residual) > tol && fb != fa; ++it) {
+      const Real w = (a * fb - b * fa) / (fb - fa);
+      p = returnPoint(c, tTrial, sTrial, up, w);
+      if ((p.residual < 0) == (fb < 0)) {
+        fa *= 0.5;  // Illinois: halve the stale end so it cannot stall
+      } else {
+        a = b;
+        fa = fb;
+      }
+      b = w;
+      fb = p.residual;
+    }
+    // 6. Dissipated work: area under the softening line over [Up, Up + dUp].
+    out.outcome = Outcome::Plastic;
+    out.point = p;
+    out.dissipated = 0.5 * p.dUp * (strength(c, p.alpha, up) + p.force);
+    return out;
+  }
+
   static BondStepResult step(const Coeffs& c, const ContactFrame& f, BondState& s) {
     BondStepResult r;
     if (s.status == BondStatus::Broken) return r;
@@ -233,46 +288,26 @@ struct SofteningBond {
       return r;
     }
     const Trial t = trial(c, f, s);
-    const Real normalTrial = t.normal, shearTrial = t.shear;
-    const Real tTrial = t.tension, sTrial = t.shearMagnitude;
-    if (std::sqrt(t.force2) <= strength(c, std::atan2(sTrial, tTrial), s.plasticDisp)) {
+    const Softening soft = soften(c, t.tension, t.shearMagnitude, t.force2, s.plasticDisp);
+    if (soft.outcome == Outcome::Elastic) {
       keepElastic(s, q);
       r.force = q;
       return r;
     }
-    // 4. Return to the softened surface: bracket [0, 1], Illinois regula falsi.
-    Real a = 0, fa = returnPoint(c, tTrial, sTrial, s.plasticDisp, 0).residual;
-    Real b = 1;
-    ReturnPoint p = returnPoint(c, tTrial, sTrial, s.plasticDisp, 1);
-    Real fb = p.residual;
-    if (fb >= 0) {
-      // 5. The strength is exhausted within this step.
+    if (soft.outcome == Outcome::Broken) {
       r.dissipated = breakRelease(c, s, f);
       r.broke = true;
       s.dissipated += r.dissipated;
-      s.normal = s.shear = 0;
+      clearForces(s);
       s.status = BondStatus::Broken;
       return r;
     }
-    const Real tol = 1e-13 * std::max(c.fnc, c.fsc);
-    for (int it = 0; it < 100 && std::abs(p.residual) > tol && fb != fa; ++it) {
-      const Real w = (a * fb - b * fa) / (fb - fa);
-      p = returnPoint(c, tTrial, sTrial, s.plasticDisp, w);
-      if ((p.residual < 0) == (fb < 0)) {
-        fa *= 0.5;  // Illinois: halve the stale end so it cannot stall
-      } else {
-        a = b;
-        fa = fb;
-      }
-      b = w;
-      fb = p.residual;
-    }
-    // 6. Dissipated work: area under the softening line over [Up, Up + dUp].
-    r.dissipated = 0.5 * p.dUp * (strength(c, p.alpha, s.plasticDisp) + p.force);
+    const ReturnPoint& p = soft.point;
+    r.dissipated = soft.dissipated;
     s.plasticDisp += p.dUp;
     s.dissipated += r.dissipated;
-    s.normal = tTrial > 0 ? -p.tension : normalTrial;  // compression stays elastic
-    s.shear = std::copysign(p.shear, shearTrial);
+    s.normal = t.tension > 0 ? -p.tension : t.normal;  // compression stays elastic
+    s.shear = std::copysign(p.shear, t.shear);
     r.yielded = s.status == BondStatus::Intact;
     s.status = BondStatus::Yielded;
     r.force = {s.normal, s.shear, 0};

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The 3D contact frame (docs/models.md, "3D laws"), the counterpart of
+// contact_frame.h for spheres, written once. Every 3D law receives a
+// ContactFrame3 and returns a FrameForce3; forceOnJ / momentOnJ / momentOnI
+// (overloads of the 2D names) turn it into forces and moments on the bodies.
+//
+// Conventions (docs/models.md section 1, with the vector cross product):
+//   d = x_j - x_i, L = |d|, n = d / L (from i to j)
+//   overlap Un = R_i + R_j - L, contact point x_c = x_i + (R_i - Un/2) n
+//   v_rel = (v_j + w_j x (x_c - x_j)) - (v_i + w_i x (x_c - x_i))
+//   dUn = -(v_rel . n) dt,  dUs = (v_rel - (v_rel . n) n) dt  (a vector in the plane)
+//   dtheta = (w_j - w_i) dt
+//   F_j = Fn n + Fs (Fs in the contact plane, Fn > 0 compressive), i gets -F_j;
+//   M_j += (x_c - x_j) x F_j + M,  M_i += (x_c - x_i) x (-F_j) - M.
+// With x_c - x_i = a_i n and x_c - x_j = -a_j n these reduce to
+//   v_rel = (v_j - v_i) - (a_j w_j + a_i w_i) x n
+//   M_j += M - a_j n x Fs,  M_i += -M - a_i n x Fs.
+//
+// Carrying stored vectors (the shear force of a contact, the shear force and
+// bending moment of a bond) to the new contact plane, by exact rotations:
+//   1. tilt: rotate about n_old x n by the angle between n_old and n (its
+//      cosine and sine taken from n_old . n and |n_old x n|, no acos);
+//   2. spin: rotate about n by dphi = ((w_i + w_j) / 2 . n) dt;
+//   3. project onto the plane normal to n (removes round-off).
+// The frame holds the two rotations; carry(f, v) applies them. The caller
+// passes the normal it kept from the previous step as n_old. An interaction
+// without history (a first contact, a freshly installed bond) passes the zero
+// vector (or n itself): the tilt is then the identity.
+#pragma once
+
+#include <cmath>
+
+#include "core/vec3.h"
+
+namespace debond {
+
+struct ContactFrame3 {
+  Vec3 n;         ///< unit normal from i to j
+  Vec3 xc;        ///< contact point (unit: m)
+  Real armI;      ///< lever arm a_i: x_c - x_i = a_i n (unit: m)
+  Real armJ;      ///< lever arm a_j: x_c - x_j = -a_j n (unit: m)
+  Real distance;  ///< centre distance L (unit: m)
+  Real overlap;   ///< Un = R_i + R_j - L (unit: m), > 0 when overlapping
+  Real dUn;       ///< normal displacement increment of this step (unit: m), > 0 closing
+  Vec3 dUs;       ///< shear displacement increment, in the contact plane (unit: m)
+  Vec3 dTheta;    ///< relative rotation increment (w_j - w_i) dt (unit: rad)
+  Vec3 tiltAxis;  ///< unit axis n_old x n / |n_old x n| of the tilt (any unit vector if none)
+  Real tiltCos;   ///< cosine of the tilt angle (1: no tilt)
+  Real tiltSin;   ///< sine of the tilt angle, >= 0
+  Real spinCos;   ///< cosine of the spin dphi about n
+  Real spinSin;   ///< sine of the spin dphi about n
+};
+
+/// Forces of one 3D interaction in its contact frame.
+struct FrameForce3 {
+  Real normal = 0;  ///< Fn (unit: N), > 0 compressive
+  Vec3 shear;       ///< Fs (unit: N), in the contact plane, acting on j
+  Vec3 moment;      ///< bond moment M on j (unit: N m); -M on i
+};
+
+/// A unit vector normal to the unit vector u.
+inline Vec3 anyNormalTo(Vec3 u) {
+  // Cross with the axis least aligned with u: never near-parallel.
+  const Vec3 a = std::abs(u.x) <= std::abs(u.y) && std::abs(u.x) <= std::abs(u.z) ? Vec3{1, 0, 0}
+                 : std::abs(u.y) <= std::abs(u.z)                                 ? Vec3{0, 1, 0}
+                                                                                  : Vec3{0, 0, 1};
+  const Vec3 v = cross(u, a);
+  return (1 / length(v)) * v;
+}
+
+/// Fills the frame's tilt (from nOld to f.n) and spin (by dphi about f.n).
+/// nOld zero: no tilt. Exact for any angle; robust when nOld == n (no
+/// rotation) and when nOld is (nearly) antiparallel to n (a half turn about
+/// an axis normal to nOld, then the projection).
+inline void setCarry(ContactFrame3& f, Vec3 nOld, Real dphi) {
+  f.spinCos = std::cos(dphi);
+  f.spinSin = std::sin(dphi);
+  f.tiltAxis = {1, 0, 0};
+  f.tiltCos = 1;
+  f.tiltSin = 0;
+  if (nOld == Vec3{}) return;
+  const Vec3 axis = cross(nOld, f.n);
+  const Real s = length(axis);
+  const Real c = dot(nOld, f.n);
+  const Real h = std::hypot(s, c);  // 1 up to round-off; normalises (cos, sin)
+  // A small tilt takes its axis from the cross product however small (the
+  // axis's error times the angle stays at round-off); near a half turn the
+  // axis of a tiny cross product is noise, so any normal to nOld serves.
+  if (s > 0 && (c > 0 || s > 1e-8 * h)) {
+    f.tiltAxis = (1 / s) * axis;
+    f.tiltCos = c / h;
+    f.tiltSin = s / h;
+  } else if (c < 0) {
+    f.tiltAxis = anyNormalTo((1 / length(nOld)) * nOld);
+    f.tiltCos = -1;
+    f.tiltSin = 0;
+  }
+}
+
+/// A stored vector of the interaction carried to this step's contact plane:
+/// tilted with the normal, spun about it, projected onto the plane.
+inline Vec3 carry(const ContactFrame3& f, Vec3 stored) {
+  Vec3 v = stored;
+  if (f.tiltCos != 1) v = rotateAbout(v, f.tiltAxis, f.tiltCos, f.tiltSin);
+  v = rotateAbout(v, f.n, f.spinCos, f.spinSin);
+  return v - dot(v, f.n) * f.n;
+}
+
+/// Sphere-sphere frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt
+/// the step; nOld the normal of the previous step (zero: no history).
+inline ContactFrame3 sphereFrame(Vec3 xi, Vec3 xj, Real ri, Real rj, Vec3 vi, Vec3 vj, Vec3 wi,
+                                 Vec3 wj, Real dt, Vec3 nOld) {
+  ContactFrame3 f;
+  const Vec3 d = xj - xi;
+  f.distance = length(d);
+  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec3{1, 0, 0};
+  f.overlap = ri + rj - f.distance;
+  f.armI = ri - 0.5 * f.overlap;
+  f.armJ = rj - 0.5 * f.overlap;
+  f.xc = xi + f.armI * f.n;
+  const Vec3 vrel = (vj - vi) - cross(f.armJ * wj + f.armI * wi, f.n);
+  const Real vn = dot(vrel, f.n);
+  f.dUn = -vn * dt;
+  f.dUs = (vrel - vn * f.n) * dt;
+  f.dTheta = (wj - wi) * dt;
+  setCarry(f, nOld, dot(0.5 * (wi + wj), f.n) * dt);
+  return f;
+}
+
+/// Sphere-wall frame: the wall plays i (a point `xw` on the wall moving with
+/// velocity `vw`, no radius, no spin) and the sphere plays j. The contact
+/// point is the wall point: overlap R - |x_j - xw|, a_i = 0, a_j = |x_j - xw|.
+/// The mean spin is half the sphere's (the wall does not turn).
+inline ContactFrame3 makeWallFrame3(Vec3 xw, Vec3 vw, Vec3 xj, Real rj, Vec3 vj, Vec3 wj, Real dt,
+                                    Vec3 nOld) {
+  ContactFrame3 f;
+  const Vec3 d = xj - xw;
+  f.distance = length(d);
+  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec3{0, 0, 1};
+  f.overlap = rj - f.distance;
+  f.xc = xw;
+  f.armI = 0;
+  f.armJ = f.distance;
+  const Vec3 vrel = (vj - vw) - cross(f.armJ * wj, f.n);
+  const Real vn = dot(vrel, f.n);
+  f.dUn = -vn * dt;
+  f.dUs = (vrel - vn * f.n) * dt;
+  f.dTheta = wj * dt;
+  setCarry(f, nOld, dot(0.5 * wj, f.n) * dt);
+  return f;
+}
+
+/// Force that j receives, in world axes: Fn n + Fs.
+inline Vec3 forceOnJ(const ContactFrame3& f, const FrameForce3& q) {
+  return q.normal * f.n + q.shear;
+}
+
+/// Moments of one interaction on j and on i (docs/models.md section 1):
+/// the bond moment plus the lever arm of the shear force about each centre.
+inline Vec3 momentOnJ(const ContactFrame3& f, const FrameForce3& q) {
+  return q.moment - f.armJ * cross(f.n, q.shear);
+}
+inline Vec3 momentOnI(const ContactFrame3& f, const FrameForce3& q) {
+  return -q.moment - f.armI * cross(f.n, q.shear);
+}
+
+}  // namespace debond
