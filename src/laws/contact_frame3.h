@@ -22,7 +22,14 @@
 // bending moment of a bond) to the new contact plane, by exact rotations:
 //   1. tilt: rotate about n_old x n by the angle between n_old and n (its
 //      cosine and sine taken from n_old . n and |n_old x n|, no acos);
-//   2. spin: rotate about n by dphi = ((w_i + w_j) / 2 . n) dt;
+//   2. spin: rotate about n by dphi, the twist about n of the mean rotation
+//      R(wbar dt), wbar = (w_i + w_j) / 2, theta = |wbar| dt:
+//        dphi = 2 atan(tan(theta / 2) (wbar . n) / |wbar|)
+//      which is (wbar . n) dt to second order in theta. Decision: with it the
+//      tilt followed by the spin is exactly R(wbar dt) for a pair turning as
+//      a rigid body, at any axis and step (the first-order (wbar . n) dt
+//      leaves a direction error of (2 pi)^3 c s^2 / (12 N^2) per turn at N
+//      steps, c and s the cosine and sine between the axis and n);
 //   3. project onto the plane normal to n (removes round-off).
 // The frame holds the two rotations; carry(f, v) applies them. The caller
 // passes the normal it kept from the previous step as n_old. An interaction
@@ -70,11 +77,21 @@ inline Vec3 anyNormalTo(Vec3 u) {
   return (1 / length(v)) * v;
 }
 
-/// Fills the frame's tilt (from nOld to f.n) and spin (by dphi about f.n).
-/// nOld zero: no tilt. Exact for any angle; robust when nOld == n (no
-/// rotation) and when nOld is (nearly) antiparallel to n (a half turn about
-/// an axis normal to nOld, then the projection).
-inline void setCarry(ContactFrame3& f, Vec3 nOld, Real dphi) {
+/// The spin about the unit normal n of the rotation by meanSpin * dt (see
+/// the file comment): 2 atan(tan(theta / 2) (meanSpin . n) / |meanSpin|).
+inline Real spinAbout(Vec3 n, Vec3 meanSpin, Real dt) {
+  const Real w = length(meanSpin);
+  if (!(w > 0)) return 0;
+  return 2 * std::atan(std::tan(0.5 * w * dt) * (dot(meanSpin, n) / w));
+}
+
+/// Fills the frame's tilt (from nOld to f.n) and spin (about f.n by
+/// spinAbout(f.n, meanSpin, dt)). nOld zero: no tilt. Exact for any angle;
+/// robust when nOld == n (no rotation) and when nOld is (nearly)
+/// antiparallel to n (a half turn about an axis normal to nOld, then the
+/// projection).
+inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
+  const Real dphi = spinAbout(f.n, meanSpin, dt);
   f.spinCos = std::cos(dphi);
   f.spinSin = std::sin(dphi);
   f.tiltAxis = {1, 0, 0};
@@ -125,7 +142,7 @@ inline ContactFrame3 sphereFrame(Vec3 xi, Vec3 xj, Real ri, Real rj, Vec3 vi, Ve
   f.dUn = -vn * dt;
   f.dUs = (vrel - vn * f.n) * dt;
   f.dTheta = (wj - wi) * dt;
-  setCarry(f, nOld, dot(0.5 * (wi + wj), f.n) * dt);
+  setCarry(f, nOld, 0.5 * (wi + wj), dt);
   return f;
 }
 
@@ -148,7 +165,7 @@ inline ContactFrame3 makeWallFrame3(Vec3 xw, Vec3 vw, Vec3 xj, Real rj, Vec3 vj,
   f.dUn = -vn * dt;
   f.dUs = (vrel - vn * f.n) * dt;
   f.dTheta = wj * dt;
-  setCarry(f, nOld, dot(0.5 * wj, f.n) * dt);
+  setCarry(f, nOld, 0.5 * wj, dt);
   return f;
 }
 

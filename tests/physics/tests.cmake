@@ -10,3 +10,8 @@ debond_add_test_exe(debond_tests_assemblies physics/test_bonded_assemblies.cpp)
 # sqrt(E / rho_bulk) (needs the scenario builder and the tension test).
 set(DEBOND_TEST_LIBS debond_calibrate)
 debond_add_test_exe(debond_tests_wave physics/test_wave_speed.cpp)
+
+# The 3D laws: the contact frame's carry through a full turn, the 3D bonds and
+# the 3D linear contact against closed forms.
+set(DEBOND_TEST_LIBS debond_core)
+debond_add_test_exe(debond_tests_laws3d physics/test_laws_3d.cpp)
