@@ -8,6 +8,7 @@ add_library(debond_core STATIC
   src/walls/wall_stage.cpp
   src/walls/wall_geometry3.cpp
   src/world/world.cpp
+  src/world/world3.cpp
   src/world/invariants.cpp
   src/world/spatial_order.cpp
   src/world/install.cpp

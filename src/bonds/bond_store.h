@@ -22,13 +22,14 @@ namespace debond {
 /// Chosen at installation from the group pair (e.g. fibre-matrix = interface).
 using BondKindId = std::uint8_t;
 
-template <class M>
+/// State: BondState (2D) or BondState3 (3D).
+template <class M, class State = BondState>
 struct BondStore {
   using Model = M;
   std::vector<std::uint32_t> tagI, tagJ;   ///< stable endpoints
   std::vector<std::uint32_t> i, j;         ///< current particle indices
   std::vector<typename M::Coeffs> coeffs;  ///< per-bond constants from installation
-  std::vector<BondState> state;
+  std::vector<State> state;
   std::vector<BondKindId> kind;
 
   std::size_t size() const { return i.size(); }

@@ -17,13 +17,19 @@ template <class... M>
 std::tuple<BondStore<M>...> bondStoresOf(BondModelList<M...>);
 using BondStores = decltype(bondStoresOf(BondModels{}));
 
+template <class... M>
+std::tuple<BondStore<M, BondState3>...> bondStores3Of(BondModelList<M...>);
+/// The bond stores of the 3D engine, one per model of BondModels3.
+using BondStores3 = decltype(bondStores3Of(BondModels3{}));
+
 /// Calls fn(store) for each bond store.
-template <class Fn>
-void forEachStore(BondStores& s, Fn&& fn) {
+/// Calls fn(store) for every store of a tuple of bond stores, in order.
+template <class... S, class Fn>
+void forEachStore(std::tuple<S...>& s, Fn&& fn) {
   std::apply([&](auto&... store) { (fn(store), ...); }, s);
 }
-template <class Fn>
-void forEachStore(const BondStores& s, Fn&& fn) {
+template <class... S, class Fn>
+void forEachStore(const std::tuple<S...>& s, Fn&& fn) {
   std::apply([&](const auto&... store) { (fn(store), ...); }, s);
 }
 

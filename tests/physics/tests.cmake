@@ -15,3 +15,7 @@ debond_add_test_exe(debond_tests_wave physics/test_wave_speed.cpp)
 # the 3D linear contact against closed forms.
 set(DEBOND_TEST_LIBS debond_core)
 debond_add_test_exe(debond_tests_laws3d physics/test_laws_3d.cpp)
+
+# The sphere engine (World3) against closed forms and conservation laws.
+set(DEBOND_TEST_LIBS debond_core)
+debond_add_test_exe(debond_tests_engine3 physics/test_engine_3d.cpp)

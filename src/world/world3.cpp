@@ -1,0 +1,544 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The step of the sphere world: rebuild the neighbour lists when a particle
+// or a wall has moved half the skin, evaluate every interaction into its own
+// force record (contacts, each bond model, wall contacts) in parallel over
+// fixed blocks, gather and integrate with the shared particle stage
+// (integrateParticles<Dim3>), then move the walls and book the energy.
+// Sums are reduced in block order: bitwise the same on any thread count.
+#include "world/world3.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/parallel.h"
+#include "forces/force_target.h"
+#include "laws/linear_slip3.h"
+#include "particles/integrate.h"
+
+namespace debond {
+
+namespace {
+
+constexpr std::size_t kBlock3 = 1024;
+
+Real skinOf(const World3& w) {
+  if (w.settings.skin > 0) return w.settings.skin;
+  Real r = std::numeric_limits<Real>::infinity();
+  for (Real x : w.particles.radius) r = std::min(r, x);
+  return w.particles.size() ? 0.4 * r : 0;
+}
+
+const LinearContactParams& lawOf(const World3& w, std::int32_t a, std::int32_t b) {
+  return w.contactLaw[std::size_t(a) * std::size_t(w.groupCount()) + std::size_t(b)];
+}
+
+/// Pairs whose intact bond replaces the linear contact (contact and
+/// softening bonds), as an exclusion list.
+ExclusionList replacingBondPairs(const World3& w) {
+  ExclusionList ex;
+  std::vector<IndexPair> pairs;
+  forEachStore(w.bonds, [&](const auto& store) {
+    using M = typename std::decay_t<decltype(store)>::Model;
+    if constexpr (M::kReplacesContact)
+      for (std::size_t b = 0; b < store.size(); ++b)
+        if (store.state[b].status != BondStatus::Broken)
+          pairs.push_back({std::min(store.i[b], store.j[b]), std::max(store.i[b], store.j[b])});
+  });
+  if (pairs.empty()) return ex;
+  const std::size_t n = w.particles.size();
+  ex.start.assign(n + 1, 0);
+  for (auto p : pairs) ++ex.start[p.i + 1];
+  for (std::size_t k = 0; k < n; ++k) ex.start[k + 1] += ex.start[k];
+  ex.partner.resize(pairs.size());
+  std::vector<std::uint32_t> cursor(ex.start.begin(), ex.start.end() - 1);
+  for (auto p : pairs) ex.partner[cursor[p.i]++] = p.j;
+  return ex;
+}
+
+struct Layout3 {
+  std::array<std::size_t, std::tuple_size_v<BondStores3>> bondOffset{};
+  std::size_t walls = 0, total = 0;
+};
+
+Layout3 layoutOf(const World3& w) {
+  Layout3 L;
+  std::size_t off = w.contacts.size(), m = 0;
+  forEachStore(w.bonds, [&](const auto& store) {
+    L.bondOffset[m++] = off;
+    off += store.size();
+  });
+  L.walls = off;
+  L.total = off + w.wallContacts.size();
+  return L;
+}
+
+void rebuildIncidence(World3& w) {
+  const Layout3 L = layoutOf(w);
+  const std::size_t n = w.particles.size();
+  auto& start = w.incidenceStart;
+  start.assign(n + 1, 0);
+  auto forEachEnd = [&](auto&& visit) {
+    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+      visit(w.contacts.pair[c].i, c, false);
+      visit(w.contacts.pair[c].j, c, true);
+    }
+    std::size_t m = 0;
+    forEachStore(w.bonds, [&](const auto& store) {
+      const std::size_t off = L.bondOffset[m++];
+      for (std::size_t b = 0; b < store.size(); ++b) {
+        visit(store.i[b], off + b, false);
+        visit(store.j[b], off + b, true);
+      }
+    });
+    for (std::size_t c = 0; c < w.wallContacts.size(); ++c)
+      visit(w.wallContacts.candidate[c].sphere, L.walls + c, true);
+  };
+  forEachEnd([&](std::uint32_t p, std::size_t, bool) { ++start[p + 1]; });
+  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
+  w.incidence.resize(start[n]);
+  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+  forEachEnd([&](std::uint32_t p, std::size_t r, bool isJ) {
+    w.incidence[cursor[p]++] = static_cast<std::uint32_t>((r << 1) | (isJ ? 1u : 0u));
+  });
+  w.records.assign(L.total, ForceRecord3{});
+}
+
+void rebuildContacts3(World3& w, Real skin) {
+  const ParticleStore3& P = w.particles;
+  std::vector<IndexPair> fresh;
+  w.grid.findPairs(P.pos, P.radius, skin, replacingBondPairs(w), fresh);
+  ContactStore3 next;
+  next.pair = std::move(fresh);
+  const std::size_t nc = next.pair.size();
+  next.shear.assign(nc, {});
+  next.normal.assign(nc, {});
+  next.kn.resize(nc);
+  next.ks.resize(nc);
+  next.mu.resize(nc);
+  const ContactStore3& old = w.contacts;
+  auto key = [](IndexPair p) { return (std::uint64_t(p.i) << 32) | p.j; };
+  std::size_t o = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const auto k = key(next.pair[c]);
+    while (o < old.size() && key(old.pair[o]) < k) ++o;
+    const bool carried = o < old.size() && key(old.pair[o]) == k;
+    if (carried) {
+      next.shear[c] = old.shear[o];
+      next.normal[c] = old.normal[o];
+    }
+    const auto [i, j] = next.pair[c];
+    const LinearContactParams& law = lawOf(w, P.group[i], P.group[j]);
+    next.kn[c] = contactNormalStiffness3(law, P.radius[i], P.radius[j]);
+    next.ks[c] = next.kn[c] / law.stiffnessRatio;
+    next.mu[c] = law.friction;
+    if (!carried) {
+      const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+      if (overlap > 0) w.energy.contactFormation += 0.5 * next.kn[c] * overlap * overlap;
+    }
+  }
+  w.contacts = std::move(next);
+}
+
+void rebuildWallContacts3(World3& w, Real skin) {
+  const ParticleStore3& P = w.particles;
+  WallContactStore3 next;
+  findWallCandidates3(w.walls, P.pos, P.radius, skin, next.candidate, w.nearScratch);
+  const std::size_t nc = next.size();
+  next.shear.assign(nc, {});
+  next.normal.assign(nc, {});
+  next.kn.resize(nc);
+  next.ks.resize(nc);
+  next.mu.resize(nc);
+  const WallContactStore3& old = w.wallContacts;
+  auto key = [](const WallCandidate3& c) {
+    return std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>(c.wall, c.facet, c.sphere);
+  };
+  std::size_t o = 0;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const WallCandidate3& k = next.candidate[c];
+    while (o < old.size() && key(old.candidate[o]) < key(k)) ++o;
+    if (o < old.size() && old.candidate[o] == k) {
+      next.shear[c] = old.shear[o];
+      next.normal[c] = old.normal[o];
+    }
+    const LinearContactParams& law = w.walls[k.wall].contact;
+    next.kn[c] = wallContactNormalStiffness3(law, P.radius[k.sphere]);
+    next.ks[c] = next.kn[c] / law.stiffnessRatio;
+    next.mu[c] = law.friction;
+  }
+  w.wallContacts = std::move(next);
+}
+
+void rebuild(World3& w) {
+  const Real skin = skinOf(w);
+  rebuildContacts3(w, skin);
+  rebuildWallContacts3(w, skin);
+  rebuildIncidence(w);
+  w.posAtRebuild = w.particles.pos;
+  w.wallDispAtRebuild.resize(w.walls.size());
+  for (std::size_t k = 0; k < w.walls.size(); ++k) w.wallDispAtRebuild[k] = w.walls[k].displacement;
+  w.maxDispSq = 0;
+  w.needsRebuild = false;
+  ++w.rebuildCount;
+  w.dtEstimate = estimateTimeStep(w);
+  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
+                                      : w.settings.timeStepSafety * w.dtEstimate;
+}
+
+bool wallsMovedPastSkin(const World3& w, Real skin) {
+  Real wallMax = 0;
+  for (std::size_t k = 0; k < w.walls.size(); ++k)
+    wallMax = std::max(wallMax, length(w.walls[k].displacement - w.wallDispAtRebuild[k]));
+  const Real particleMax = std::sqrt(w.maxDispSq);
+  return 2 * particleMax > skin || particleMax + wallMax > skin;
+}
+
+ForceRecord3 recordOf(const ContactFrame3& f, const FrameForce3& q) {
+  return {forceOnJ(f, q), momentOnI(f, q), momentOnJ(f, q)};
+}
+
+/// Sphere-sphere contacts into their records; returns the friction work.
+Real evaluateContacts3(World3& w) {
+  ContactStore3& C = w.contacts;
+  const ParticleStore3& P = w.particles;
+  const std::size_t blocks = blockCount(C.size(), kBlock3);
+  w.blockScratch.assign(std::max<std::size_t>(blocks, 1), 0);
+  Real* partial = w.blockScratch.data();
+  ForceRecord3* rec = w.records.data();
+  const Real dt = w.dt;
+  parallelForBlocks(C.size(), kBlock3, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    Real friction = 0;
+    for (std::size_t c = begin; c < end; ++c) {
+      const auto [i, j] = C.pair[c];
+      const Real reach = P.radius[i] + P.radius[j];
+      if (lengthSq(P.pos[j] - P.pos[i]) >= reach * reach) {
+        C.shear[c] = {};
+        C.normal[c] = {};
+        rec[c] = {};
+        continue;
+      }
+      const ContactFrame3 f = sphereFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
+                                          P.vel[j], P.spin[i], P.spin[j], dt, C.normal[c]);
+      const LinearSlipResult3 r = linearSlip3(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
+      C.normal[c] = f.n;
+      friction += r.frictionWork;
+      rec[c] = recordOf(f, r.force);
+    }
+    partial[blk] = friction;
+  });
+  return sumBlocks(w.blockScratch, blocks);
+}
+
+/// One bond store into its records; returns the dissipated work, and sets
+/// `events` when a bond yielded or broke.
+template <class Store>
+Real evaluateBonds3(World3& w, Store& B, std::size_t offset, bool& events) {
+  using M = typename Store::Model;
+  const ParticleStore3& P = w.particles;
+  const std::size_t blocks = blockCount(B.size(), kBlock3);
+  w.blockScratch.assign(2 * std::max<std::size_t>(blocks, 1), 0);
+  Real* partial = w.blockScratch.data();
+  ForceRecord3* rec = w.records.data() + offset;
+  const Real dt = w.dt;
+  parallelForBlocks(B.size(), kBlock3, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    Real dissipated = 0, flagged = 0;
+    for (std::size_t b = begin; b < end; ++b) {
+      BondState3& s = B.state[b];
+      if (s.status == BondStatus::Broken) {
+        rec[b] = {};
+        continue;
+      }
+      const std::uint32_t i = B.i[b], j = B.j[b];
+      const ContactFrame3 f = sphereFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
+                                          P.vel[j], P.spin[i], P.spin[j], dt, s.normalDir);
+      const BondStepResult3 r = M::step(B.coeffs[b], f, s);
+      dissipated += r.dissipated;
+      if (r.yielded || r.broke) flagged = 1;
+      rec[b] = recordOf(f, r.force);
+    }
+    partial[2 * blk] = dissipated;
+    partial[2 * blk + 1] = flagged;
+  });
+  Real dissipated = 0;
+  for (std::size_t blk = 0; blk < blocks; ++blk) {
+    dissipated += partial[2 * blk];
+    events = events || partial[2 * blk + 1] != 0;
+  }
+  return dissipated;
+}
+
+/// Sphere-facet contacts into their records (the sphere plays j); the walls'
+/// loads summed afterwards in record order. Returns the friction work.
+Real evaluateWallContacts3(World3& w, std::size_t offset) {
+  WallContactStore3& C = w.wallContacts;
+  const ParticleStore3& P = w.particles;
+  const std::size_t blocks = blockCount(C.size(), kBlock3);
+  w.blockScratch.assign(std::max<std::size_t>(blocks, 1), 0);
+  Real* partial = w.blockScratch.data();
+  ForceRecord3* rec = w.records.data() + offset;
+  const Real dt = w.dt;
+  parallelForBlocks(C.size(), kBlock3, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    Real friction = 0;
+    for (std::size_t c = begin; c < end; ++c) {
+      const WallCandidate3& k = C.candidate[c];
+      const Wall3& wall = w.walls[k.wall];
+      const std::uint32_t p = k.sphere;
+      WallPoint3 at;
+      if (!wallContactPoint3(wall, k.facet, P.pos[p], at) || !(at.distance < P.radius[p])) {
+        C.shear[c] = {};
+        C.normal[c] = {};
+        rec[c] = {};
+        continue;
+      }
+      const ContactFrame3 f = makeWallFrame3(at.point, wall.velocity, P.pos[p], P.radius[p],
+                                             P.vel[p], P.spin[p], dt, C.normal[c]);
+      const LinearSlipResult3 r = linearSlip3(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
+      C.normal[c] = f.n;
+      friction += r.frictionWork;
+      rec[c] = recordOf(f, r.force);
+    }
+    partial[blk] = friction;
+  });
+  for (Wall3& wall : w.walls) wall.load = {};
+  for (std::size_t c = 0; c < C.size(); ++c) {
+    const ForceRecord3& r = rec[c];
+    if (r.fj == Vec3{} && r.mj == Vec3{}) continue;
+    Wall3& wall = w.walls[C.candidate[c].wall];
+    const Vec3 x = P.pos[C.candidate[c].sphere];
+    WallPoint3 at;
+    wallContactPoint3(wall, C.candidate[c].facet, x, at);
+    addWallContactForce(wall.load, wall.momentCentre(), at.point, -r.fj);
+  }
+  return sumBlocks(w.blockScratch, blocks);
+}
+
+}  // namespace
+
+std::int32_t World3::group(const std::string& name) {
+  for (std::size_t g = 0; g < groupNames.size(); ++g)
+    if (groupNames[g] == name) return static_cast<std::int32_t>(g);
+  const auto old = groupCount();
+  groupNames.push_back(name);
+  std::vector<LinearContactParams> next(groupNames.size() * groupNames.size(),
+                                        contactLaw.empty() ? LinearContactParams{} : contactLaw[0]);
+  for (std::int32_t a = 0; a < old; ++a)
+    for (std::int32_t b = 0; b < old; ++b)
+      next[std::size_t(a) * groupNames.size() + std::size_t(b)] =
+          contactLaw[std::size_t(a) * std::size_t(old) + std::size_t(b)];
+  contactLaw = std::move(next);
+  return old;
+}
+
+void World3::setContactLaw(std::int32_t a, std::int32_t b, const LinearContactParams& p) {
+  const auto n = std::size_t(groupCount());
+  contactLaw[std::size_t(a) * n + std::size_t(b)] = p;
+  contactLaw[std::size_t(b) * n + std::size_t(a)] = p;
+}
+
+void World3::setContactLawAll(const LinearContactParams& p) {
+  for (auto& law : contactLaw) law = p;
+}
+
+BondKindId World3::bondKind(const std::string& name) {
+  for (std::size_t k = 0; k < bondKindNames.size(); ++k)
+    if (bondKindNames[k] == name) return static_cast<BondKindId>(k);
+  bondKindNames.push_back(name);
+  return static_cast<BondKindId>(bondKindNames.size() - 1);
+}
+
+Real estimateTimeStep(const World3& w) {
+  const ParticleStore3& P = w.particles;
+  const std::size_t n = P.size();
+  std::vector<Real> k(n, 0), kRot(n, 0);
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real kc = w.contacts.kn[c] + w.contacts.ks[c];
+    k[i] += kc;
+    k[j] += kc;
+    kRot[i] += w.contacts.ks[c] * P.radius[i] * P.radius[i];
+    kRot[j] += w.contacts.ks[c] * P.radius[j] * P.radius[j];
+  }
+  forEachStore(w.bonds, [&](const auto& store) {
+    using M = typename std::decay_t<decltype(store)>::Model;
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      if (store.state[b].status == BondStatus::Broken) continue;
+      const Real kb = M::stiffness(store.coeffs[b]);
+      const Real kr = M::rotStiffness(store.coeffs[b]);
+      const std::uint32_t i = store.i[b], j = store.j[b];
+      k[i] += kb;
+      k[j] += kb;
+      // The shear spring acts at the contact point, about R from each centre.
+      kRot[i] += kr + kb * P.radius[i] * P.radius[i];
+      kRot[j] += kr + kb * P.radius[j] * P.radius[j];
+    }
+  });
+  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
+    const std::uint32_t p = w.wallContacts.candidate[c].sphere;
+    k[p] += w.wallContacts.kn[c] + w.wallContacts.ks[c];
+    kRot[p] += w.wallContacts.ks[c] * P.radius[p] * P.radius[p];
+  }
+  Real dt = std::numeric_limits<Real>::infinity();
+  for (std::size_t p = 0; p < n; ++p) {
+    if (k[p] > 0) dt = std::min(dt, std::sqrt(P.mass[p] / k[p]));
+    if (kRot[p] > 0) dt = std::min(dt, std::sqrt(P.inertia[p] / kRot[p]));
+  }
+  if (!std::isfinite(dt)) dt = w.dt > 0 ? w.dt : 1e-6;
+  return dt;
+}
+
+std::vector<std::string> initialize(World3& w) {
+  std::vector<std::string> problems;
+  const World3Settings& s = w.settings;
+  if (s.localDamping < 0 || s.localDamping >= 1)
+    problems.push_back("local damping must be in [0, 1)");
+  if (s.viscousDamping < 0) problems.push_back("viscous damping must be >= 0");
+  if (!(s.timeStepSafety > 0 && s.timeStepSafety <= 1))
+    problems.push_back("time step safety must be in (0, 1]");
+  if (w.groupNames.empty()) w.group("default");
+  for (std::size_t p = 0; p < w.particles.size(); ++p) {
+    if (!(w.particles.radius[p] > 0))
+      problems.push_back(fmt::format("particle {} has radius <= 0", p));
+    if (w.particles.group[p] < 0 || w.particles.group[p] >= w.groupCount())
+      problems.push_back(fmt::format("particle {} has an unknown group", p));
+    if (!problems.empty()) break;
+  }
+  for (const auto& law : w.contactLaw)
+    for (auto& e : law.validate()) problems.push_back("contact law: " + e);
+  for (Wall3& wall : w.walls) {
+    if (!wall.finalized)
+      for (auto& e : finalizeWall3(wall))
+        problems.push_back(fmt::format("wall '{}': {}", wall.name, e));
+    for (auto& e : wall.contact.validate())
+      problems.push_back(fmt::format("wall '{}': {}", wall.name, e));
+  }
+  if (!problems.empty()) return problems;
+  w.needsRebuild = true;
+  rebuild(w);
+  if (s.fixedTimeStep > 2 * w.dtEstimate)
+    problems.push_back(fmt::format(
+        "the fixed time step {:.3e} s is above the stability limit {:.3e} s of the leapfrog",
+        s.fixedTimeStep, 2 * w.dtEstimate));
+  countBonds(w);
+  resetEnergy(w);
+  return problems;
+}
+
+std::uint32_t step(World3& w) {
+  std::uint32_t status = kStepOk;
+  if (w.needsRebuild || wallsMovedPastSkin(w, skinOf(w))) rebuild(w);
+  if (w.settings.fixedTimeStep > 0 && w.settings.fixedTimeStep > w.dtEstimate) {
+    status |= kStepDtAboveEstimate;
+    if (w.settings.fixedTimeStep > 2 * w.dtEstimate) status |= kStepDtUnstable;
+  }
+  const Layout3 L = layoutOf(w);
+  Real friction = evaluateContacts3(w);
+  Real dissipated = 0;
+  bool events = false;
+  std::size_t m = 0;
+  forEachStore(w.bonds, [&](auto& store) {
+    dissipated += evaluateBonds3(w, store, L.bondOffset[m++], events);
+  });
+  friction += evaluateWallContacts3(w, L.walls);
+
+  const IntegrationSettingsT<Dim3> integration{w.dt, w.settings.localDamping,
+                                               w.settings.viscousDamping, w.settings.gravity,
+                                               w.posAtRebuild.data()};
+  const ForceGatherT<Dim3> gather{w.records.data(), w.incidenceStart.data(), w.incidence.data()};
+  const ParticleStageTotals pt =
+      integrateParticles<Dim3>(w.particles, integration, gather, w.blockScratch);
+
+  // Walls: the work of the force the spheres felt over this step, then move.
+  Real wallWork = 0;
+  for (Wall3& wall : w.walls) {
+    wallWork -= dot(wall.load.force, wall.velocity) * w.dt;
+    advanceWall3(wall, w.dt);
+  }
+
+  EnergyLedger& E = w.energy;
+  E.kinetic = pt.kinetic;
+  E.damping += pt.damping;
+  E.fixityWork += pt.fixity;
+  E.bodyWork += pt.body;
+  E.wallWork += wallWork;
+  E.friction += friction;
+  E.softening += dissipated;
+  w.maxDispSq = pt.maxDispSq;
+  if (events) {
+    countBonds(w);
+    w.needsRebuild = true;  // a broken bond's pair becomes an ordinary contact
+  }
+  w.time += w.dt;
+  ++w.stepCount;
+  if (!pt.finite) status |= kStepNaN;
+  const Real budget = std::abs(E.input()) + std::abs(E.initial);
+  if (E.kinetic > w.settings.blowUpRatio * budget && E.kinetic > 1e-300 && w.stepCount > 1)
+    status |= kStepEnergyBlowUp;
+  return status;
+}
+
+std::uint32_t run(World3& w, std::int64_t n) {
+  std::uint32_t all = 0;
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t s = step(w);
+    all |= s;
+    if (s & kStepFailure) break;
+  }
+  return all;
+}
+
+void updateStrainEnergy(World3& w) {
+  const ParticleStore3& P = w.particles;
+  Real e = 0;
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+    e += linearStrainEnergy3(w.contacts.kn[c], w.contacts.ks[c], overlap, w.contacts.shear[c]);
+  }
+  forEachStore(w.bonds, [&](const auto& store) {
+    using M = typename std::decay_t<decltype(store)>::Model;
+    for (std::size_t b = 0; b < store.size(); ++b)
+      if (store.state[b].status != BondStatus::Broken)
+        e += M::strainEnergy(store.coeffs[b], store.state[b]);
+  });
+  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
+    const WallCandidate3& k = w.wallContacts.candidate[c];
+    WallPoint3 at;
+    if (!wallContactPoint3(w.walls[k.wall], k.facet, P.pos[k.sphere], at)) continue;
+    e += linearStrainEnergy3(w.wallContacts.kn[c], w.wallContacts.ks[c],
+                             P.radius[k.sphere] - at.distance, w.wallContacts.shear[c]);
+  }
+  w.energy.strain = e;
+}
+
+void resetEnergy(World3& w) {
+  EnergyLedger& E = w.energy;
+  updateStrainEnergy(w);
+  const ParticleStore3& P = w.particles;
+  Real kin = 0;
+  for (std::size_t p = 0; p < P.size(); ++p)
+    kin += 0.5 * P.mass[p] * lengthSq(P.vel[p]) + 0.5 * P.inertia[p] * lengthSq(P.spin[p]);
+  const Real strain = E.strain;
+  E = {};
+  E.kinetic = kin;
+  E.strain = strain;
+  E.initial = kin + strain;
+}
+
+void countBonds(World3& w) {
+  auto& byKind = w.bondCounts.byKind;
+  byKind.assign(std::max<std::size_t>(w.bondKindNames.size(), 1), {0, 0, 0});
+  forEachStore(w.bonds, [&](const auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      const std::size_t k = store.kind[b];
+      if (k >= byKind.size()) byKind.resize(k + 1, {0, 0, 0});
+      ++byKind[k][static_cast<int>(store.state[b].status)];
+    }
+  });
+}
+
+}  // namespace debond
