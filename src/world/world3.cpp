@@ -391,6 +391,12 @@ Real estimateTimeStep(const World3& w) {
   return dt;
 }
 
+void restoreDerived(World3& w) {
+  rebuildIncidence(w);
+  countBonds(w);
+  w.needsRebuild = false;
+}
+
 std::vector<std::string> initialize(World3& w) {
   std::vector<std::string> problems;
   const World3Settings& s = w.settings;

@@ -111,6 +111,11 @@ struct World3 {
 /// Checks, first neighbour list, dt, energy ledger. Returns the problems.
 std::vector<std::string> initialize(World3& w);
 
+/// After loading a saved world: rebuild what is derived from the stored
+/// state (the force-record layout, bond counts) without touching the
+/// neighbour lists, so the run continues bit for bit.
+void restoreDerived(World3& w);
+
 /// Advance one time step. Returns StepStatus bits.
 std::uint32_t step(World3& w);
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "world/world.h"
+#include "world/world3.h"
 
 namespace debond {
 
@@ -25,19 +26,27 @@ inline constexpr std::uint32_t kWorldFileVersion = 3;
 /// verbatim after the world.
 using WorldFileExtra = std::string;
 
-/// Serialise the world (and `extra`) to bytes.
+/// Serialise the world (and `extra`) to bytes. A 3D world has a signature of
+/// its own: each dimension's reader refuses the other's files by name.
 std::string encodeWorld(const World& w, const WorldFileExtra& extra = {});
+std::string encodeWorld(const World3& w, const WorldFileExtra& extra = {});
 
 /// Parse bytes into a world. Returns an empty string on success, else a
 /// message saying what is wrong (`source` names the file in it).
 std::string decodeWorld(const std::string& bytes, const std::string& source, World& w,
                         WorldFileExtra* extra = nullptr);
+std::string decodeWorld(const std::string& bytes, const std::string& source, World3& w,
+                        WorldFileExtra* extra = nullptr);
 
 /// Write atomically (temporary file, then rename). Throws a std::exception
 /// naming the file when it cannot be written (a full disk included).
 void saveWorld(const std::filesystem::path& path, const World& w, const WorldFileExtra& extra = {});
+void saveWorld(const std::filesystem::path& path, const World3& w,
+               const WorldFileExtra& extra = {});
 
 /// Read a world file; an empty string on success, else the error message.
 std::string loadWorld(const std::filesystem::path& path, World& w, WorldFileExtra* extra = nullptr);
+std::string loadWorld(const std::filesystem::path& path, World3& w,
+                      WorldFileExtra* extra = nullptr);
 
 }  // namespace debond

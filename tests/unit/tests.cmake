@@ -4,3 +4,4 @@ debond_add_test_exe(debond_tests_engine physics/test_contact_physics.cpp physics
 debond_add_test_exe(debond_tests_allocation unit/test_no_allocation.cpp)
 debond_add_test_exe(debond_tests_filebytes unit/test_file_bytes.cpp)
 debond_add_test_exe(debond_tests_walls3 unit/test_walls3.cpp)
+debond_add_test_exe(debond_tests_world_file3 unit/test_world_file3.cpp)
