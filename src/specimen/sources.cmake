@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Specimen generation: regions, random dense packing (advancing front),
-# regular lattices, groups and fabric; particle and bond lists as CSV.
+# regular lattices, groups and fabric; particle and bond lists as CSV; 3D
+# regions, sphere packing and lattices.
 add_library(debond_specimen STATIC
   src/specimen/region.cpp
   src/specimen/advancing_front.cpp
@@ -10,5 +11,7 @@ add_library(debond_specimen STATIC
   src/specimen/groups.cpp
   src/specimen/specimen_csv.cpp
   src/specimen/specimen_lammps.cpp
+  src/specimen/region3.cpp
+  src/specimen/lattice3.cpp
 )
 target_link_libraries(debond_specimen PUBLIC debond_options fmt::fmt)

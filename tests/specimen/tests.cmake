@@ -8,3 +8,5 @@ debond_add_test_exe(debond_tests_specimen
   specimen/test_groups.cpp
   specimen/test_specimen_csv.cpp
 )
+# 3D regions, sphere packing and sphere lattices.
+debond_add_test_exe(debond_tests_specimen3 specimen/test_packing3.cpp)
