@@ -9,6 +9,9 @@
 #   the yardstick beside B1: the bare bond kernel (bench/naive_bond_kernel.cpp)
 #   on 10 080 discs, one thread, median of three, and the ratio B1 / naive
 #   with B1 at 10 000 discs on one thread (written to naive.csv).
+#   the 3D sphere packing of 100 000 spheres in a box on one core
+#   (bench/packing3_bench.cpp; wall time, porosity, coordination), written to
+#   packing3.txt.
 # Quick look: bench/run_all.sh build --quick (10 000 discs only).
 set -euo pipefail
 build=${1:-build}
@@ -85,4 +88,6 @@ with open(sys.argv[3], "w") as f:
         print(f"microbond vertical 7 deg, {th} thread(s): {steps_per_s:.0f} steps/s, "
               f"{full:.3g} steps for 50 um at 0.1 m/s: projected {proj/60:.0f} min")
 PY
-echo "wrote $csv, $out/microbond.csv and $out/naive.csv"
+# The 3D sphere packing: 100 000 spheres in a box, one core.
+"$build/bench/debond_packing3_bench" 100000 | tee "$out/packing3.txt"
+echo "wrote $csv, $out/microbond.csv, $out/naive.csv and $out/packing3.txt"

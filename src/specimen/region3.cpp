@@ -30,7 +30,10 @@ Real ellipsoidRoot(Real r0, Real r1, Real z0, Real z1, Real z2, Real g) {
   Real s = 0;
   for (int i = 0; i < 1100; ++i) {
     s = 0.5 * (s0 + s1);
-    if (s == s0 || s == s1) break;
+    // Points near the surface have their root near 0: stop at a resolution
+    // of rounding relative to 1 (the distance then errs by ~1e-16 e2), not
+    // at the subnormal spacing a plain bisection would reach.
+    if (s == s0 || s == s1 || s1 - s0 <= 4e-16 * std::max<Real>(1, std::abs(s))) break;
     const Real q0 = n0 / (s + r0);
     const Real q1 = n1 / (s + r1);
     const Real q2 = z2 / (s + 1);

@@ -12,6 +12,7 @@ add_library(debond_specimen STATIC
   src/specimen/specimen_csv.cpp
   src/specimen/specimen_lammps.cpp
   src/specimen/region3.cpp
+  src/specimen/packing3.cpp
   src/specimen/lattice3.cpp
 )
 target_link_libraries(debond_specimen PUBLIC debond_options fmt::fmt)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "specimen/lattice3.h"
+#include "specimen/packing3.h"
 #include "specimen/region3.h"
 
 using namespace debond;
@@ -212,4 +213,113 @@ TEST(Lattice3, JitterIsSeededAndOffByDefault) {
   EXPECT_LE(largest, 0.01);
   p.seed = 2;
   EXPECT_NE(fillLattice3(box, p).centre, a.centre);
+}
+
+namespace {
+
+SpherePackParams smallParams(std::uint64_t seed) {
+  SpherePackParams p;
+  p.sizes = SizeDistribution::uniform(1, 1.5);
+  p.seed = seed;
+  return p;
+}
+
+void expectSound(const Region3& region, const SpherePack& pack, const SpherePackParams& params,
+                 const char* name) {
+  const SpherePackStats& s = pack.stats;
+  std::printf(
+      "%s: %zu spheres (%zu removed at jamming), porosity %.4f, coordination %.3f all / %.3f "
+      "interior (%zu interior), max overlap/R %.3g, max crossing %.3g, KS %.4f, fabric %.4f %.4f "
+      "%.4f (anisotropy %.4f), %zu iterations\n",
+      name, s.count, s.removed, s.porosity, s.meanCoordination, s.interiorCoordination,
+      s.interiorCount, s.maxOverlapRatio, s.maxCrossing, s.ksDistance, s.fabric[0], s.fabric[1],
+      s.fabric[2], s.anisotropy, s.iterations);
+  EXPECT_TRUE(s.converged);
+  EXPECT_GT(s.count, 0u);
+  // The tolerance is 5e-4 r_min on the overlap, 1e-3 r_min accepted.
+  EXPECT_LT(s.maxOverlapRatio, 1e-3);
+  for (std::size_t i = 0; i < pack.centre.size(); ++i) {
+    ASSERT_TRUE(region.contains(pack.centre[i])) << name << " sphere " << i;
+    ASSERT_LE(region.signedDistance(pack.centre[i]) + pack.radius[i], 0) << name << " " << i;
+    ASSERT_GE(pack.radius[i], params.sizes.minRadius());
+    ASSERT_LE(pack.radius[i], params.sizes.maxRadius());
+  }
+}
+
+}  // namespace
+
+TEST(Packing3, RandomBoxIsDenseSoundAndReproducible) {
+  // About 4500 spheres: big enough for the wall layers, which are looser,
+  // to leave the porosity within [0.34, 0.42].
+  const Region3 box = Region3::box({0, 0, 0}, {40, 40, 40});
+  const SpherePackParams params = smallParams(7);
+  const SpherePack a = packSpheres(box, params);
+  expectSound(box, a, params, "box");
+  EXPECT_GE(a.stats.porosity, 0.34);
+  EXPECT_LE(a.stats.porosity, 0.42);
+  // Stratified radii: within 1/N of the distribution, plus the removals.
+  EXPECT_LT(a.stats.ksDistance, 0.03);
+  EXPECT_NEAR(a.stats.fabric[0] + a.stats.fabric[1] + a.stats.fabric[2], 1, 1e-12);
+  const SpherePack b = packSpheres(box, params);
+  ASSERT_EQ(a.centre.size(), b.centre.size());
+  EXPECT_EQ(a.centre, b.centre);
+  EXPECT_EQ(a.radius, b.radius);
+  const Region3 small = Region3::box({0, 0, 0}, {15, 15, 15});
+  const SpherePack c = packSpheres(small, smallParams(8));
+  const SpherePack d = packSpheres(small, smallParams(9));
+  EXPECT_NE(c.centre, d.centre);
+}
+
+TEST(Packing3, QuarterCylinderKeepsOutOfTheCut) {
+  const Region3 quarter = Region3::cylinder(Axis3::Z, {0, 0, 0}, 20, 20) &
+                          Region3::halfSpace(Axis3::X, 0, true) &
+                          Region3::halfSpace(Axis3::Y, 0, true);
+  const SpherePackParams params = smallParams(3);
+  const SpherePack p = packSpheres(quarter, params);
+  expectSound(quarter, p, params, "quarter cylinder");
+  for (const Vec3& c : p.centre) {
+    ASSERT_GE(c.x, 1);
+    ASSERT_GE(c.y, 1);
+  }
+  // A small shape, mostly boundary layer: looser than the bulk.
+  EXPECT_LE(p.stats.porosity, 0.5);
+}
+
+TEST(Packing3, DropletShapeLeavesTheFibreEmpty) {
+  // The microbond droplet: an ellipsoid of semi-axes a along x and b in y, z,
+  // minus the fibre, a cylinder of radius rf along x through it.
+  const Real a = 16;
+  const Real b = 11;
+  const Real rf = 3;
+  const Region3 fibre = Region3::cylinder(Axis3::X, {0, 0, 0}, 4 * a, rf);
+  const Region3 droplet = Region3::ellipsoid({0, 0, 0}, {a, b, b}) - fibre;
+  const SpherePackParams params = smallParams(5);
+  const SpherePack p = packSpheres(droplet, params);
+  expectSound(droplet, p, params, "droplet");
+  for (std::size_t i = 0; i < p.centre.size(); ++i) {
+    const Vec3 c = p.centre[i];
+    ASSERT_GE(std::hypot(c.y, c.z), rf + p.radius[i]) << i;
+    ASSERT_LE(ellipsoidSignedDistance(c, {0, 0, 0}, {a, b, b}), -p.radius[i]) << i;
+  }
+  // A thin shell (3 diameters thick), mostly boundary layer: looser.
+  EXPECT_LE(p.stats.porosity, 0.5);
+}
+
+TEST(Packing3, RejectsBadInput) {
+  const Region3 box = Region3::box({0, 0, 0}, {10, 10, 10});
+  SpherePackParams p = smallParams(1);
+  p.porosity = 0.1;
+  EXPECT_THROW(packSpheres(box, p), std::invalid_argument);
+  EXPECT_THROW(packSpheres(Region3::halfSpace(Axis3::X, 0, true), smallParams(1)),
+               std::invalid_argument);
+}
+
+TEST(Packing3, FabricEigenvaluesOfKnownTensors) {
+  const auto e = symmetricEigenvalues(2, 2, 2, 1, 1, 1);  // eigenvalues 4, 1, 1
+  EXPECT_NEAR(e[0], 4, 1e-12);
+  EXPECT_NEAR(e[1], 1, 1e-12);
+  EXPECT_NEAR(e[2], 1, 1e-12);
+  const auto d = symmetricEigenvalues(0.2, 0.5, 0.3, 0, 0, 0);
+  EXPECT_DOUBLE_EQ(d[0], 0.5);
+  EXPECT_DOUBLE_EQ(d[2], 0.2);
 }
