@@ -116,7 +116,6 @@ class Relaxer {
     m_r.resize(n);
     m_v.assign(n, Vec3{});
     m_f.assign(n, Vec3{});
-    m_x0.resize(n);
   }
 
   void setWallMargin(Real margin) { m_wallMargin = margin; }
@@ -228,7 +227,6 @@ class Relaxer {
         m_nearBoundary.push_back(static_cast<std::int32_t>(i));
       }
     }
-    m_x0 = m_x;
     m_moved = 0;
     m_builtScale = m_scale;
     m_built = true;
@@ -286,7 +284,6 @@ class Relaxer {
   std::vector<Real> m_r;
   std::vector<Vec3> m_v;
   std::vector<Vec3> m_f;
-  std::vector<Vec3> m_x0;
   CellGrid m_grid;
   std::vector<std::size_t> m_pairStart;
   std::vector<std::int32_t> m_pairs;
@@ -365,8 +362,14 @@ SpherePackStats measureSpherePack(const Region3& region, const SpherePackParams&
     s.interiorCount += interior[i];
   }
 
+  // The grid spans the centres (the region may be unbounded).
+  Box3 span{centre.front(), centre.front()};
+  for (const Vec3& c : centre) {
+    span.lo = {std::min(span.lo.x, c.x), std::min(span.lo.y, c.y), std::min(span.lo.z, c.z)};
+    span.hi = {std::max(span.hi.x, c.x), std::max(span.hi.y, c.y), std::max(span.hi.z, c.z)};
+  }
   CellGrid grid;
-  grid.build(region.bounds(), 2 * rMax + s.contactTolerance, centre);
+  grid.build(span, 2 * rMax + s.contactTolerance, centre);
   std::vector<std::uint32_t> contacts(n, 0);
   Real fxx = 0, fyy = 0, fzz = 0, fxy = 0, fxz = 0, fyz = 0;
   std::size_t fabricCount = 0;

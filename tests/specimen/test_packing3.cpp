@@ -314,6 +314,27 @@ TEST(Packing3, RejectsBadInput) {
                std::invalid_argument);
 }
 
+TEST(Packing3, MeasuresALatticeInAnUnboundedRegion) {
+  // Simple cubic spheres of radius 1 (5 x 5 x 5, centres at odd
+  // coordinates) in the half-space z <= 10: 300 touching pairs, no overlap.
+  // Interior spheres (> 2 R_max inside) are the layers z = 1 to 7; their
+  // contacts: 80 along x, 80 along y and 100 along z (4 layer pairs x 25).
+  const SphereLattice l =
+      fillLattice3(Region3::box({0, 0, 0}, {10, 10, 10}), {Lattice3Kind::SimpleCubic, 1});
+  SpherePackParams p = smallParams(1);
+  p.sizes = SizeDistribution::uniform(1, 1);
+  const SpherePackStats s =
+      measureSpherePack(Region3::halfSpace(Axis3::Z, 10, false), p, l.centre, l.radius);
+  EXPECT_EQ(s.contactCount, 3u * 4u * 5u * 5u);
+  EXPECT_NEAR(s.maxOverlapRatio, 0, 1e-12);
+  EXPECT_EQ(s.interiorCount, 100u);
+  EXPECT_NEAR(s.fabric[0], 100.0 / 260.0, 1e-12);
+  EXPECT_NEAR(s.fabric[1], 80.0 / 260.0, 1e-12);
+  EXPECT_NEAR(s.fabric[2], 80.0 / 260.0, 1e-12);
+  EXPECT_NEAR(s.anisotropy, 20.0 / 260.0, 1e-12);
+  EXPECT_EQ(s.regionVolume, 0) << "an unbounded region has no volume";
+}
+
 TEST(Packing3, FabricEigenvaluesOfKnownTensors) {
   const auto e = symmetricEigenvalues(2, 2, 2, 1, 1, 1);  // eigenvalues 4, 1, 1
   EXPECT_NEAR(e[0], 4, 1e-12);
