@@ -130,6 +130,18 @@ void appendVec2Array(std::string& out, std::string_view name, std::span<const Ve
   endArray(out);
 }
 
+void appendVec3Array(std::string& out, std::string_view name, std::span<const Vec3> v) {
+  beginArray(out, "Float64", name, 3);
+  appendValues(out, v, 1, [](std::string& o, Vec3 p) {
+    appendNumber(o, p.x);
+    o += ' ';
+    appendNumber(o, p.y);
+    o += ' ';
+    appendNumber(o, p.z);
+  });
+  endArray(out);
+}
+
 void appendHeader(std::string& out, std::optional<double> time, std::size_t points,
                   std::size_t cells) {
   out += "<?xml version=\"1.0\"?>\n";
@@ -153,11 +165,15 @@ void appendHeader(std::string& out, std::optional<double> time, std::size_t poin
   out += "\">\n";
 }
 
-// <Points> and <Cells>: `vertsPerCell` consecutive connectivity entries per cell.
-void appendGeometry(std::string& out, std::span<const Vec2> points,
+// <Points> and <Cells>: `vertsPerCell` consecutive connectivity entries per
+// cell. The points are the discs' (z = 0) unless `points3` holds spheres'.
+void appendGeometry(std::string& out, std::span<const Vec2> points, std::span<const Vec3> points3,
                     std::span<const std::int64_t> connectivity, int vertsPerCell, int cellType) {
   out += "      <Points>\n";
-  appendVec2Array(out, "", points);
+  if (points3.empty())
+    appendVec2Array(out, "", points);
+  else
+    appendVec3Array(out, "", points3);
   out += "      </Points>\n      <Cells>\n";
   beginArray(out, "Int64", "connectivity", 1);
   appendValues(out, connectivity, 16, [](std::string& o, std::int64_t x) { appendInt(o, x); });
@@ -181,21 +197,29 @@ void appendGeometry(std::string& out, std::span<const Vec2> points,
 }  // namespace
 
 void writeParticlesVtu(const std::filesystem::path& path, const ParticlesVtuView& view) {
-  const std::size_t n = view.pos.size();
+  const bool spheres = !view.pos3.empty();
+  if (spheres && !view.pos.empty())
+    throw std::invalid_argument("give the particle centres as discs or as spheres, not both");
+  const std::size_t n = spheres ? view.pos3.size() : view.pos.size();
   checkSize(view.radius.size(), n, "radius", false);
   checkSize(view.velocity.size(), n, "velocity");
+  checkSize(view.velocity3.size(), n, "velocity");
+  checkSize(view.spin3.size(), n, "spin");
   checkSize(view.group.size(), n, "group");
   checkSize(view.stress.size(), n, "stress");
+  checkSize(view.stress3.size(), n, "stress");
   for (const VtuScalarField& f : view.extra) checkSize(f.values.size(), n, f.name.c_str());
 
   std::string out;
   out.reserve(256 + n * 96);
   appendHeader(out, view.time, n, n);
   out += "      <PointData Scalars=\"radius\"";
-  if (!view.velocity.empty()) out += " Vectors=\"velocity\"";
+  if (!view.velocity.empty() || !view.velocity3.empty()) out += " Vectors=\"velocity\"";
   out += ">\n";
   appendRealArray(out, "radius", view.radius);
   if (!view.velocity.empty()) appendVec2Array(out, "velocity", view.velocity);
+  if (!view.velocity3.empty()) appendVec3Array(out, "velocity", view.velocity3);
+  if (!view.spin3.empty()) appendVec3Array(out, "spin", view.spin3);
   if (!view.group.empty()) appendInt32Array(out, "group", view.group);
   if (!view.stress.empty()) {
     out +=
@@ -210,13 +234,28 @@ void writeParticlesVtu(const std::filesystem::path& path, const ParticlesVtuView
     });
     endArray(out);
   }
+  if (!view.stress3.empty()) {
+    out +=
+        "        <DataArray type=\"Float64\" Name=\"stress\" NumberOfComponents=\"6\" "
+        "ComponentName0=\"xx\" ComponentName1=\"yy\" ComponentName2=\"zz\" "
+        "ComponentName3=\"xy\" ComponentName4=\"yz\" ComponentName5=\"xz\" "
+        "format=\"ascii\">\n";
+    appendValues(out, view.stress3, 1, [](std::string& o, const Stress3D& s) {
+      const Real c[6] = {s.xx, s.yy, s.zz, s.xy, s.yz, s.xz};
+      for (int k = 0; k < 6; ++k) {
+        if (k > 0) o += ' ';
+        appendNumber(o, c[k]);
+      }
+    });
+    endArray(out);
+  }
   for (const VtuScalarField& f : view.extra) appendRealArray(out, f.name, f.values);
   out += "      </PointData>\n";
 
   // One vertex cell per particle: connectivity 0..n-1.
   std::vector<std::int64_t> connectivity(n);
   for (std::size_t k = 0; k < n; ++k) connectivity[k] = static_cast<std::int64_t>(k);
-  appendGeometry(out, view.pos, connectivity, 1, kVtkVertex);
+  appendGeometry(out, view.pos, view.pos3, connectivity, 1, kVtkVertex);
   writeFileAtomic(path, out);
 }
 
@@ -229,7 +268,8 @@ void writeBondsVtu(const std::filesystem::path& path, const BondsVtuView& view) 
   for (const VtuScalarField& f : view.extra) checkSize(f.values.size(), m, f.name.c_str());
 
   std::vector<std::int64_t> connectivity(2 * m);
-  const auto pointCount = static_cast<std::int64_t>(view.points.size());
+  const std::size_t points = view.points3.empty() ? view.points.size() : view.points3.size();
+  const auto pointCount = static_cast<std::int64_t>(points);
   for (std::size_t k = 0; k < m; ++k) {
     const std::int64_t a = view.i[k];
     const std::int64_t b = view.j[k];
@@ -242,15 +282,15 @@ void writeBondsVtu(const std::filesystem::path& path, const BondsVtuView& view) 
   }
 
   std::string out;
-  out.reserve(256 + view.points.size() * 48 + m * 48);
-  appendHeader(out, view.time, view.points.size(), m);
+  out.reserve(256 + points * 48 + m * 48);
+  appendHeader(out, view.time, points, m);
   out += "      <CellData>\n";
   if (!view.kind.empty()) appendInt32Array(out, "kind", view.kind);
   if (!view.state.empty()) appendInt32Array(out, "state", view.state);
   if (!view.force.empty()) appendRealArray(out, "force", view.force);
   for (const VtuScalarField& f : view.extra) appendRealArray(out, f.name, f.values);
   out += "      </CellData>\n";
-  appendGeometry(out, view.points, connectivity, 2, kVtkLine);
+  appendGeometry(out, view.points, view.points3, connectivity, 2, kVtkLine);
   writeFileAtomic(path, out);
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/vec2.h"
+#include "core/vec3.h"
 
 namespace debond {
 
@@ -32,6 +33,11 @@ struct Stress2D {
 };
 
 /// One extra per-point or per-cell scalar field, one value per entry.
+/// A sphere's average stress, symmetric (unit: Pa).
+struct Stress3D {
+  Real xx = 0, yy = 0, zz = 0, xy = 0, yz = 0, xz = 0;
+};
+
 struct VtuScalarField {
   std::string name{};
   std::span<const Real> values{};
@@ -47,6 +53,11 @@ struct ParticlesVtuView {
   std::span<const Stress2D> stress{};     ///< (unit: Pa)
   std::vector<VtuScalarField> extra{};    ///< more Float64 point fields
   std::optional<double> time{};           ///< (unit: s), written as field data "TimeValue"
+  // Spheres: set these instead of pos, velocity and stress.
+  std::span<const Vec3> pos3{};         ///< centres (unit: m)
+  std::span<const Vec3> velocity3{};    ///< (unit: m/s)
+  std::span<const Vec3> spin3{};        ///< angular velocity, point data "spin" (unit: rad/s)
+  std::span<const Stress3D> stress3{};  ///< (unit: Pa), six components
 };
 
 /// A frame of bonds (or contacts). Cells are lines between `points[i[k]]` and
@@ -61,6 +72,7 @@ struct BondsVtuView {
   std::span<const Real> force{};        ///< cell data "force" (unit: N), caller's choice of measure
   std::vector<VtuScalarField> extra{};  ///< more Float64 cell fields
   std::optional<double> time{};         ///< (unit: s), field data "TimeValue"
+  std::span<const Vec3> points3{};      ///< spheres: set this instead of points (unit: m)
 };
 
 /// Write a particle frame. Throws std::invalid_argument on mismatched span

@@ -326,4 +326,72 @@ void writeWorldVtu(const World& w, const std::filesystem::path& dir, int frame, 
   index.add(w.time, bname, 1);
 }
 
+void writeWorldVtu(const World3& w, const std::filesystem::path& dir, int frame, PvdIndex& index) {
+  const ParticleStore3& P = w.particles;
+  const std::string pname = fmt::format("particles_{:05d}.vtu", frame);
+  const std::string bname = fmt::format("bonds_{:05d}.vtu", frame);
+  // Average stress of each sphere (tension positive): sigma = (1/V) sum over
+  // its contacts and bonds of the symmetric part of f (x) r, f the force the
+  // sphere receives at the contact point, r = x_c - x_p, V = 4/3 pi R^3.
+  std::vector<Stress3D> stress(P.size());
+  auto addPair = [&](std::uint32_t i, std::uint32_t j, Real normal, Vec3 shear) {
+    const ContactFrame3 f =
+        sphereFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], {}, {}, {}, {}, 0, {});
+    const Vec3 fj = normal * f.n + shear;
+    for (const auto& [p, force] : {std::pair{j, fj}, std::pair{i, -fj}}) {
+      const Vec3 r = f.xc - P.pos[p];
+      Stress3D& s = stress[p];
+      s.xx += force.x * r.x;
+      s.yy += force.y * r.y;
+      s.zz += force.z * r.z;
+      s.xy += 0.5 * (force.x * r.y + force.y * r.x);
+      s.yz += 0.5 * (force.y * r.z + force.z * r.y);
+      s.xz += 0.5 * (force.x * r.z + force.z * r.x);
+    }
+  };
+  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
+    const auto [i, j] = w.contacts.pair[c];
+    const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+    if (overlap > 0) addPair(i, j, w.contacts.kn[c] * overlap, w.contacts.shear[c]);
+  }
+  std::vector<std::int32_t> bi, bj, kind, state;
+  std::vector<Real> force;
+  forEachStore(w.bonds, [&](const auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      const BondState3& s = store.state[b];
+      if (s.status != BondStatus::Broken) addPair(store.i[b], store.j[b], s.normal, s.shear);
+      bi.push_back(std::int32_t(store.i[b]));
+      bj.push_back(std::int32_t(store.j[b]));
+      kind.push_back(store.kind[b]);
+      state.push_back(static_cast<std::int32_t>(s.status));
+      force.push_back(s.normal);
+    }
+  });
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const Real volume = (4.0 / 3.0) * kPi * P.radius[p] * P.radius[p] * P.radius[p];
+    Stress3D& s = stress[p];
+    for (Real* c : {&s.xx, &s.yy, &s.zz, &s.xy, &s.yz, &s.xz}) *c /= volume;
+  }
+  ParticlesVtuView pv;
+  pv.pos3 = P.pos;
+  pv.radius = P.radius;
+  pv.velocity3 = P.vel;
+  pv.spin3 = P.spin;
+  pv.group = P.group;
+  pv.stress3 = stress;
+  pv.time = w.time;
+  writeParticlesVtu(dir / pname, pv);
+  BondsVtuView bv;
+  bv.points3 = P.pos;
+  bv.i = bi;
+  bv.j = bj;
+  bv.kind = kind;
+  bv.state = state;
+  bv.force = force;
+  bv.time = w.time;
+  writeBondsVtu(dir / bname, bv);
+  index.add(w.time, pname, 0);
+  index.add(w.time, bname, 1);
+}
+
 }  // namespace debond

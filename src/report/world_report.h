@@ -15,6 +15,7 @@
 #include "io/vtu_writer.h"
 #include "setup/build_world.h"
 #include "world/world.h"
+#include "world/world3.h"
 
 namespace debond {
 
@@ -71,5 +72,9 @@ void writeWorldPicture(const World& w, const std::filesystem::path& pngPath,
 
 /// One ParaView frame: particles_<k>.vtu and bonds_<k>.vtu, added to `index`.
 void writeWorldVtu(const World& w, const std::filesystem::path& dir, int frame, PvdIndex& index);
+
+/// The same frame for a sphere world: spheres with radius, velocity, spin,
+/// group and average stress; bonds as lines with kind, state and normal force.
+void writeWorldVtu(const World3& w, const std::filesystem::path& dir, int frame, PvdIndex& index);
 
 }  // namespace debond

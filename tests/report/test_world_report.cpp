@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "laws/parallel_bond3.h"
 #include "report/world_report.h"
 #include "scenes/scenes.h"
 #include "world/install.h"
@@ -114,6 +115,60 @@ TEST(WorldVtu, TwoPressedDiscsCarryTheirContactStress) {
   const double expected = -1e6 * u * (r - u / 2) / (kPi * r * r);
   EXPECT_NEAR(sxx0, expected, 1e-9 * std::abs(expected));
   EXPECT_NEAR(syy0, 0, 1e-9 * std::abs(expected));
+  fs::remove_all(dir);
+}
+
+TEST(WorldVtu, TwoPressedSpheresCarryTheirContactStressAndTheirBondIsALine) {
+  // Two spheres overlapping by u along the diagonal direction d: each carries
+  // F = Kn u at its contact point, R - u/2 from its centre, so its stress is
+  // -F (R - u/2) d (x) d / (4/3 pi R^3): sigma_xx = sigma_yy = sigma_xy =
+  // -F (R - u/2) / (2 V) for d = (1, 1, 0)/sqrt 2, and nothing along z.
+  World3 w;
+  w.group("grain");
+  LinearContactParams law;
+  law.normalStiffness = 1e6;
+  w.setContactLawAll(law);
+  const Real r = 1e-3, u = 1e-5;
+  const Vec3 d = (1 / std::sqrt(2.0)) * Vec3{1, 1, 0};
+  w.particles.add({0, 0, 0.5 * r}, r, 1000, 1, 0);
+  w.particles.add(Vec3{0, 0, 0.5 * r} + (2 * r - u) * d, r, 1000, 1, 0);
+  w.particles.add({5 * r, 0, 0.5 * r}, r, 1000, 1, 0);
+  w.particles.spin[2] = {1, 2, 3};
+  ParallelBond::Params pb;
+  pb.normalStiffness = 1e12;
+  pb.tensileStrength = 1e9;
+  pb.shearStrength = 1e9;
+  w.addBond<ParallelBond3>(1, 2, pb, w.bondKind("far"));
+  ASSERT_TRUE(initialize(w).empty());
+  const fs::path dir = fs::temp_directory_path() / "debond-world-vtu3";
+  fs::create_directories(dir);
+  PvdIndex index;
+  writeWorldVtu(w, dir, 0, index);
+  auto read = [&](const char* name) {
+    std::ifstream in(dir / name);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string text = read("particles_00000.vtu");
+  const auto at = text.find("Name=\"stress\" NumberOfComponents=\"6\"");
+  ASSERT_NE(at, std::string::npos);
+  std::istringstream values(text.substr(text.find('>', at) + 1, 600));
+  double s[6];
+  for (double& c : s) values >> c;
+  const double expected = -1e6 * u * (r - u / 2) / (2 * (4.0 / 3.0) * kPi * r * r * r);
+  std::printf(
+      "[ vtu 3D ] stress of sphere 0: xx %.6e yy %.6e zz %.1e xy %.6e Pa, closed form "
+      "%.6e\n",
+      s[0], s[1], s[2], s[3], expected);
+  EXPECT_NEAR(s[0], expected, 1e-9 * std::abs(expected));
+  EXPECT_NEAR(s[1], expected, 1e-9 * std::abs(expected));
+  EXPECT_NEAR(s[3], expected, 1e-9 * std::abs(expected));
+  EXPECT_NEAR(s[2], 0, 1e-12 * std::abs(expected));
+  EXPECT_NE(text.find("NumberOfPoints=\"3\""), std::string::npos);
+  EXPECT_NE(text.find("Name=\"spin\" NumberOfComponents=\"3\""), std::string::npos);
+  EXPECT_NE(text.find("1 2 3"), std::string::npos);  // sphere 2's spin
+  const std::string bonds = read("bonds_00000.vtu");
+  EXPECT_NE(bonds.find("NumberOfCells=\"1\""), std::string::npos);
+  EXPECT_NE(bonds.find("0.005 0 5e-04"), std::string::npos) << bonds.substr(0, 2000);
   fs::remove_all(dir);
 }
 
