@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/vec2.h"
+#include "core/vec3.h"
 #include "laws/law_table.h"
 #include "walls/motion.h"
 
@@ -45,6 +46,42 @@ struct RegionDef {
 };
 
 /// A contact-and-mass material.
+/// A region of a 3D scenario (world.dimension = 3): the shapes of the
+/// specimen library's Region3 (specimen/region3.h).
+struct Region3Def {
+  enum class Shape { Box, Cylinder, Ellipsoid, HalfSpace, Intersection, Union, Difference };
+  Shape shape = Shape::Box;
+  Vec3 min, max;                  ///< box corners (unit: m)
+  Vec3 start, end;                ///< cylinder: the axis from start to end (unit: m)
+  Real radius = 0;                ///< cylinder radius (unit: m)
+  Vec3 center;                    ///< ellipsoid centre (unit: m)
+  Vec3 semiAxes;                  ///< ellipsoid semi-axes along x, y, z (unit: m)
+  Vec3 point;                     ///< half-space: a point of its plane (unit: m)
+  Vec3 normal;                    ///< half-space: unit normal pointing out of the kept side
+  std::vector<Region3Def> parts;  ///< intersection, union: all; difference: parts[0] minus rest
+
+  friend bool operator==(const Region3Def&, const Region3Def&) = default;
+};
+
+/// A wall of a 3D scenario: a plane, a rectangle, or convex polygons.
+struct Wall3Def {
+  enum class Kind { Plane, Rectangle, Polygons };
+  Kind kind = Kind::Plane;
+  std::string name;
+  Vec3 point;                             ///< plane: a point (unit: m); rectangle: its centre
+  Vec3 normal;                            ///< outward unit normal (the side spheres are on)
+  Vec3 halfA, halfB;                      ///< rectangle: half-edge vectors in its plane (unit: m)
+  std::vector<std::vector<Vec3>> facets;  ///< polygons: each convex, wound CCW seen from outside
+  Vec3 velocity;                          ///< (unit: m/s)
+  Real stiffness = 0;  ///< Kn (unit: N/m); 0 = stiffnessFactor x stiffest contact
+  Real stiffnessFactor = 10;
+  Real stiffnessRatio = 1;
+  Real friction = 0.2;
+  SourcePos at;  ///< its [[wall]] entry
+
+  friend bool operator==(const Wall3Def&, const Wall3Def&) = default;
+};
+
 struct MaterialDef {
   std::string name;
   /// Density of the discs (unit: kg/m^3). A packed assembly of porosity n is
@@ -64,17 +101,20 @@ struct MaterialDef {
 
 struct GroupDef {
   std::string name;
-  std::string material;             ///< a MaterialDef name
-  std::optional<RegionDef> region;  ///< particles whose centre lies here; none = the rest
-  SourcePos at{}, regionAt{};       ///< the [[group]] entry; its region (the entry when none)
+  std::string material;               ///< a MaterialDef name
+  std::optional<RegionDef> region;    ///< particles whose centre lies here; none = the rest
+  std::optional<Region3Def> region3;  ///< the same in 3D
+  SourcePos at{}, regionAt{};         ///< the [[group]] entry; its region (the entry when none)
 
   friend bool operator==(const GroupDef&, const GroupDef&) = default;
 };
 
 struct SpecimenDef {
-  enum class Kind { Random, Hexagonal, Square, File, Csv, Lammps };
+  /// 2D: Random, Hexagonal, Square, File, Csv, Lammps; 3D: Random, SimpleCubic, Fcc, Hcp, File.
+  enum class Kind { Random, Hexagonal, Square, File, Csv, Lammps, SimpleCubic, Fcc, Hcp };
   Kind kind = Kind::Random;
   RegionDef region;
+  Region3Def region3;       ///< the body packed with spheres (3D)
   Real radiusMin = 1e-6;    ///< (unit: m)
   Real radiusMax = 1.5e-6;  ///< (unit: m)
   Real porosity = 0.16;     ///< target 2D porosity
@@ -120,8 +160,9 @@ struct BondDef {
 
 /// Particles chosen by group and/or region.
 struct SelectionDef {
-  std::vector<std::string> groups;  ///< empty = all groups
-  std::optional<RegionDef> region;  ///< centre inside; none = anywhere
+  std::vector<std::string> groups;    ///< empty = all groups
+  std::optional<RegionDef> region;    ///< centre inside; none = anywhere
+  std::optional<Region3Def> region3;  ///< the same in 3D
 
   friend bool operator==(const SelectionDef&, const SelectionDef&) = default;
 };
@@ -130,9 +171,12 @@ struct SelectionDef {
 struct BoundaryDef {
   std::string name;
   SelectionDef select;
-  bool fixVx = false, fixVy = false, fixSpin = false;
+  bool fixVx = false, fixVy = false, fixSpin = false;  ///< fixSpin: the spin about z
+  bool fixVz = false, fixWx = false, fixWy = false;    ///< 3D only
   Vec2 velocity;                             ///< prescribed value of fixed components (unit: m/s)
   Real spin = 0;                             ///< (unit: rad/s)
+  Vec3 velocity3;                            ///< 3D: prescribed velocity (unit: m/s)
+  Vec3 spin3;                                ///< 3D: prescribed spin (unit: rad/s)
   std::vector<VelocityPoint> velocityTable;  ///< non-empty: velocity in time instead of `velocity`
   Real rampTime = 0;  ///< > 0: `velocity` reached linearly from 0 over this (unit: s)
   SourcePos at;       ///< its `select`
@@ -218,9 +262,12 @@ struct ScenarioDef {
   std::string name;              ///< run folder name
   std::string file;              ///< path of the top scenario file
   std::string type = "generic";  ///< "generic", "tension", "microbond", "dcb"
+  /// 2 (discs, the default) or 3 (spheres): world.dimension.
+  int dimension = 2;
   // World settings.
   Real thickness = 1;
   Vec2 gravity;
+  Vec3 gravity3;  ///< 3D
   Real localDamping = 0.7;
   Real viscousDamping = 0;
   Real timeStepSafety = 0.5;
@@ -234,6 +281,7 @@ struct ScenarioDef {
   std::vector<BondDef> bonds;
   std::vector<BoundaryDef> boundaries;
   std::vector<WallDef> walls;
+  std::vector<Wall3Def> walls3;  ///< 3D
   BladeDef blade;
   LoadingDef loading;
   StopDef stop;
