@@ -713,6 +713,12 @@ BuildResult buildFromCsv(const ScenarioDef& def, BuildResult out) {
 
 }  // namespace
 
+LinearContactParams combineMaterials(const MaterialDef& a, const MaterialDef& b) {
+  return combine(a, b);
+}
+
+std::string describeAt(const SourcePos& p, std::string_view message) { return at(p, message); }
+
 BuildResult buildWorld(const ScenarioDef& def) {
   BuildResult out;
   if (def.specimen.kind == SpecimenDef::Kind::File)

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scenario/scenario_def.h"
@@ -53,6 +54,15 @@ struct BuildResult {
 
 /// Region of the scenario as a specimen Region.
 Region toRegion(const RegionDef& def);
+
+/// Linear contact between the particles of two materials: moduli (or
+/// stiffnesses) in series, the smaller friction, the mean stiffness ratio
+/// (docs/models.md section 3). Both dimensions use it.
+LinearContactParams combineMaterials(const MaterialDef& a, const MaterialDef& b);
+
+/// "file:line:col: key: message" for a problem set-up finds with a table or
+/// key of the scenario ("file: message" when only the file is known).
+std::string describeAt(const SourcePos& p, std::string_view message);
 
 /// Build the world. Errors (e.g. a region that holds no particles) come back
 /// in `errors`; nothing is written anywhere.
