@@ -8,18 +8,23 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <memory>
 #include <optional>
+#include <type_traits>
 
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
 #include "io/json_summary.h"
 #include "io/progress.h"
 #include "report/world_report.h"
+#include "report/world_report3.h"
 #include "run/run_say.h"
 #include "run/run_state.h"
 #include "scenario/parse.h"
 #include "setup/build_world.h"
+#include "setup/build_world3.h"
 #include "world/world_file.h"
 
 #ifndef DEBOND_SOURCE_DIR
@@ -35,19 +40,81 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int kindIndex(const World& w, const std::string& name) {
+template <class W>
+constexpr bool kIs2D = std::is_same_v<W, World>;
+
+/// The position type of a world's dimension.
+template <class W>
+using PosOf = std::conditional_t<kIs2D<W>, Vec2, Vec3>;
+
+template <class W>
+using RunStateOf = RunStateT<PosOf<W>>;
+
+/// The loading force along the loading direction: the 2D force's x
+/// component (the cutting force, or along a wall or grip's motion), the 3D
+/// force's along-component.
+Real forceAlong(const World& w, const Loading& load) { return loadingForce(w, load).x; }
+Real forceAlong(const World3& w, const Loading& load) { return loadingForce(w, load).along; }
+
+/// The sphere world's failure bits in words.
+std::string describeStatus(const World3& w, std::uint32_t status) {
+  std::string msg;
+  if (status & kStepNaN) msg += "a position or velocity became NaN or infinite; ";
+  if (status & kStepEnergyBlowUp)
+    msg += fmt::format("kinetic energy {:.3e} J exceeds {} x the work put in ({:.3e} J); ",
+                       w.energy.kinetic, w.settings.blowUpRatio,
+                       std::abs(w.energy.input()) + std::abs(w.energy.initial));
+  if (status & kStepDtUnstable)
+    msg += fmt::format(
+        "the interactions stiffened: world.time_step.fixed = {:.3e} s is now above the "
+        "stability limit {:.3e} s of the leapfrog; ",
+        w.settings.fixedTimeStep, 2 * w.dtEstimate);
+  return fmt::format(
+      "the run blew up at step {} (t = {:.6e} s): {}reduce the time step or the "
+      "loading speed",
+      w.stepCount, w.time, msg);
+}
+
+/// The pictures of a stage of a sphere-world run (start, first interface
+/// yielding, debonding, end, `output.picture_at`). The 3D pictures are not
+/// drawn yet: this writes nothing and returns false, so that no picture is
+/// listed; the 3D picture writer is to be called from here.
+bool drawStage3(const World3& w, const fs::path& pngPath, const fs::path& svgPath,
+                const std::string& title) {
+  (void)w, (void)pngPath, (void)svgPath, (void)title;
+  return false;
+}
+
+/// The caller's callback for the world's dimension.
+const auto& callbackOf(const RunHooks& hooks, const World&) { return hooks.callback; }
+const auto& callbackOf(const RunHooks& hooks, const World3&) { return hooks.callback3; }
+
+/// A stage picture: the 2D picture, or drawStage3. True when one was written.
+bool drawStage(const World& w, const fs::path& png, const fs::path& svg, const std::string& title) {
+  writeWorldPicture(w, png, svg, title);
+  return true;
+}
+bool drawStage(const World3& w, const fs::path& png, const fs::path& svg,
+               const std::string& title) {
+  return drawStage3(w, png, svg, title);
+}
+
+template <class W>
+int kindIndex(const W& w, const std::string& name) {
   for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
     if (w.bondKindNames[k] == name) return int(k);
   return -1;
 }
 
-std::uint64_t countOf(const World& w, int kind, BondStatus s) {
+template <class W>
+std::uint64_t countOf(const W& w, int kind, BondStatus s) {
   if (kind < 0 || std::size_t(kind) >= w.bondCounts.byKind.size()) return 0;
   return w.bondCounts.byKind[std::size_t(kind)][static_cast<int>(s)];
 }
 
+template <class W>
 void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string& scenarioFile,
-                  World& w, const RunState& st, double wall, std::uint32_t failure, bool stopped) {
+                  W& w, const RunStateOf<W>& st, double wall, std::uint32_t failure, bool stopped) {
   updateStrainEnergy(w);
   nlohmann::json summary = makeSummary(def.name);
   summary["scenario_file"] = scenarioFile;
@@ -55,14 +122,16 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
   summary["steps"] = w.stepCount;
   summary["time_step_s"] = w.dt;
   summary["density_scale"] = def.densityScale;
+  if constexpr (!kIs2D<W>) summary["dimension"] = 3;
   // Per group: the discs' density and the packed assembly's bulk density
   // (disc density x solid fraction), both before density scaling.
   if (!st.groups.empty()) summary["groups"] = nlohmann::json::parse(st.groups);
   auto& r = summary["results"];
-  r["peak_force_x_N"] = st.peakForce;
+  r[kIs2D<W> ? "peak_force_x_N" : "peak_force_N"] = st.peakForce;
   r["displacement_at_peak_m"] = st.peakDisp;
   r["final_displacement_m"] = loadingDisplacement(w, st.loading, st.start);
-  if (st.loading.bladeWall >= 0 && def.specimen.region.shape == RegionDef::Shape::Union) {
+  if (kIs2D<W> && st.loading.bladeWall >= 0 &&
+      def.specimen.region.shape == RegionDef::Shape::Union) {
     // Apparent interfacial shear strength of the half model, F_max / (L_e t).
     Real embedded = 0;
     for (const auto& part : def.specimen.region.parts)
@@ -70,7 +139,7 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
         embedded = 2 * part.semiAxes.x;
     if (embedded > 0) r["apparent_ifss_Pa"] = std::abs(st.peakForce) / (embedded * def.thickness);
   }
-  r["debonded_length_m"] = debondedLength(w);
+  if constexpr (kIs2D<W>) r["debonded_length_m"] = debondedLength(w);
   r["matrix_yielded_at_first_interface_yield"] = st.matrixYieldAtFirstInterfaceYield;
   for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
     for (int s = 0; s < 3; ++s)
@@ -104,22 +173,23 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
   writeJsonFile(dir / "summary.json", summary);
 }
 
-/// The stepping loop shared by run and resume.
-int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenarioFile, World& w,
-          RunState& st, CsvWriter& history, const std::string& sourceDir, Say& say) {
+/// The stepping loop shared by run and resume, and by both dimensions.
+template <class W>
+int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenarioFile, W& w,
+          RunStateOf<W>& st, CsvWriter& history, const std::string& sourceDir, Say& say) {
   const RunHooks& hooks = say.hooks;
   const bool profile = hooks.profile;
-  w.profile.enabled = profile;
+  if constexpr (kIs2D<W>) w.profile.enabled = profile;
   const Loading& load = st.loading;
   PvdIndex pvd;
   if (fs::exists(dir / "particles.pvd")) pvd = PvdIndex::read(dir / "particles.pvd");
   const int interfaceKind = kindIndex(w, "interface");
   const int matrixKind = kindIndex(w, "matrix");
   auto stage = [&](const std::string& file, const std::string& title) {
-    writeWorldPicture(w, dir / (file + ".png"), dir / (file + ".svg"),
-                      fmt::format("{}: {} (d = {})", def.name, title,
-                                  formatLength(loadingDisplacement(w, load, st.start))));
-    st.pictures.push_back(file + ".png");
+    if (drawStage(w, dir / (file + ".png"), dir / (file + ".svg"),
+                  fmt::format("{}: {} (d = {})", def.name, title,
+                              formatLength(loadingDisplacement(w, load, st.start)))))
+      st.pictures.push_back(file + ".png");
   };
   const char* quantity = load.bladeWall >= 0 ? "cutting force [N]" : "force [N]";
   const auto startTime = std::chrono::steady_clock::now();
@@ -133,7 +203,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     history.flush();
     st.historyRows = history.rowCount();
     if (def.output.vtuEvery > 0) pvd.write(dir / "particles.pvd");
-    RunState saved = st;
+    auto saved = st;
     saved.wallSeconds += elapsed();
     saveWorld(dir / "checkpoint.dbw", w, saved.encode());
   };
@@ -176,7 +246,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                       "estimate {:.3e} s at step {} (the run fails above {:.3e} s)\n",
                       w.settings.fixedTimeStep, w.dtEstimate, w.stepCount, 2 * w.dtEstimate));
     }
-    const Real force = loadingForce(w, load).x;
+    const Real force = forceAlong(w, load);
     const Real disp = loadingDisplacement(w, load, st.start);
     if (std::abs(force) > std::abs(st.peakForce)) {
       st.peakForce = force;
@@ -208,28 +278,31 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
         disp > 1.5 * st.peakDisp)
       break;
     report(fraction(disp), st.step + 1, force, disp, false);
-    if (hooks.callback && hooks.callbackEvery > 0 && (st.step + 1) % hooks.callbackEvery == 0 &&
-        !hooks.callback(w, st.step + 1)) {
+    const auto& callback = callbackOf(hooks, w);
+    if (callback && hooks.callbackEvery > 0 && (st.step + 1) % hooks.callbackEvery == 0 &&
+        !callback(w, st.step + 1)) {
       stopped = true;
       ++st.step;
       break;
     }
   }
-  report(fraction(loadingDisplacement(w, load, st.start)), st.step, loadingForce(w, load).x,
+  report(fraction(loadingDisplacement(w, load, st.start)), st.step, forceAlong(w, load),
          loadingDisplacement(w, load, st.start), true);
   // The final state, unless the last step was a record step and wrote it.
   if (w.stepCount != lastRowStep) history.writeRow(historyRow(w, load, st.start));
   history.close();
   stage("stage3-end", "end");
-  if (def.output.contactNetwork && load.bladeWall >= 0) {
-    const Vec2 tip = w.walls[std::size_t(load.bladeWall)].vertex(1);
-    const Real half = 25e-6;
-    writeWorldPicture(w, dir / "contact-network.png", dir / "contact-network.svg",
-                      def.name + ": contact network near the blade tip",
-                      PictureBox{{tip.x - half, std::max<Real>(0, tip.y - half)},
-                                 {tip.x + 2 * half, tip.y + 1.5 * half}},
-                      true);
-    st.pictures.push_back("contact-network.png");
+  if constexpr (kIs2D<W>) {
+    if (def.output.contactNetwork && load.bladeWall >= 0) {
+      const Vec2 tip = w.walls[std::size_t(load.bladeWall)].vertex(1);
+      const Real half = 25e-6;
+      writeWorldPicture(w, dir / "contact-network.png", dir / "contact-network.svg",
+                        def.name + ": contact network near the blade tip",
+                        PictureBox{{tip.x - half, std::max<Real>(0, tip.y - half)},
+                                   {tip.x + 2 * half, tip.y + 1.5 * half}},
+                        true);
+      st.pictures.push_back("contact-network.png");
+    }
   }
   if (def.output.vtuEvery > 0) {
     writeWorldVtu(w, dir, st.vtuFrame++, pvd);
@@ -244,23 +317,25 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   // Plot of the main curve, by the script the user can edit and re-run.
   const std::string plot = (dir / "force.png").string();
   const std::string cmd = fmt::format(
-      "/usr/bin/python3 '{}/scripts/plot_history.py' '{}' --x disp_m --y force_x_N --xscale 1e6 "
-      "--yscale 1e-3 --xlabel 'displacement (um)' --ylabel 'force (kN per m thickness)' "
-      "--out '{}' > /dev/null 2>&1",
-      sourceDir, (dir / "history.csv").string(), plot);
+      "/usr/bin/python3 '{}/scripts/plot_history.py' '{}' --x disp_m --y {} --xscale 1e6 "
+      "--yscale {} --xlabel 'displacement (um)' --ylabel '{}' --out '{}' > /dev/null 2>&1",
+      sourceDir, (dir / "history.csv").string(), kIs2D<W> ? "force_x_N" : "force_N",
+      kIs2D<W> ? "1e-3" : "1", kIs2D<W> ? "force (kN per m thickness)" : "force (N)", plot);
   const bool plotted = std::system(cmd.c_str()) == 0;
 
-  if (profile) {
-    double total = 0;
-    for (double t : w.profile.seconds) total += t;
-    const double particleSteps = double(st.step) * double(w.particles.size());
-    say.out("  profile ({} steps, {:.1f} ns per particle-step in the step):\n", st.step,
-            particleSteps > 0 ? 1e9 * total / particleSteps : 0.0);
-    for (int k = 0; k < static_cast<int>(Stage::Count); ++k) {
-      const double t = w.profile.seconds[std::size_t(k)];
-      say.out("    {:<24} {:10.1f} ms  {:5.1f} %  {:7.2f} ns per particle-step\n", kStageNames[k],
-              1e3 * t, total > 0 ? 100 * t / total : 0.0,
-              particleSteps > 0 ? 1e9 * t / particleSteps : 0.0);
+  if constexpr (kIs2D<W>) {
+    if (profile) {
+      double total = 0;
+      for (double t : w.profile.seconds) total += t;
+      const double particleSteps = double(st.step) * double(w.particles.size());
+      say.out("  profile ({} steps, {:.1f} ns per particle-step in the step):\n", st.step,
+              particleSteps > 0 ? 1e9 * total / particleSteps : 0.0);
+      for (int k = 0; k < static_cast<int>(Stage::Count); ++k) {
+        const double t = w.profile.seconds[std::size_t(k)];
+        say.out("    {:<24} {:10.1f} ms  {:5.1f} %  {:7.2f} ns per particle-step\n", kStageNames[k],
+                1e3 * t, total > 0 ? 100 * t / total : 0.0,
+                particleSteps > 0 ? 1e9 * t / particleSteps : 0.0);
+      }
     }
   }
   say.out("  steps: {}   wall time: {} (stepping {})   peak force: {:.4g} N at {}\n", st.step,
@@ -332,29 +407,10 @@ fs::path makeFreshRunFolder(const fs::path& base, bool suffix, bool forceGiven,
   }
 }
 
-RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
-  RunOutcome outcome;
-  Say say{hooks, outcome};
-  const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
-  if (!parsed.scenario) return say.scenarioErrors(parsed);
-  const ScenarioDef& def = *parsed.scenario;
-  const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
-  // The output folder is checked before the specimen is packed (which may
-  // take minutes) and made only after it is built, so that a run refused
-  // for either reason leaves nothing behind.
-  if (const std::string why = outputFolderProblem(base, opt.outDir.empty() || opt.force);
-      !why.empty()) {
-    say.problem(fmt::format("debond: {}", why));
-    return outcome.fail(2);
-  }
-  say.out("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
-  BuildResult built = buildWorld(def);
-  if (!built.errors.empty()) {
-    for (const auto& e : built.errors) say.problem(e);  // each names its file
-    say.warn("debond: the scenario cannot be built; nothing was run or written.");
-    return outcome.fail(2);
-  }
-  World& w = built.world;
+namespace {
+
+void sayPacking(Say& say, const BuildResult& built) {
+  const World& w = built.world;
   if (built.packing.overBoundingBox)
     say.out(
         "  particles: {}   porosity {:.3f} (over the discs' bounding box, {:.4g} um^2)   "
@@ -364,6 +420,29 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
   else
     say.out("  particles: {}   porosity {:.3f}   coordination {:.2f}\n", w.particles.size(),
             built.packing.porosity, built.packing.meanCoordination);
+}
+
+void sayPacking(Say& say, const BuildResult3& built) {
+  const SpherePackStats& s = built.packing.stats;
+  say.out("  spheres: {}   porosity {:.3f}{}   coordination {:.2f} (contacts), {:.2f} (bonds)\n",
+          built.world.particles.size(), s.porosity,
+          built.packing.overBoundingBox ? " (over the spheres' bounding box)" : "",
+          s.meanCoordination, built.packing.bondCoordination);
+}
+
+/// A built world into a fresh run folder, stepped to its stop condition.
+template <class W, class Built>
+void startRun(const ScenarioDef& def, const RunRequest& opt, const fs::path& base, Built& built,
+              Say& say) {
+  RunOutcome& outcome = say.outcome;
+  if (!built.errors.empty()) {
+    for (const auto& e : built.errors) say.problem(e);  // each names its file
+    say.warn("debond: the scenario cannot be built; nothing was run or written.");
+    outcome.fail(2);
+    return;
+  }
+  W& w = built.world;
+  sayPacking(say, built);
   for (const auto& n : built.notes) say.out("  {}\n", n);
   // The two speed-ups a user may have chosen, printed where the run starts.
   if (w.settings.fixedTimeStep > 0)
@@ -379,13 +458,14 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
       makeFreshRunFolder(base, opt.outDir.empty() || opt.force, opt.force, problem);
   if (dir.empty()) {
     say.problem(fmt::format("debond: {}", problem));
-    return outcome.fail(2);
+    outcome.fail(2);
+    return;
   }
   writeFileAtomic(dir / "scenario.toml", formatScenario(def));
   // The specimen (particles, groups, bonds) for reuse: specimen.kind = "file".
   writeFileAtomic(dir / "specimen.dbw", built.specimen);
 
-  RunState st;
+  RunStateOf<W> st;
   st.loading = built.loading;
   {
     nlohmann::json groups = nlohmann::json::array();
@@ -395,7 +475,9 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
                         {"solid_fraction", d.solidFraction},
                         {"disc_density_kg_m3", d.discDensity},
                         {"bulk_density_kg_m3", d.bulkDensity},
-                        {"given", d.fromBulk ? "bulk_density" : "density (of the discs)"}});
+                        {"given", d.fromBulk ? "bulk_density"
+                                  : kIs2D<W> ? "density (of the discs)"
+                                             : "density (of the spheres)"}});
     st.groups = groups.dump();
   }
   const Real speed = std::abs(st.loading.speed) > 0 ? std::abs(st.loading.speed) : 1;
@@ -412,8 +494,8 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
 
   CsvWriter history = CsvWriter::create(dir / "history.csv", historyColumns(w));
   history.writeRow(historyRow(w, st.loading, st.start));
-  writeWorldPicture(w, dir / "start.png", dir / "start.svg", def.name + ": start");
-  st.pictures.push_back("start.png");
+  if (drawStage(w, dir / "start.png", dir / "start.svg", def.name + ": start"))
+    st.pictures.push_back("start.png");
   if (def.output.vtuEvery > 0) {
     PvdIndex pvd;
     writeWorldVtu(w, dir, st.vtuFrame++, pvd);
@@ -421,43 +503,36 @@ RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
   }
   outcome.dir = dir;
   outcome.code = drive(dir, def, opt.scenario, w, st, history, scriptsRoot(opt.sourceDir), say);
-  return outcome;
 }
 
-RunOutcome resumeRun(const fs::path& dir, const std::string& sourceDir, const RunHooks& hooks) {
-  RunOutcome outcome;
-  Say say{hooks, outcome};
+/// A checkpoint of either dimension continued where it stopped.
+template <class W>
+void resumeFrom(const fs::path& dir, const ScenarioDef& def, const std::string& sourceDir,
+                Say& say) {
+  RunOutcome& outcome = say.outcome;
   const std::string runDir = dir.string();
-  if (!fs::exists(dir / "checkpoint.dbw")) {
-    say.problem(fmt::format("debond: {} has no checkpoint.dbw: nothing to resume{}", runDir,
-                            fs::exists(dir / "summary.json") ? " (the run finished)" : ""));
-    return outcome.fail(2);
-  }
-  const ParseResult parsed = parseScenario((dir / "scenario.toml").string(), {});
-  if (!parsed.scenario) {
-    for (const auto& d : parsed.errors) say.problem(formatDiagnostic(d));
-    return outcome.fail(2);
-  }
-  const ScenarioDef& def = *parsed.scenario;
-  World w;
+  W w;
   std::string extra;
   if (const std::string err = loadWorld(dir / "checkpoint.dbw", w, &extra); !err.empty()) {
     say.problem(fmt::format("debond: {}", err));
-    return outcome.fail(2);
+    outcome.fail(2);
+    return;
   }
   restoreDerived(w);
-  RunState st;
+  RunStateOf<W> st;
   if (const std::string why = st.decode(extra, w.particles.size(), w.walls.size()); !why.empty()) {
     say.problem(fmt::format("debond: {}: the run state of the checkpoint is unusable: {}",
                             (dir / "checkpoint.dbw").string(), why));
-    return outcome.fail(2);
+    outcome.fail(2);
+    return;
   }
   // The history and the ParaView index the checkpoint continues: missing,
   // shortened or foreign ones are bad input, refused before anything is written.
   if (!fs::is_regular_file(dir / "history.csv")) {
     say.problem(fmt::format("debond: {} is missing: the checkpoint cannot be resumed",
                             (dir / "history.csv").string()));
-    return outcome.fail(2);
+    outcome.fail(2);
+    return;
   }
   std::optional<CsvWriter> history;
   try {
@@ -470,13 +545,88 @@ RunOutcome resumeRun(const fs::path& dir, const std::string& sourceDir, const Ru
     history.emplace(CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows));
   } catch (const std::exception& e) {
     say.problem(fmt::format("debond: {}: cannot resume: {}", runDir, e.what()));
-    return outcome.fail(2);
+    outcome.fail(2);
+    return;
   }
   say.out("debond {}: resuming {} at step {} (about {} in all)\n", DEBOND_VERSION, def.name,
           st.step, st.estimatedSteps);
   outcome.dir = dir;
   outcome.code = drive(dir, def, (dir / "scenario.toml").string(), w, st, *history,
                        scriptsRoot(sourceDir), say);
+}
+
+}  // namespace
+
+bool isSphereWorldFile(const fs::path& path) {
+  // The sphere world's signature (world/world_file.h: a file of each
+  // dimension starts with its own).
+  constexpr char kSignature3[8] = {'D', 'E', 'B', 'O', 'N', 'D', 'W', '3'};
+  std::ifstream in(path, std::ios::binary);
+  char head[8] = {};
+  return in.read(head, sizeof head) && std::memcmp(head, kSignature3, sizeof head) == 0;
+}
+
+RunOutcome runScenario(const RunRequest& opt, const RunHooks& hooks) {
+  RunOutcome outcome;
+  Say say{hooks, outcome};
+  const ParseResult parsed = parseScenario(opt.scenario, opt.overrides);
+  if (!parsed.scenario) return say.scenarioErrors(parsed);
+  return runScenarioDef(*parsed.scenario, opt, hooks);
+}
+
+RunOutcome runScenarioDef(const ScenarioDef& def, const RunRequest& opt, const RunHooks& hooks) {
+  RunOutcome outcome;
+  Say say{hooks, outcome};
+  const fs::path base = opt.outDir.empty() ? fs::path("runs") / def.name : fs::path(opt.outDir);
+  // The output folder is checked before the specimen is packed (which may
+  // take minutes) and made only after it is built, so that a run refused
+  // for either reason leaves nothing behind.
+  if (const std::string why = outputFolderProblem(base, opt.outDir.empty() || opt.force);
+      !why.empty()) {
+    say.problem(fmt::format("debond: {}", why));
+    return outcome.fail(2);
+  }
+  say.out("debond {}: {} ({})\n", DEBOND_VERSION, def.name, opt.scenario);
+  if (def.dimension == 3) {
+    BuildResult3 built = buildWorld3(def);
+    startRun<World3>(def, opt, base, built, say);
+  } else {
+    BuildResult built = buildWorld(def);
+    startRun<World>(def, opt, base, built, say);
+  }
+  return outcome;
+}
+
+RunOutcome resumeRun(const fs::path& dir, const std::string& sourceDir, const RunHooks& hooks) {
+  RunOutcome outcome;
+  Say say{hooks, outcome};
+  if (!fs::exists(dir / "checkpoint.dbw")) {
+    say.problem(fmt::format("debond: {} has no checkpoint.dbw: nothing to resume{}", dir.string(),
+                            fs::exists(dir / "summary.json") ? " (the run finished)" : ""));
+    return outcome.fail(2);
+  }
+  const ParseResult parsed = parseScenario((dir / "scenario.toml").string(), {});
+  if (!parsed.scenario) {
+    for (const auto& d : parsed.errors) say.problem(formatDiagnostic(d));
+    return outcome.fail(2);
+  }
+  return resumeRunDef(dir, *parsed.scenario, sourceDir, hooks);
+}
+
+RunOutcome resumeRunDef(const fs::path& dir, const ScenarioDef& def, const std::string& sourceDir,
+                        const RunHooks& hooks) {
+  RunOutcome outcome;
+  Say say{hooks, outcome};
+  if (!fs::exists(dir / "checkpoint.dbw")) {
+    say.problem(fmt::format("debond: {} has no checkpoint.dbw: nothing to resume{}", dir.string(),
+                            fs::exists(dir / "summary.json") ? " (the run finished)" : ""));
+    return outcome.fail(2);
+  }
+  // The dimension is the checkpoint's: each file carries its own signature.
+  if (isSphereWorldFile(dir / "checkpoint.dbw"))
+    resumeFrom<World3>(dir, def, sourceDir, say);
+  else
+    resumeFrom<World>(dir, def, sourceDir, say);
   return outcome;
 }
 

@@ -21,6 +21,8 @@
 namespace debond {
 
 struct World;
+struct World3;
+struct ScenarioDef;
 
 /// Where the run stands, after each step.
 struct RunProgress {
@@ -43,6 +45,8 @@ struct RunHooks {
   /// count; returning false ends the run there (summary status "stopped").
   std::int64_t callbackEvery = 0;
   std::function<bool(World&, std::int64_t)> callback;
+  /// The same for a sphere world (world.dimension = 3).
+  std::function<bool(World3&, std::int64_t)> callback3;
   bool profile = false;  ///< report the time per step stage at the end
 };
 
@@ -68,9 +72,24 @@ struct RunOutcome {
   }
 };
 
+/// A run: the scenario parsed (request.scenario, request.overrides), then
+/// runScenarioDef. The world is discs (World) or spheres (World3) by the
+/// scenario's world.dimension.
 RunOutcome runScenario(const RunRequest& request, const RunHooks& hooks = {});
+/// A run of a scenario already parsed (or made in code); request.scenario
+/// only names the scenario file in the report and summary.json.
+RunOutcome runScenarioDef(const ScenarioDef& def, const RunRequest& request,
+                          const RunHooks& hooks = {});
+/// Resume: the run folder's scenario.toml parsed, then resumeRunDef.
 RunOutcome resumeRun(const std::filesystem::path& dir, const std::string& sourceDir = {},
                      const RunHooks& hooks = {});
+/// Resume with the scenario given; the checkpoint's own signature says
+/// whether it is a disc or a sphere world.
+RunOutcome resumeRunDef(const std::filesystem::path& dir, const ScenarioDef& def,
+                        const std::string& sourceDir = {}, const RunHooks& hooks = {});
+
+/// Whether the file starts with the sphere world's signature (a 3D world file).
+bool isSphereWorldFile(const std::filesystem::path& path);
 
 /// Why a run could not write to `base`, or an empty string: a name with a
 /// NUL byte, an existing folder (unless `suffix`: the next free name is then

@@ -10,7 +10,23 @@
 
 namespace debond {
 
-std::string RunState::encode() const {
+namespace {
+
+void put(std::ostream& o, Vec2 x) { o << ' ' << x.x << ' ' << x.y; }
+void put(std::ostream& o, Vec3 x) { o << ' ' << x.x << ' ' << x.y << ' ' << x.z; }
+bool get(std::istream& in, Vec2& x) {
+  in >> x.x >> x.y;
+  return in && std::isfinite(x.x) && std::isfinite(x.y);
+}
+bool get(std::istream& in, Vec3& x) {
+  in >> x.x >> x.y >> x.z;
+  return in && std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z);
+}
+
+}  // namespace
+
+template <class V>
+std::string RunStateT<V>::encode() const {
   std::ostringstream o;
   o.precision(17);
   o << step << ' ' << estimatedSteps << ' ' << recordEvery << ' ' << historyRows << ' ' << peakForce
@@ -25,7 +41,7 @@ std::string RunState::encode() const {
   list(loading.driven);
   list(loading.held);
   o << start.size();
-  for (auto x : start) o << ' ' << x.x << ' ' << x.y;
+  for (auto x : start) put(o, x);
   o << '\n' << pictures.size() << '\n';
   for (const auto& p : pictures) o << p << '\n';
   o << "stepping_s " << steppingSeconds << '\n';
@@ -33,7 +49,9 @@ std::string RunState::encode() const {
   return o.str();
 }
 
-std::string RunState::decode(const std::string& text, std::size_t particles, std::size_t walls) {
+template <class V>
+std::string RunStateT<V>::decode(const std::string& text, std::size_t particles,
+                                 std::size_t walls) {
   std::istringstream in(text);
   in >> step >> estimatedSteps >> recordEvery >> historyRows >> peakForce >> peakDisp >>
       matrixYieldAtFirstInterfaceYield >> nextPictureAt >> vtuFrame >> shotFirstYield >>
@@ -82,11 +100,8 @@ std::string RunState::decode(const std::string& text, std::size_t particles, std
   if (std::string e = count(n, "start position"); !e.empty()) return e;
   if (n != particles) return fmt::format("{} start positions for {} particles", n, particles);
   start.resize(n);
-  for (auto& x : start) {
-    in >> x.x >> x.y;
-    if (!in || !std::isfinite(x.x) || !std::isfinite(x.y))
-      return "a start position is unreadable or not finite";
-  }
+  for (auto& x : start)
+    if (!get(in, x)) return "a start position is unreadable or not finite";
   if (std::string e = count(n, "picture"); !e.empty()) return e;
   pictures.resize(n);
   for (auto& p : pictures) {
@@ -110,5 +125,8 @@ std::string RunState::decode(const std::string& text, std::size_t particles, std
   }
   return {};
 }
+
+template struct RunStateT<Vec2>;
+template struct RunStateT<Vec3>;
 
 }  // namespace debond

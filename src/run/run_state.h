@@ -11,13 +11,16 @@
 #include <vector>
 
 #include "core/vec2.h"
+#include "core/vec3.h"
 #include "setup/build_world.h"
 
 namespace debond {
 
-/// Everything the run driver carries from step to step besides the World; it
-/// is stored in the checkpoint beside the world.
-struct RunState {
+/// Everything the run driver carries from step to step besides the world; it
+/// is stored in the checkpoint beside the world. `V` is the position type of
+/// the world's dimension (Vec2 for World, Vec3 for World3).
+template <class V>
+struct RunStateT {
   std::int64_t step = 0;
   std::int64_t estimatedSteps = 0;  ///< from the first dt; sets the history interval
   std::int64_t recordEvery = 1;
@@ -30,7 +33,7 @@ struct RunState {
   double wallSeconds = 0;      ///< wall time of the earlier parts of a resumed run
   double steppingSeconds = 0;  ///< time inside the step itself, all parts of the run
   Loading loading;
-  std::vector<Vec2> start;  ///< particle positions at the start, by tag
+  std::vector<V> start;  ///< particle positions at the start, by tag
   std::vector<std::string> pictures;
   std::string groups;  ///< the groups' densities after packing, as one line of JSON
 
@@ -43,5 +46,10 @@ struct RunState {
   /// its `walls`, before anything is sized by it.
   std::string decode(const std::string& text, std::size_t particles, std::size_t walls);
 };
+
+using RunState = RunStateT<Vec2>;
+using RunState3 = RunStateT<Vec3>;
+extern template struct RunStateT<Vec2>;
+extern template struct RunStateT<Vec3>;
 
 }  // namespace debond

@@ -1,2 +1,2 @@
 set(DEBOND_TEST_LIBS debond_run)
-debond_add_test_exe(debond_tests_setup3 setup/test_build_world3.cpp)
+debond_add_test_exe(debond_tests_setup3 setup/test_build_world3.cpp setup/test_run3d.cpp)
