@@ -12,8 +12,11 @@
 
 #include "app/commands.h"
 #include "io/json_summary.h"
+#include "run/run_driver.h"
 #include "scenario/parse.h"
 #include "setup/build_world.h"
+#include "setup/build_world3.h"
+#include "world/world_file.h"
 
 namespace debond {
 
@@ -30,14 +33,15 @@ int checkCommand(const std::string& scenario, const std::vector<std::string>& ov
     for (const auto& d : parsed.errors) fmt::print(stderr, "{}\n", formatDiagnostic(d));
     return 2;
   }
-  const BuildResult built = buildWorld(*parsed.scenario);
-  if (!built.errors.empty()) {
-    for (const auto& e : built.errors) fmt::print(stderr, "{}\n", e);
-    fmt::print(stderr, "debond: the scenario cannot be built ({} problem(s)).\n",
-               built.errors.size());
+  const ScenarioDef& def = *parsed.scenario;
+  // The world of the scenario's dimension, built as `run` builds it.
+  const std::vector<std::string> errors =
+      def.dimension == 3 ? buildWorld3(def).errors : buildWorld(def).errors;
+  if (!errors.empty()) {
+    for (const auto& e : errors) fmt::print(stderr, "{}\n", e);
+    fmt::print(stderr, "debond: the scenario cannot be built ({} problem(s)).\n", errors.size());
     return 2;
   }
-  const ScenarioDef& def = *parsed.scenario;
   fmt::print("{}", formatScenario(def));
   // What each density means; `run` prints every group's after packing.
   const bool random = def.specimen.kind == SpecimenDef::Kind::Random;
@@ -62,7 +66,65 @@ int checkCommand(const std::string& scenario, const std::vector<std::string>& ov
   return 0;
 }
 
+namespace {
+
+/// The counts of a world of either dimension, as JSON.
+template <class W>
+nlohmann::json worldCounts(const W& w, int dimension) {
+  nlohmann::json j;
+  j["dimension"] = dimension;
+  j["particles"] = w.particles.size();
+  std::vector<std::size_t> perGroup(w.groupNames.size(), 0);
+  for (std::size_t p = 0; p < w.particles.size(); ++p)
+    if (w.particles.group[p] >= 0 && std::size_t(w.particles.group[p]) < perGroup.size())
+      ++perGroup[std::size_t(w.particles.group[p])];
+  for (std::size_t g = 0; g < perGroup.size(); ++g) j["groups"][w.groupNames[g]] = perGroup[g];
+  for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
+    for (int s = 0; s < 3; ++s)
+      j["bonds"][w.bondKindNames[k]][s == 0   ? "intact"
+                                     : s == 1 ? "yielded"
+                                              : "broken"] =
+          k < w.bondCounts.byKind.size() ? w.bondCounts.byKind[k][std::size_t(s)] : 0;
+  j["walls"] = nlohmann::json::array();
+  for (const auto& wall : w.walls) j["walls"].push_back(wall.name);
+  j["steps"] = w.stepCount;
+  j["time_s"] = w.time;
+  return j;
+}
+
+/// `debond info FILE.dbw`: what a world file (a specimen, a checkpoint, a
+/// final state) holds.
+int worldFileInfo(const std::filesystem::path& path) {
+  nlohmann::json j;
+  std::string err;
+  if (isSphereWorldFile(path)) {
+    World3 w;
+    err = loadWorld(path, w);
+    if (err.empty()) {
+      restoreDerived(w);
+      j = worldCounts(w, 3);
+    }
+  } else {
+    World w;
+    err = loadWorld(path, w);
+    if (err.empty()) {
+      restoreDerived(w);
+      j = worldCounts(w, 2);
+    }
+  }
+  if (!err.empty()) {
+    fmt::print(stderr, "debond: {}\n", err);
+    return 2;
+  }
+  j["file"] = path.string();
+  fmt::print("{}\n", j.dump(2));
+  return 0;
+}
+
+}  // namespace
+
 int infoCommand(const std::string& runDir) {
+  if (std::filesystem::is_regular_file(runDir)) return worldFileInfo(runDir);
   const auto path = std::filesystem::path(runDir) / "summary.json";
   if (!std::filesystem::exists(path)) {
     fmt::print(stderr, "debond: {} has no summary.json (not a finished run folder)\n", runDir);

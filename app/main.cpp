@@ -51,8 +51,9 @@ int main(int argc, char** argv) {
   checkCmd->add_option("--set", checkSet, "override a key");
 
   std::string infoDir;
-  auto* infoCmd = app.add_subcommand("info", "summary of a finished run");
-  infoCmd->add_option("dir", infoDir, "run folder")->required();
+  auto* infoCmd =
+      app.add_subcommand("info", "summary of a finished run, or the counts of a world file");
+  infoCmd->add_option("dir", infoDir, "run folder, or a world file (.dbw)")->required();
 
   debond::ExportOptions exportOpt;
   auto* exportCmd =
