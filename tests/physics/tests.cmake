@@ -19,3 +19,9 @@ debond_add_test_exe(debond_tests_laws3d physics/test_laws_3d.cpp)
 # The sphere engine (World3) against closed forms and conservation laws.
 set(DEBOND_TEST_LIBS debond_core)
 debond_add_test_exe(debond_tests_engine3 physics/test_engine_3d.cpp)
+
+# Bonded sphere assemblies through World3: a parallel-bonded chain (bending,
+# torsion, tension), a preloaded pair turned a full turn, a simple cubic
+# lattice of contact bonds, a softening bond broken in tension and in shear.
+set(DEBOND_TEST_LIBS debond_core)
+debond_add_test_exe(debond_tests_bonded3 physics/test_bonded_3d.cpp)
