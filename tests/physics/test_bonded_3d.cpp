@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "laws/contact_bond3.h"
@@ -239,6 +240,137 @@ TEST(ParallelBond3Chain, AxialExtensionIsTheNormalSpringsInSeries) {
   EXPECT_NEAR(stretch / expected, 1, 1e-4);  // asked: 1 %
   EXPECT_EQ(w.particles.pos[tip].y, 0);
   EXPECT_EQ(w.particles.pos[tip].z, 0);
+}
+
+// ---------------------------------------------------------------------------
+// A preloaded bonded pair turned as a rigid body by the engine.
+
+TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsLoads) {
+  // A free pair cannot hold a load in one bond, so the pair has two
+  // parallel bonds installed in different configurations: bond A at the
+  // start, bond B after sphere 1 was moved (stretched, sheared both ways,
+  // twisted and bent both ways) by prescribed velocities; released and
+  // relaxed with damping, the pair comes to rest with A and B carrying equal
+  // and opposite normal and shear forces, twisting and bending moments. Then,
+  // with no damping, no gravity, both spheres get the rigid-body motion
+  // v = W x (x - x_com), spin W about an oblique axis, and the engine runs one
+  // turn, t = 2 pi / |W|. Objectivity: the loads of a rigidly moving pair
+  // keep their magnitudes. The dynamics adds inertial loads of order
+  // m |W|^2 R (the centrifugal stretch m |W|^2 r / (kn_b A) and the wobble of
+  // a turn about an axis that is not principal), here (|W| / omega)^2 R / u,
+  // omega^2 = kn_b A / m, u = 1e-2 R the preload's displacement; with
+  // omega dt = 0.16 and 1e6 steps a turn, |W| / omega = 4e-5: 2e-7 of the
+  // preload (checked below against the closed-form centrifugal force).
+  World3 w;
+  w.group("sphere");
+  w.setContactLawAll(linearLaw(1e-3 * kKnb * kArea));  // never closes: gap
+  w.particles.add({-0.5 * kSpacing, 0, 0}, kR, kRho, 1, 0);
+  w.particles.add({0.5 * kSpacing, 0, 0}, kR, kRho, 1, 0);
+  const BondKindId kind = w.bondKind("bonded");
+  w.addBond<ParallelBond3>(0, 1, glassBond(), kind);
+  prescribe(w, 0);
+  prescribe(w, 1);
+  ASSERT_TRUE(initialize(w).empty());
+  // Deform by (2e-2 R stretch, 2e-2 R shear along y and -1.4e-2 R along z;
+  // 2e-2 rad twist, 1.6e-2 and -2.4e-2 rad bending) over 2000 steps; each
+  // bond keeps about half of it.
+  const int deformSteps = 2000;
+  const Real t = deformSteps * w.dt;
+  w.particles.fixedVel[1] = (kR / t) * Vec3{2e-2, 2e-2, -1.4e-2};
+  w.particles.fixedSpin[1] = (1 / t) * Vec3{2e-2, 1.6e-2, -2.4e-2};
+  ASSERT_EQ(run(w, deformSteps) & kStepFailure, 0u);
+  w.addBond<ParallelBond3>(0, 1, glassBond(), kind);
+  for (std::uint32_t p : {0u, 1u}) {
+    w.particles.fixity[p] = 0;
+    w.particles.vel[p] = {};
+    w.particles.spin[p] = {};
+  }
+  w.settings.localDamping = 0.7;
+  const auto& B = bondsOf<ParallelBond3>(w);
+  ASSERT_EQ(B.size(), 2u);
+  relaxToStatic(
+      w, [&](const World3&) { return B.state[0].normal; }, 1e-13, 500);
+  // Forces of a step come from the positions before it: two quiet steps.
+  ASSERT_EQ(run(w, 2) & kStepFailure, 0u);
+
+  struct Loads {
+    Real normal, shear, twist, bend;
+  };
+  auto loadsOf = [&](std::size_t b) {
+    const BondState3& s = B.state[b];
+    return Loads{std::abs(s.normal), length(s.shear), std::abs(s.twist), length(s.bend)};
+  };
+  const Loads a0 = loadsOf(0), b0 = loadsOf(1);
+  const Real residual = length(w.particles.force[1]) / a0.normal;
+
+  // Rigid-body motion about an oblique axis through the centre of mass.
+  w.settings.localDamping = 0;
+  w.settings.fixedTimeStep = w.dt;
+  const int turnSteps = 1000000;
+  const Real start = w.time;
+  const Vec3 axis = (1 / std::sqrt(14.0)) * Vec3{1, 2, 3};
+  const Real omega = 2 * kPi / (turnSteps * w.dt);
+  const Vec3 spin = omega * axis;
+  const Vec3 com = 0.5 * (w.particles.pos[0] + w.particles.pos[1]);
+  for (std::uint32_t p : {0u, 1u}) {
+    w.particles.vel[p] = cross(spin, w.particles.pos[p] - com);
+    w.particles.spin[p] = spin;
+  }
+  const Vec3 d0 = w.particles.pos[1] - w.particles.pos[0];
+  const Real mass = w.particles.mass[0];
+  Real worst = 0;
+  for (int k = 0; k < turnSteps; k += 10000) {
+    ASSERT_EQ(run(w, 10000) & kStepFailure, 0u);
+    const Loads a = loadsOf(0);
+    worst = std::max({worst, std::abs(a.normal / a0.normal - 1), std::abs(a.shear / a0.shear - 1),
+                      std::abs(a.twist / a0.twist - 1), std::abs(a.bend / a0.bend - 1)});
+  }
+  const Loads a1 = loadsOf(0), b1 = loadsOf(1);
+  const Vec3 d1 = w.particles.pos[1] - w.particles.pos[0];
+  // The centrifugal stretch of a turn about an axis at angle c to the bond:
+  // the bond's tension grows by m |W|^2 (r - (r . e) e) . n, r = |d| / 2.
+  const Vec3 n0 = (1 / length(d0)) * d0;
+  const Real r = 0.5 * length(d0);
+  const Real centrifugal = mass * omega * omega * r * (1 - dot(n0, axis) * dot(n0, axis));
+  std::printf(
+      "[ pb3 full turn  ] %d steps, |W| %.4e rad/s, turned %.6f turns; bond A |Fn| %.6e N, "
+      "|Fs| %.6e N, |Mt| %.6e N m, |Mb| %.6e N m; relative change after the turn: %+.2e %+.2e "
+      "%+.2e %+.2e (worst during it %.2e); bond B: %+.2e %+.2e %+.2e %+.2e; centrifugal "
+      "stretch force %.2e N = %.1e of |Fn|; residual force at the start %.1e of |Fn|; centre "
+      "distance changed by %.1e of R\n",
+      turnSteps, omega, omega * (w.time - start) / (2 * kPi), a0.normal, a0.shear, a0.twist,
+      a0.bend, a1.normal / a0.normal - 1, a1.shear / a0.shear - 1, a1.twist / a0.twist - 1,
+      a1.bend / a0.bend - 1, worst, b1.normal / b0.normal - 1, b1.shear / b0.shear - 1,
+      b1.twist / b0.twist - 1, b1.bend / b0.bend - 1, centrifugal, centrifugal / a0.normal,
+      residual, (length(d1) - length(d0)) / kR);
+  // The preload is real in every component, and A and B balance.
+  EXPECT_GT(a0.normal, 1e-3 * kKnb * kArea * kR);
+  EXPECT_GT(a0.shear, 1e-3 * kKsb * kArea * kR);
+  EXPECT_GT(a0.twist, 1e-3 * kKsb * kPolar);
+  EXPECT_GT(a0.bend, 1e-3 * kKnb * kBending);
+  EXPECT_LT(residual, 1e-9);
+  EXPECT_LT(centrifugal / a0.normal, 1e-6) << "the dynamics must stay negligible";
+  for (const auto& [before, after] : {std::pair{a0, a1}, std::pair{b0, b1}}) {
+    EXPECT_NEAR(after.normal / before.normal, 1, 1e-6);
+    EXPECT_NEAR(after.shear / before.shear, 1, 1e-6);
+    EXPECT_NEAR(after.twist / before.twist, 1, 1e-6);
+    EXPECT_NEAR(after.bend / before.bend, 1, 1e-6);
+  }
+  EXPECT_LT(worst, 1e-6);
+  // The centre distance: the bond's normal increment -(v_rel . n) dt takes n
+  // at the end of each step's chord, and the chord W x d dt of a turn by
+  // dphi = 2 pi / N has along that n the part |W x d|^2 dt^2 / (2 L) =
+  // L dphi^2 sin^2(b) / 2 (b the angle between the axis and the bond) where
+  // the distance does not change: the bond books an opening the distance
+  // does not have, and its unchanged force holds the pair closer by
+  //   N L dphi^2 sin^2(b) / 2 = 2 pi^2 L sin^2(b) / N   a turn
+  // (first order in dt: 3.7e-5 R at N = 1e6). The centrifugal stretch
+  // F / (2 kn_b A) is below 1e-9 R.
+  const Real sin2 = 1 - dot(n0, axis) * dot(n0, axis);
+  const Real drift = -2 * kPi * kPi * length(d0) * sin2 / turnSteps;
+  std::printf("[ pb3 full turn  ] centre distance change %.4e m, -2 pi^2 L sin^2(b) / N %.4e m\n",
+              length(d1) - length(d0), drift);
+  EXPECT_NEAR((length(d1) - length(d0)) / drift, 1, 0.02);
 }
 
 }  // namespace
