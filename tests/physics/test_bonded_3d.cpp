@@ -373,5 +373,95 @@ TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsL
   EXPECT_NEAR((length(d1) - length(d0)) / drift, 1, 0.02);
 }
 
+// ---------------------------------------------------------------------------
+// A simple cubic lattice of contact bonds in tension.
+
+TEST(ContactBond3Lattice, SimpleCubicLatticeHasEEqualKnOver2RAndNoLateralStrain) {
+  // n x n x m touching spheres at spacing 2R, every neighbour pair (along x,
+  // y and z) joined by a contact bond (Kn, Ks = Kn / 2). The bottom layer is
+  // held in z only (free to slide in x and y, spins free), so that nothing
+  // at the support enforces the lateral strain: what is measured is the
+  // lattice's own. A force f along +z on every top sphere. Each column is
+  // m - 1 normal springs in series carrying f (the lateral bonds carry
+  // nothing: by symmetry every sphere of a layer moves alike), so the top
+  // layer rises by delta = f (m - 1) / Kn over the height H = 2R (m - 1)
+  // between the bottom and top layer centres:
+  //   sigma = n^2 f / (n 2R)^2 = f / (4 R^2),  eps = delta / H = f / (2R Kn)
+  //   E = sigma / eps = Kn / (2R),  nu = 0 exactly (no spring couples z to x, y).
+  constexpr int kSide = 3, kLayers = 6;
+  ContactBond3::Params cb;
+  cb.normalStiffness = 1e6;  // N/m
+  cb.stiffnessRatio = 2;
+  cb.tensileStrength = 1e12;  // N: unbreakable here
+  cb.shearStrength = 1e12;
+  World3 w;
+  w.group("sphere");
+  w.setContactLawAll(linearLaw(cb.normalStiffness));
+  auto index = [](int x, int y, int z) {
+    return static_cast<std::uint32_t>((z * kSide + y) * kSide + x);
+  };
+  for (int z = 0; z < kLayers; ++z)
+    for (int y = 0; y < kSide; ++y)
+      for (int x = 0; x < kSide; ++x)
+        w.particles.add({2 * kR * x, 2 * kR * y, 2 * kR * z}, kR, kRho, 1, 0);
+  const BondKindId kind = w.bondKind("bonded");
+  std::size_t bonds = 0;
+  for (int z = 0; z < kLayers; ++z)
+    for (int y = 0; y < kSide; ++y)
+      for (int x = 0; x < kSide; ++x) {
+        const std::uint32_t p = index(x, y, z);
+        if (x + 1 < kSide) w.addBond<ContactBond3>(p, index(x + 1, y, z), cb, kind), ++bonds;
+        if (y + 1 < kSide) w.addBond<ContactBond3>(p, index(x, y + 1, z), cb, kind), ++bonds;
+        if (z + 1 < kLayers) w.addBond<ContactBond3>(p, index(x, y, z + 1), cb, kind), ++bonds;
+      }
+  ASSERT_EQ(bonds, std::size_t(3 * kSide * kSide * kLayers - 2 * kSide * kLayers - kSide * kSide));
+  const Real f = 1e-4 * 2 * kR * cb.normalStiffness;  // strain 1e-4
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x) {
+      w.particles.fixity[index(x, y, 0)] = kFixVz;
+      w.particles.appliedForce[index(x, y, kLayers - 1)] = {0, 0, f};
+    }
+  w.settings.localDamping = 0.7;
+  ASSERT_TRUE(initialize(w).empty());
+  const std::vector<Vec3> x0 = w.particles.pos;
+  const std::uint32_t corner = index(kSide - 1, kSide - 1, kLayers - 1);
+  relaxToStatic(
+      w, [&](const World3& x) { return x.particles.pos[corner].z - x0[corner].z; }, 1e-10);
+
+  // Top displacement (mean of the top layer) and the lateral strain: the
+  // change of the width between the outer columns, over the width.
+  Real top = 0, spread = 0, lateral = 0;
+  const Real width = 2 * kR * (kSide - 1);
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x) top += w.particles.pos[index(x, y, kLayers - 1)].z;
+  top = top / (kSide * kSide) - 2 * kR * (kLayers - 1);
+  for (int z = 0; z < kLayers; ++z)
+    for (int k = 0; k < kSide; ++k) {
+      const Vec3 u0 = w.particles.pos[index(0, k, z)] - x0[index(0, k, z)];
+      const Vec3 u1 = w.particles.pos[index(kSide - 1, k, z)] - x0[index(kSide - 1, k, z)];
+      const Vec3 v0 = w.particles.pos[index(k, 0, z)] - x0[index(k, 0, z)];
+      const Vec3 v1 = w.particles.pos[index(k, kSide - 1, z)] - x0[index(k, kSide - 1, z)];
+      lateral = std::max({lateral, std::abs(u1.x - u0.x) / width, std::abs(v1.y - v0.y) / width});
+    }
+  for (int y = 0; y < kSide; ++y)
+    for (int x = 0; x < kSide; ++x) {
+      const Real z = w.particles.pos[index(x, y, kLayers - 1)].z - 2 * kR * (kLayers - 1);
+      spread = std::max(spread, std::abs(z - top));
+    }
+  const Real height = 2 * kR * (kLayers - 1);
+  const Real sigma = kSide * kSide * f / std::pow(kSide * 2 * kR, 2);
+  const Real eps = top / height;
+  const Real modulus = sigma / eps;
+  const Real expected = cb.normalStiffness / (2 * kR);
+  const Real nu = lateral / eps;
+  std::printf(
+      "[ cb3 lattice    ] %dx%dx%d spheres, %zu bonds: E = sigma / eps = %.6e Pa, Kn / (2R) = "
+      "%.6e Pa (error %+.2e); |nu| %.1e; top layer spread %.1e of its rise\n",
+      kSide, kSide, kLayers, bonds, modulus, expected, modulus / expected - 1, nu, spread / top);
+  EXPECT_NEAR(modulus / expected, 1, 1e-3);
+  EXPECT_LT(std::abs(nu), 1e-9);
+  EXPECT_LT(spread, 1e-9 * top);
+}
+
 }  // namespace
 }  // namespace debond
