@@ -463,5 +463,168 @@ TEST(ContactBond3Lattice, SimpleCubicLatticeHasEEqualKnOver2RAndNoLateralStrain)
   EXPECT_LT(spread, 1e-9 * top);
 }
 
+// ---------------------------------------------------------------------------
+// One 3D softening bond pulled apart through the engine.
+
+/// What a softening pull measured.
+struct SofteningPull {
+  Real peak = 0;            // largest force the bond put on the moving sphere (N)
+  Real dissipated = 0;      // the bond's own dissipated work when broken (J)
+  Real ledger = 0;          // w.energy.softening (J)
+  Real travel = 0;          // displacement of the moving sphere at breaking (m)
+  Real otherForce = 0;      // largest force component off the loading mode (N)
+  Real worstImbalance = 0;  // over the checkpoints, of the input so far
+  EnergyLedger energy;      // at the end
+  SofteningBond::Coeffs coeffs;
+  bool broke = false;
+  std::int64_t steps = 0;
+};
+
+/// Sphere 0 held, sphere 1 (all six components prescribed, no spin) moved
+/// away along the normal (shear = false) or around sphere 0 on the circle
+/// of the centre distance (shear = true: the normal displacement stays zero,
+/// the contact point slides). The elastic peak is reached in about 1000
+/// steps.
+SofteningPull pullSoftening(const SofteningBond3::Params& sb, bool shear) {
+  constexpr Real r = 1e-3;  // m: larger spheres than the chain's
+  const Real distance = 2 * r * (1 + 1e-6);
+  World3 w;
+  w.group("sphere");
+  w.setContactLawAll(linearLaw(sb.normalStiffness));
+  w.particles.add({0, 0, 0}, r, kRho, 1, 0);
+  w.particles.add({distance, 0, 0}, r, kRho, 1, 0);
+  w.addBond<SofteningBond3>(0, 1, sb, w.bondKind("bonded"));
+  prescribe(w, 0);
+  prescribe(w, 1);
+  SofteningPull out;
+  EXPECT_TRUE(initialize(w).empty());
+  auto& B = bondsOf<SofteningBond3>(w);
+  const SofteningBond::Coeffs& c = B.coeffs[0];
+  out.coeffs = c;
+  const Real elastic = shear ? c.fsc / c.ks : c.fnc / c.kn;
+  const Real perStep = elastic / 1000;
+  const std::int64_t maxSteps = std::int64_t(2 * (elastic + c.upMax) / perStep);
+  Real phi = 0;
+  for (std::int64_t k = 0; k < maxSteps; ++k) {
+    if (shear) {
+      phi += perStep / distance;
+      const Vec3 target{distance * std::cos(phi), distance * std::sin(phi), 0};
+      w.particles.fixedVel[1] = (1 / w.dt) * (target - w.particles.pos[1]);
+    } else {
+      w.particles.fixedVel[1] = {perStep / w.dt, 0, 0};
+    }
+    const std::uint32_t s = step(w);
+    EXPECT_EQ(s & kStepFailure, 0u);
+    const Vec3 f = w.particles.force[1];
+    const Vec3 d = w.particles.pos[1] - w.particles.pos[0];
+    const Vec3 n = (1 / length(d)) * d;
+    const Real along = dot(f, n);
+    out.peak = std::max(out.peak, shear ? length(f - along * n) : -along);
+    out.otherForce = std::max(out.otherForce, shear ? std::abs(along) : length(f - along * n));
+    if (k % 1000 == 999) {
+      updateStrainEnergy(w);
+      if (w.energy.fixityWork > 0)
+        out.worstImbalance =
+            std::max(out.worstImbalance, std::abs(w.energy.imbalance()) / w.energy.fixityWork);
+    }
+    if (B.state[0].status == BondStatus::Broken) {
+      out.broke = true;
+      out.steps = k + 1;
+      out.travel = shear ? distance * phi : length(d) - distance;
+      break;
+    }
+  }
+  // Carry on a little: the pair is apart (or, in shear, just touching) and
+  // nothing is stored.
+  w.particles.fixedVel[1] = {};
+  run(w, 100);
+  updateStrainEnergy(w);
+  out.dissipated = B.state[0].dissipated;
+  out.ledger = w.energy.softening;
+  out.energy = w.energy;
+  return out;
+}
+
+SofteningBond3::Params softBond() {
+  SofteningBond3::Params sb;
+  sb.normalStiffness = 1e8;  // N/m
+  sb.stiffnessRatio = 2;     // Ks = 5e7 N/m
+  sb.tensileStress = 1e6;    // Pa: Fnc = sigma_c pi Rm^2 = 3.14 N (Rm = 1 mm)
+  sb.shearStress = 0.8e6;    // Pa: Fsc = 2.51 N
+  sb.fractureEnergy = 0.5;   // J/m^2: Up_max = 2 G / sigma_c = 1e-6 m
+  return sb;
+}
+
+void reportSoftening(const char* mode, const SofteningPull& p, Real strength, Real work) {
+  const EnergyLedger& e = p.energy;
+  std::printf(
+      "[ sb3 %-8s    ] %lld steps: peak %.6f N vs strength x A %.6f N (error %+.2e); "
+      "dissipated %.6e J (ledger %.6e J) vs %.6e J (error %+.2e); travel at break %.4e m "
+      "vs Up_max %.4e m; off-mode force %.1e N; ledger: fixity %.6e J, wall %.1e, kinetic "
+      "%.3e, strain %.1e, softening %.6e, damping %.1e, friction %.1e: imbalance %.2e of the "
+      "input (worst while pulled %.2e)\n",
+      mode, static_cast<long long>(p.steps), p.peak, strength, p.peak / strength - 1, p.dissipated,
+      p.ledger, work, p.dissipated / work - 1, p.travel, p.coeffs.upMax, p.otherForce, e.fixityWork,
+      e.wallWork, e.kinetic, e.strain, e.softening, e.damping, e.friction,
+      e.imbalance() / e.fixityWork, p.worstImbalance);
+}
+
+/// The ledger of a pull: input = kinetic + strain + dissipated within 1 %,
+/// at every checkpoint and at the end; the only input the prescribed motion.
+void expectLedgerCloses(const SofteningPull& p) {
+  const EnergyLedger& e = p.energy;
+  EXPECT_EQ(e.wallWork, 0);
+  EXPECT_EQ(e.bodyWork, 0);
+  EXPECT_GT(e.fixityWork, 0);
+  EXPECT_LT(std::abs(e.imbalance()), 0.01 * e.fixityWork)
+      << "fixity " << e.fixityWork << " kinetic " << e.kinetic << " strain " << e.strain
+      << " softening " << e.softening;
+  EXPECT_LT(p.worstImbalance, 0.01);
+  EXPECT_LT(e.strain, 1e-9 * e.fixityWork) << "a broken bond stores nothing";
+}
+
+TEST(SofteningBond3Pull, TensionPeaksAtSigmaCAAndDissipatesGA) {
+  // Pure tension: elastic to T = Fnc = sigma_c A (A = pi Rm^2), then the
+  // strength falls linearly with Up to zero at Up_max = 2 G / sigma_c: the
+  // work of the softening branch is Fnc Up_max / 2 = G A.
+  const SofteningBond3::Params sb = softBond();
+  const SofteningPull p = pullSoftening(sb, false);
+  ASSERT_TRUE(p.broke);
+  const Real area = kPi * 1e-3 * 1e-3;
+  ASSERT_NEAR(p.coeffs.area / area, 1, 1e-12);
+  ASSERT_TRUE(SofteningBond::softensStably(p.coeffs));
+  const Real strength = sb.tensileStress * area;
+  const Real work = sb.fractureEnergy * area;
+  reportSoftening("tension", p, strength, work);
+  EXPECT_NEAR(p.peak / strength, 1, 0.01);
+  EXPECT_NEAR(p.dissipated / work, 1, 0.01);
+  EXPECT_NEAR(p.ledger / work, 1, 0.01);
+  // Broken when the opening reaches Up_max (the elastic part is spent).
+  EXPECT_NEAR(p.travel / p.coeffs.upMax, 1, 0.01);
+  EXPECT_LT(p.otherForce, 1e-9 * strength) << "pure tension";
+  expectLedgerCloses(p);
+}
+
+TEST(SofteningBond3Pull, ShearPeaksAtTauCAAndDissipatesFscUpMaxOverTwo) {
+  // Pure shear (sphere 1 moved around sphere 0 at constant distance, no
+  // spin): elastic to |Fs| = Fsc = tau_c A, then softening over the same
+  // Up_max: the work is Fsc Up_max / 2 = (tau_c / sigma_c) G A (docs/models.md
+  // section 4.3: one Up_max for both modes; G_II = G only when tau_c = sigma_c).
+  const SofteningBond3::Params sb = softBond();
+  const SofteningPull p = pullSoftening(sb, true);
+  ASSERT_TRUE(p.broke);
+  const Real area = kPi * 1e-3 * 1e-3;
+  const Real strength = sb.shearStress * area;
+  const Real work = 0.5 * strength * p.coeffs.upMax;
+  ASSERT_NEAR(work / (sb.shearStress / sb.tensileStress * sb.fractureEnergy * area), 1, 1e-12);
+  reportSoftening("shear", p, strength, work);
+  EXPECT_NEAR(p.peak / strength, 1, 0.01);
+  EXPECT_NEAR(p.dissipated / work, 1, 0.01);
+  EXPECT_NEAR(p.ledger / work, 1, 0.01);
+  EXPECT_NEAR(p.travel / p.coeffs.upMax, 1, 0.01);
+  EXPECT_LT(p.otherForce, 1e-6 * strength) << "pure shear";
+  expectLedgerCloses(p);
+}
+
 }  // namespace
 }  // namespace debond
