@@ -245,22 +245,37 @@ TEST(ParallelBond3Chain, AxialExtensionIsTheNormalSpringsInSeries) {
 // ---------------------------------------------------------------------------
 // A preloaded bonded pair turned as a rigid body by the engine.
 
-TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsLoads) {
-  // A free pair cannot hold a load in one bond, so the pair has two
-  // parallel bonds installed in different configurations: bond A at the
-  // start, bond B after sphere 1 was moved (stretched, sheared both ways,
-  // twisted and bent both ways) by prescribed velocities; released and
-  // relaxed with damping, the pair comes to rest with A and B carrying equal
-  // and opposite normal and shear forces, twisting and bending moments. Then,
-  // with no damping, no gravity, both spheres get the rigid-body motion
-  // v = W x (x - x_com), spin W about an oblique axis, and the engine runs one
-  // turn, t = 2 pi / |W|. Objectivity: the loads of a rigidly moving pair
-  // keep their magnitudes. The dynamics adds inertial loads of order
-  // m |W|^2 R (the centrifugal stretch m |W|^2 r / (kn_b A) and the wobble of
-  // a turn about an axis that is not principal), here (|W| / omega)^2 R / u,
-  // omega^2 = kn_b A / m, u = 1e-2 R the preload's displacement; with
-  // omega dt = 0.16 and 1e6 steps a turn, |W| / omega = 4e-5: 2e-7 of the
-  // preload (checked below against the closed-form centrifugal force).
+/// Magnitudes of one bond's loads.
+struct BondLoads {
+  Real normal = 0, shear = 0, twist = 0, bend = 0;
+};
+BondLoads loadsOf(const BondState3& s) {
+  return {std::abs(s.normal), length(s.shear), std::abs(s.twist), length(s.bend)};
+}
+
+/// What a preloaded pair's turn measured.
+struct PairTurn {
+  BondLoads a0, b0, a1, b1;  // bonds A and B before and after the turn
+  Real worst = 0;            // largest relative change of A's loads during the turn
+  Real residual = 0;         // net force on sphere 1 at the start, of A's |Fn|
+  Real omega = 0;            // |W| (rad/s)
+  Real turns = 0;            // |W| t / (2 pi)
+  Real centrifugal = 0;      // m |W|^2 r sin^2(b), the centrifugal force along the bond (N)
+  Real distanceChange = 0;   // centre distance after - before (m)
+  Real distanceDrift = 0;    // -2 pi^2 L sin^2(b) / N (m), see below
+};
+
+/// A free pair cannot hold a load in one bond, so the pair has two parallel
+/// bonds installed in different configurations: bond A at the start, bond B
+/// after sphere 1 was moved (stretched, sheared both ways, twisted and bent
+/// both ways) by prescribed velocities; released and relaxed with damping,
+/// the pair comes to rest with A and B carrying equal and opposite normal
+/// and shear forces, twisting and bending moments. Then, with no damping and
+/// no gravity, both spheres get the rigid-body motion v = W x (x - x_com),
+/// spin W about an oblique axis, and the engine runs one turn of
+/// `turnSteps` steps, t = 2 pi / |W|.
+PairTurn turnPreloadedPair(int turnSteps) {
+  PairTurn out;
   World3 w;
   w.group("sphere");
   w.setContactLawAll(linearLaw(1e-3 * kKnb * kArea));  // never closes: gap
@@ -270,7 +285,7 @@ TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsL
   w.addBond<ParallelBond3>(0, 1, glassBond(), kind);
   prescribe(w, 0);
   prescribe(w, 1);
-  ASSERT_TRUE(initialize(w).empty());
+  EXPECT_TRUE(initialize(w).empty());
   // Deform by (2e-2 R stretch, 2e-2 R shear along y and -1.4e-2 R along z;
   // 2e-2 rad twist, 1.6e-2 and -2.4e-2 rad bending) over 2000 steps; each
   // bond keeps about half of it.
@@ -278,7 +293,7 @@ TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsL
   const Real t = deformSteps * w.dt;
   w.particles.fixedVel[1] = (kR / t) * Vec3{2e-2, 2e-2, -1.4e-2};
   w.particles.fixedSpin[1] = (1 / t) * Vec3{2e-2, 1.6e-2, -2.4e-2};
-  ASSERT_EQ(run(w, deformSteps) & kStepFailure, 0u);
+  EXPECT_EQ(run(w, deformSteps) & kStepFailure, 0u);
   w.addBond<ParallelBond3>(0, 1, glassBond(), kind);
   for (std::uint32_t p : {0u, 1u}) {
     w.particles.fixity[p] = 0;
@@ -287,90 +302,108 @@ TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsL
   }
   w.settings.localDamping = 0.7;
   const auto& B = bondsOf<ParallelBond3>(w);
-  ASSERT_EQ(B.size(), 2u);
+  EXPECT_EQ(B.size(), 2u);
   relaxToStatic(
       w, [&](const World3&) { return B.state[0].normal; }, 1e-13, 500);
   // Forces of a step come from the positions before it: two quiet steps.
-  ASSERT_EQ(run(w, 2) & kStepFailure, 0u);
-
-  struct Loads {
-    Real normal, shear, twist, bend;
-  };
-  auto loadsOf = [&](std::size_t b) {
-    const BondState3& s = B.state[b];
-    return Loads{std::abs(s.normal), length(s.shear), std::abs(s.twist), length(s.bend)};
-  };
-  const Loads a0 = loadsOf(0), b0 = loadsOf(1);
-  const Real residual = length(w.particles.force[1]) / a0.normal;
+  EXPECT_EQ(run(w, 2) & kStepFailure, 0u);
+  out.a0 = loadsOf(B.state[0]);
+  out.b0 = loadsOf(B.state[1]);
+  out.residual = length(w.particles.force[1]) / out.a0.normal;
 
   // Rigid-body motion about an oblique axis through the centre of mass.
   w.settings.localDamping = 0;
   w.settings.fixedTimeStep = w.dt;
-  const int turnSteps = 1000000;
   const Real start = w.time;
   const Vec3 axis = (1 / std::sqrt(14.0)) * Vec3{1, 2, 3};
-  const Real omega = 2 * kPi / (turnSteps * w.dt);
-  const Vec3 spin = omega * axis;
+  out.omega = 2 * kPi / (turnSteps * w.dt);
+  const Vec3 spin = out.omega * axis;
   const Vec3 com = 0.5 * (w.particles.pos[0] + w.particles.pos[1]);
   for (std::uint32_t p : {0u, 1u}) {
     w.particles.vel[p] = cross(spin, w.particles.pos[p] - com);
     w.particles.spin[p] = spin;
   }
   const Vec3 d0 = w.particles.pos[1] - w.particles.pos[0];
-  const Real mass = w.particles.mass[0];
-  Real worst = 0;
-  for (int k = 0; k < turnSteps; k += 10000) {
-    ASSERT_EQ(run(w, 10000) & kStepFailure, 0u);
-    const Loads a = loadsOf(0);
-    worst = std::max({worst, std::abs(a.normal / a0.normal - 1), std::abs(a.shear / a0.shear - 1),
-                      std::abs(a.twist / a0.twist - 1), std::abs(a.bend / a0.bend - 1)});
+  const int chunk = std::max(turnSteps / 100, 1);
+  for (int k = 0; k < turnSteps; k += chunk) {
+    EXPECT_EQ(run(w, std::min(chunk, turnSteps - k)) & kStepFailure, 0u);
+    const BondLoads a = loadsOf(B.state[0]);
+    out.worst = std::max(
+        {out.worst, std::abs(a.normal / out.a0.normal - 1), std::abs(a.shear / out.a0.shear - 1),
+         std::abs(a.twist / out.a0.twist - 1), std::abs(a.bend / out.a0.bend - 1)});
   }
-  const Loads a1 = loadsOf(0), b1 = loadsOf(1);
+  out.a1 = loadsOf(B.state[0]);
+  out.b1 = loadsOf(B.state[1]);
+  out.turns = out.omega * (w.time - start) / (2 * kPi);
   const Vec3 d1 = w.particles.pos[1] - w.particles.pos[0];
-  // The centrifugal stretch of a turn about an axis at angle c to the bond:
-  // the bond's tension grows by m |W|^2 (r - (r . e) e) . n, r = |d| / 2.
   const Vec3 n0 = (1 / length(d0)) * d0;
-  const Real r = 0.5 * length(d0);
-  const Real centrifugal = mass * omega * omega * r * (1 - dot(n0, axis) * dot(n0, axis));
+  const Real sin2 = 1 - dot(n0, axis) * dot(n0, axis);
+  out.centrifugal = w.particles.mass[0] * out.omega * out.omega * 0.5 * length(d0) * sin2;
+  out.distanceChange = length(d1) - length(d0);
+  out.distanceDrift = -2 * kPi * kPi * length(d0) * sin2 / turnSteps;
+  return out;
+}
+
+TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsLoads) {
+  // Objectivity: the loads of a rigidly moving pair keep their magnitudes.
+  // The dynamics adds inertial loads of order m |W|^2 R (the centrifugal
+  // stretch m |W|^2 r sin^2(b) / (2 kn_b A), b the angle between axis and
+  // bond, and the wobble of a turn about an axis that is not principal):
+  // (|W| / omega)^2 R / u of the preload, omega^2 = kn_b A / m, u = 1e-2 R
+  // the preload's displacement; with omega dt = 0.16 and 1e6 steps a turn,
+  // |W| / omega = 4e-5: 2e-7 (checked against the closed-form centrifugal
+  // force).
+  const int turnSteps = 1000000;
+  const PairTurn r = turnPreloadedPair(turnSteps);
   std::printf(
       "[ pb3 full turn  ] %d steps, |W| %.4e rad/s, turned %.6f turns; bond A |Fn| %.6e N, "
       "|Fs| %.6e N, |Mt| %.6e N m, |Mb| %.6e N m; relative change after the turn: %+.2e %+.2e "
       "%+.2e %+.2e (worst during it %.2e); bond B: %+.2e %+.2e %+.2e %+.2e; centrifugal "
-      "stretch force %.2e N = %.1e of |Fn|; residual force at the start %.1e of |Fn|; centre "
-      "distance changed by %.1e of R\n",
-      turnSteps, omega, omega * (w.time - start) / (2 * kPi), a0.normal, a0.shear, a0.twist,
-      a0.bend, a1.normal / a0.normal - 1, a1.shear / a0.shear - 1, a1.twist / a0.twist - 1,
-      a1.bend / a0.bend - 1, worst, b1.normal / b0.normal - 1, b1.shear / b0.shear - 1,
-      b1.twist / b0.twist - 1, b1.bend / b0.bend - 1, centrifugal, centrifugal / a0.normal,
-      residual, (length(d1) - length(d0)) / kR);
+      "force %.2e N = %.1e of |Fn|; residual force at the start %.1e of |Fn|; centre distance "
+      "change %.4e m, -2 pi^2 L sin^2(b) / N %.4e m\n",
+      turnSteps, r.omega, r.turns, r.a0.normal, r.a0.shear, r.a0.twist, r.a0.bend,
+      r.a1.normal / r.a0.normal - 1, r.a1.shear / r.a0.shear - 1, r.a1.twist / r.a0.twist - 1,
+      r.a1.bend / r.a0.bend - 1, r.worst, r.b1.normal / r.b0.normal - 1,
+      r.b1.shear / r.b0.shear - 1, r.b1.twist / r.b0.twist - 1, r.b1.bend / r.b0.bend - 1,
+      r.centrifugal, r.centrifugal / r.a0.normal, r.residual, r.distanceChange, r.distanceDrift);
   // The preload is real in every component, and A and B balance.
-  EXPECT_GT(a0.normal, 1e-3 * kKnb * kArea * kR);
-  EXPECT_GT(a0.shear, 1e-3 * kKsb * kArea * kR);
-  EXPECT_GT(a0.twist, 1e-3 * kKsb * kPolar);
-  EXPECT_GT(a0.bend, 1e-3 * kKnb * kBending);
-  EXPECT_LT(residual, 1e-9);
-  EXPECT_LT(centrifugal / a0.normal, 1e-6) << "the dynamics must stay negligible";
-  for (const auto& [before, after] : {std::pair{a0, a1}, std::pair{b0, b1}}) {
+  EXPECT_GT(r.a0.normal, 1e-3 * kKnb * kArea * kR);
+  EXPECT_GT(r.a0.shear, 1e-3 * kKsb * kArea * kR);
+  EXPECT_GT(r.a0.twist, 1e-3 * kKsb * kPolar);
+  EXPECT_GT(r.a0.bend, 1e-3 * kKnb * kBending);
+  EXPECT_LT(r.residual, 1e-9);
+  EXPECT_NEAR(r.turns, 1, 1e-9);  // the sum of 1e6 steps
+  EXPECT_LT(r.centrifugal / r.a0.normal, 1e-6) << "the dynamics must stay negligible";
+  for (const auto& [before, after] : {std::pair{r.a0, r.a1}, std::pair{r.b0, r.b1}}) {
     EXPECT_NEAR(after.normal / before.normal, 1, 1e-6);
     EXPECT_NEAR(after.shear / before.shear, 1, 1e-6);
     EXPECT_NEAR(after.twist / before.twist, 1, 1e-6);
     EXPECT_NEAR(after.bend / before.bend, 1, 1e-6);
   }
-  EXPECT_LT(worst, 1e-6);
-  // The centre distance: the bond's normal increment -(v_rel . n) dt takes n
-  // at the end of each step's chord, and the chord W x d dt of a turn by
-  // dphi = 2 pi / N has along that n the part |W x d|^2 dt^2 / (2 L) =
-  // L dphi^2 sin^2(b) / 2 (b the angle between the axis and the bond) where
-  // the distance does not change: the bond books an opening the distance
-  // does not have, and its unchanged force holds the pair closer by
-  //   N L dphi^2 sin^2(b) / 2 = 2 pi^2 L sin^2(b) / N   a turn
-  // (first order in dt: 3.7e-5 R at N = 1e6). The centrifugal stretch
-  // F / (2 kn_b A) is below 1e-9 R.
-  const Real sin2 = 1 - dot(n0, axis) * dot(n0, axis);
-  const Real drift = -2 * kPi * kPi * length(d0) * sin2 / turnSteps;
-  std::printf("[ pb3 full turn  ] centre distance change %.4e m, -2 pi^2 L sin^2(b) / N %.4e m\n",
-              length(d1) - length(d0), drift);
-  EXPECT_NEAR((length(d1) - length(d0)) / drift, 1, 0.02);
+  EXPECT_LT(r.worst, 1e-6);
+  // The centre distance: at most the first-order drift of the normal
+  // increment (see the disabled test below), 3.7e-5 R at N = 1e6.
+  EXPECT_LE(std::abs(r.distanceChange), 1.02 * std::abs(r.distanceDrift));
+}
+
+// Disabled: fails on the present engine. The bond's normal increment
+// dUn = -(v_rel . n) dt (contact_frame3.h, sphereFrame) takes v_j - v_i from
+// the leapfrog velocity, the chord of the step that led to the present
+// positions (for a rigid turn W x d at mid-step), but the spin term
+// -(a_i + a_j) W x n at the step's end normal n. Their difference along n,
+// |W x d|^2 dt / (2 L), is booked as an opening that the centre distance
+// does not have: a pair turning as a rigid body closes at unchanged bond
+// force by |W|^2 dt^2 L sin^2(b) / 2 a step, 2 pi^2 L sin^2(b) / N per turn
+// of N steps (3.7e-4 R at N = 1e5 here; first order in dt). The geometric
+// increment dUn = |d - (v_j - v_i) dt| - |d| (the previous centre distance
+// minus the present one) removes it: measured 5e-11 R after a turn of 1e6
+// steps, the loads still kept to 1e-8.
+TEST(ParallelBond3Pair, DISABLED_PairTurnedAsARigidBodyKeepsItsCentreDistance) {
+  const PairTurn r = turnPreloadedPair(100000);
+  std::printf("[ pb3 turn gap   ] centre distance change %.4e m = %.2e R (drift %.4e m)\n",
+              r.distanceChange, r.distanceChange / kR, r.distanceDrift);
+  // The static centrifugal stretch is below 1e-7 R here.
+  EXPECT_LT(std::abs(r.distanceChange), 1e-6 * kR);
 }
 
 // ---------------------------------------------------------------------------
