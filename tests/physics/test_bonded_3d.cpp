@@ -382,7 +382,7 @@ TEST(ParallelBond3Pair, PreloadedPairTurnsAFullTurnAboutAnObliqueAxisKeepingItsL
   }
   EXPECT_LT(r.worst, 1e-6);
   // The centre distance: at most the first-order drift of the normal
-  // increment (see the disabled test below), 3.7e-5 R at N = 1e6.
+  // increment (docs/models.md section 7), 3.7e-5 R at N = 1e6.
   EXPECT_LE(std::abs(r.distanceChange), 1.02 * std::abs(r.distanceDrift));
 }
 
