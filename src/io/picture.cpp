@@ -166,17 +166,22 @@ void drawDiscs(cairo_t* cr, const PictureScene& scene, const PictureOptions& opt
                : defaultGroupColor(g);
   };
   // One path per group, so Cairo rasterises thousands of discs in one fill.
+  // In the given order: one path per run of equal groups, or per disc when
+  // outlined (an outline must not show through the discs drawn over it).
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return groupOf(a) < groupOf(b); });
+  if (!opt.keepDiscOrder) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return groupOf(a) < groupOf(b); });
+  }
+  const bool onePerPath = opt.keepDiscOrder && opt.outlines;
   const PictureBox& v = f.view;
   cairo_set_line_width(cr, opt.outlineWidthPx);
   for (std::size_t begin = 0; begin < n;) {
     const std::int32_t g = groupOf(order[begin]);
     std::size_t end = begin;
     cairo_new_path(cr);
-    for (; end < n && groupOf(order[end]) == g; ++end) {
+    for (; end < n && groupOf(order[end]) == g && !(onePerPath && end > begin); ++end) {
       const std::size_t k = order[end];
       const Vec2 p = scene.pos[k];
       const Real r = scene.radius[k];

@@ -87,6 +87,9 @@ struct PictureOptions {
   bool scaleBar = true;         ///< footer band with a 1/2/5 x 10^k um scale bar
   double markerRadiusPx = 2.5;  ///< radius of the marker dots in pixels
   bool outlines = false;        ///< stroke every disc (slower; useful for close-ups)
+  /// Draw the discs in the order given, each over the ones before it (a
+  /// painter's order, e.g. spheres far to near), instead of grouped by colour.
+  bool keepDiscOrder = false;
   Rgb outlineColor{0.1, 0.1, 0.1};
   double outlineWidthPx = 0.5;
   double discAlpha = 1;  ///< opacity of the disc fill, (0, 1]; lower it under a contact network
