@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: MIT
 # Output adapters: world -> history rows, pictures, VTU.
-add_library(debond_report STATIC src/report/world_report.cpp)
+add_library(debond_report STATIC src/report/world_report.cpp src/report/picture3.cpp)
 target_link_libraries(debond_report PUBLIC debond_setup debond_io)
