@@ -101,10 +101,10 @@ struct MaterialDef {
 
 struct GroupDef {
   std::string name;
-  std::string material;               ///< a MaterialDef name
-  std::optional<RegionDef> region;    ///< particles whose centre lies here; none = the rest
-  std::optional<Region3Def> region3;  ///< the same in 3D
-  SourcePos at{}, regionAt{};         ///< the [[group]] entry; its region (the entry when none)
+  std::string material;                 ///< a MaterialDef name
+  std::optional<RegionDef> region;      ///< particles whose centre lies here; none = the rest
+  std::optional<Region3Def> region3{};  ///< the same in 3D
+  SourcePos at{}, regionAt{};           ///< the [[group]] entry; its region (the entry when none)
 
   friend bool operator==(const GroupDef&, const GroupDef&) = default;
 };
@@ -160,9 +160,9 @@ struct BondDef {
 
 /// Particles chosen by group and/or region.
 struct SelectionDef {
-  std::vector<std::string> groups;    ///< empty = all groups
-  std::optional<RegionDef> region;    ///< centre inside; none = anywhere
-  std::optional<Region3Def> region3;  ///< the same in 3D
+  std::vector<std::string> groups;      ///< empty = all groups
+  std::optional<RegionDef> region;      ///< centre inside; none = anywhere
+  std::optional<Region3Def> region3{};  ///< the same in 3D
 
   friend bool operator==(const SelectionDef&, const SelectionDef&) = default;
 };

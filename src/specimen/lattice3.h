@@ -28,7 +28,7 @@ struct Lattice3Params {
   Real radius = 1e-6;  ///< sphere radius R (unit: m), > 0
   /// One lattice centre (unit: m); default the lowest corner of the region's
   /// bounding box plus (R, R, R).
-  std::optional<Vec3> origin;
+  std::optional<Vec3> origin{};
   /// Each centre moved by an offset uniform in [-jitter, jitter] R per axis
   /// (0: off); spheres then overlap or part by up to 2 sqrt(3) jitter R.
   Real jitter = 0;

@@ -270,8 +270,9 @@ TEST(Engine3Grid, CellGridPairsEqualTheBruteForcePairs) {
   grid.particlesNear({0.2, 0.1, 0.1}, {0.4, 0.2, 0.2}, near);
   for (std::uint32_t p = 0; p < pos.size(); ++p) {
     const Vec3 x = pos[p];
-    if (x.x >= 0.2 && x.x <= 0.4 && x.y >= 0.1 && x.y <= 0.2 && x.z >= 0.1 && x.z <= 0.2)
+    if (x.x >= 0.2 && x.x <= 0.4 && x.y >= 0.1 && x.y <= 0.2 && x.z >= 0.1 && x.z <= 0.2) {
       EXPECT_TRUE(std::binary_search(near.begin(), near.end(), p)) << p;
+    }
   }
 }
 
