@@ -85,15 +85,34 @@ inline Real spinAbout(Vec3 n, Vec3 meanSpin, Real dt) {
   return 2 * std::atan(std::tan(0.5 * w * dt) * (dot(meanSpin, n) / w));
 }
 
+/// tan(x), by its series below |x| = 0.01 (the first term left out, 62 x^9 / 2835, is below 3e-18
+/// of the value: under a double's rounding): the half angle of a step's spin is far below that in
+/// every stable run, and the library tangent costs more than the rest of the carry.
+inline Real tanHalfStep(Real x) {
+  if (!(std::abs(x) < 0.01)) return std::tan(x);
+  const Real x2 = x * x;
+  return x * (1 + x2 * (1.0 / 3 + x2 * (2.0 / 15 + x2 * (17.0 / 315))));
+}
+
 /// Fills the frame's tilt (from nOld to f.n) and spin (about f.n by
 /// spinAbout(f.n, meanSpin, dt)). nOld zero: no tilt. Exact for any angle;
 /// robust when nOld == n (no rotation) and when nOld is (nearly)
 /// antiparallel to n (a half turn about an axis normal to nOld, then the
 /// projection).
 inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
-  const Real dphi = spinAbout(f.n, meanSpin, dt);
-  f.spinCos = std::cos(dphi);
-  f.spinSin = std::sin(dphi);
+  // The spin about n of spinAbout() through its half-angle tangent t:
+  // cos = (1 - t^2) / (1 + t^2), sin = 2 t / (1 + t^2), no atan, cos or sin.
+  const Real w2 = lengthSq(meanSpin);
+  if (w2 > 0) {
+    const Real w = std::sqrt(w2);
+    const Real t = tanHalfStep(0.5 * w * dt) * (dot(meanSpin, f.n) / w);
+    const Real inv = 1 / (1 + t * t);
+    f.spinCos = (1 - t * t) * inv;
+    f.spinSin = 2 * t * inv;
+  } else {
+    f.spinCos = 1;
+    f.spinSin = 0;
+  }
   f.tiltAxis = {1, 0, 0};
   f.tiltCos = 1;
   f.tiltSin = 0;
@@ -101,7 +120,7 @@ inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
   const Vec3 axis = cross(nOld, f.n);
   const Real s = length(axis);
   const Real c = dot(nOld, f.n);
-  const Real h = std::hypot(s, c);  // 1 up to round-off; normalises (cos, sin)
+  const Real h = std::sqrt(s * s + c * c);  // 1 up to round-off; normalises (cos, sin)
   // A small tilt takes its axis from the cross product however small (the
   // axis's error times the angle stays at round-off); near a half turn the
   // axis of a tiny cross product is noise, so any normal to nOld serves.
