@@ -20,7 +20,7 @@ namespace debond {
 
 namespace {
 
-void readRule(TableReader& r, const std::vector<std::string>& groups, BondDef& d) {
+void readRule(TableReader& r, const std::vector<std::string>& groups, BondDef& d, int dimension) {
   static const std::vector<std::pair<std::string, std::string>> models =
       bondModelChoices<BondModels>();
   std::vector<std::string> pair;
@@ -36,7 +36,11 @@ void readRule(TableReader& r, const std::vector<std::string>& groups, BondDef& d
   const bool hasModel = r.choice("model", d.model, models, Need::Required);
   // Any model: only pairs whose contact point lies in the region are bonded.
   RegionDef region;
-  if (readRegion(r, "region", region, Need::Optional)) d.region = std::move(region);
+  Region3Def region3;
+  if (dimension == 3 && readRegion3(r, "region", region3, Need::Optional))
+    d.region3 = std::move(region3);
+  else if (dimension == 2 && readRegion(r, "region", region, Need::Optional))
+    d.region = std::move(region);
   // The default label: the group's name within one group, "interface" between two.
   if (r.text("kind", d.kind)) {
     if (d.kind.empty()) r.error("kind", "kind must not be empty");
@@ -61,7 +65,7 @@ void readBonds(TableReader& top, const std::vector<std::string>& groups, Scenari
     TableReader q(r.sink(), entry, path);
     BondDef d;
     d.at = q.position();
-    readRule(q, groups, d);
+    readRule(q, groups, d, s.dimension);
     q.finish();
     if (!d.groupA.empty()) {
       const std::string id = std::min(d.groupA, d.groupB) + "|" + std::max(d.groupA, d.groupB);

@@ -38,6 +38,7 @@ std::string num(Real v) {
 }
 
 std::string vec(Vec2 v) { return fmt::format("[{}, {}]", num(v.x), num(v.y)); }
+std::string vec(Vec3 v) { return fmt::format("[{}, {}, {}]", num(v.x), num(v.y), num(v.z)); }
 
 std::string degrees(Real rad) {
   for (int digits = 1; digits <= 17; ++digits) {
@@ -106,6 +107,36 @@ std::string region(const RegionDef& r) {
   return "{}";
 }
 
+std::string region(const Region3Def& r) {
+  using Shape = Region3Def::Shape;
+  switch (r.shape) {
+    case Shape::Box:
+      return fmt::format("{{ shape = \"box\", min = {}, max = {} }}", vec(r.min), vec(r.max));
+    case Shape::Cylinder:
+      return fmt::format("{{ shape = \"cylinder\", start = {}, end = {}, radius = {} }}",
+                         vec(r.start), vec(r.end), num(r.radius));
+    case Shape::Ellipsoid:
+      return fmt::format("{{ shape = \"ellipsoid\", center = {}, semi_axes = {} }}", vec(r.center),
+                         vec(r.semiAxes));
+    case Shape::HalfSpace:
+      return fmt::format("{{ shape = \"half_space\", point = {}, normal = {} }}", vec(r.point),
+                         vec(r.normal));
+    case Shape::Intersection:
+    case Shape::Union:
+    case Shape::Difference: {
+      std::string parts;
+      for (std::size_t i = 0; i < r.parts.size(); ++i)
+        parts += (i ? ", " : "") + region(r.parts[i]);
+      return fmt::format("{{ shape = \"{}\", parts = [{}] }}",
+                         r.shape == Shape::Intersection ? "intersection"
+                         : r.shape == Shape::Union      ? "union"
+                                                        : "difference",
+                         parts);
+    }
+  }
+  return "{}";
+}
+
 // Appends "key = value  # comment" lines.
 struct Writer {
   std::string out;
@@ -123,12 +154,14 @@ void writeBond(Writer& w, const BondDef& b) {
   w.line("kind", quote(b.kind));
   w.line("model", quote(b.model));
   if (b.region) w.line("region", region(*b.region), "m; contact points inside are bonded");
+  if (b.region3) w.line("region", region(*b.region3), "m; contact points inside are bonded");
   writeBondLawKeys(b.params, [&w](std::string_view key, const std::string& value,
                                   std::string_view unit) { w.line(key, value, unit); });
 }
 
-void writeSpecimen(Writer& w, const SpecimenDef& sp) {
-  static const char* const kKinds[] = {"random", "hexagonal", "square", "file", "csv", "lammps"};
+void writeSpecimen(Writer& w, const SpecimenDef& sp, bool threeD) {
+  static const char* const kKinds[] = {"random", "hexagonal",    "square", "file", "csv",
+                                       "lammps", "simple_cubic", "fcc",    "hcp"};
   w.header("[specimen]");
   w.line("kind", quote(kKinds[static_cast<int>(sp.kind)]));
   static const char* const kReorder[] = {"auto", "always", "never"};
@@ -159,7 +192,7 @@ void writeSpecimen(Writer& w, const SpecimenDef& sp) {
     w.line("max_overlap", num(sp.maxOverlap), "of the smaller radius");
     return;
   }
-  w.line("region", region(sp.region), "m");
+  w.line("region", threeD ? region(sp.region3) : region(sp.region), "m");
   if (sp.kind == SpecimenDef::Kind::Random) {
     w.line("radius_min", num(sp.radiusMin), "m");
     w.line("radius_max", num(sp.radiusMax), "m");
@@ -198,8 +231,10 @@ std::string formatScenario(const ScenarioDef& s) {
   // A saved specimen fixes the thickness, materials, groups and bonds.
   const bool fromFile = s.specimen.kind == SpecimenDef::Kind::File;
   w.header("[world]");
-  if (!fromFile) w.line("thickness", num(s.thickness), "m");
-  w.line("gravity", vec(s.gravity), "m/s^2");
+  const bool threeD = s.dimension == 3;
+  if (threeD) w.line("dimension", "3", "spheres");
+  if (!fromFile && !threeD) w.line("thickness", num(s.thickness), "m");
+  w.line("gravity", threeD ? vec(s.gravity3) : vec(s.gravity), "m/s^2");
   w.line("density_scale", num(s.densityScale));
   w.line("sort_interval", std::to_string(s.sortInterval), "neighbour rebuilds; 0 = never");
   w.header("[world.damping]");
@@ -226,8 +261,9 @@ std::string formatScenario(const ScenarioDef& s) {
     w.line("name", quote(g.name));
     w.line("material", quote(g.material));
     if (g.region) w.line("region", region(*g.region), "m");
+    if (g.region3) w.line("region", region(*g.region3), "m");
   }
-  writeSpecimen(w, s.specimen);
+  writeSpecimen(w, s.specimen, threeD);
 
   if (!fromFile) {
     w.header("[bonds]");
@@ -240,17 +276,64 @@ std::string formatScenario(const ScenarioDef& s) {
     w.line("name", quote(b.name));
     std::string select = "{";
     if (!b.select.groups.empty()) select += " groups = " + stringArray(b.select.groups);
-    if (b.select.region)
-      select +=
-          std::string(b.select.groups.empty() ? "" : ",") + " region = " + region(*b.select.region);
+    const std::string selectRegion = b.select.region    ? region(*b.select.region)
+                                     : b.select.region3 ? region(*b.select.region3)
+                                                        : "";
+    if (!selectRegion.empty())
+      select += std::string(b.select.groups.empty() ? "" : ",") + " region = " + selectRegion;
     w.line("select", select + (select.size() > 1 ? " }" : "}"));
     std::vector<std::string> fix;
     if (b.fixVx) fix.push_back("vx");
     if (b.fixVy) fix.push_back("vy");
+    if (threeD) {
+      if (b.fixVz) fix.push_back("vz");
+      if (b.fixWx) fix.push_back("wx");
+      if (b.fixWy) fix.push_back("wy");
+      if (b.fixSpin) fix.push_back("wz");
+      w.line("fix", stringArray(fix));
+      w.line("velocity", vec(b.velocity3), "m/s");
+      if (b.rampTime > 0) w.line("ramp_time", num(b.rampTime), "s");
+      w.line("spin", vec(b.spin3), "rad/s");
+      continue;
+    }
     if (b.fixSpin) fix.push_back("spin");
     w.line("fix", stringArray(fix));
     writeVelocity(w, b.velocity, b.velocityTable, b.rampTime);
     w.line("spin", num(b.spin), "rad/s");
+  }
+  static const char* const kWallKinds[] = {"plane", "rectangle", "polygons"};
+  for (const Wall3Def& wall : s.walls3) {
+    w.header("[[wall]]");
+    w.line("name", quote(wall.name));
+    w.line("kind", quote(kWallKinds[static_cast<int>(wall.kind)]));
+    switch (wall.kind) {
+      case Wall3Def::Kind::Plane:
+        w.line("point", vec(wall.point), "m");
+        w.line("normal", vec(wall.normal), "unit, out of the solid side");
+        break;
+      case Wall3Def::Kind::Rectangle:
+        w.line("center", vec(wall.point), "m");
+        w.line("normal", vec(wall.normal), "unit, out of the solid side");
+        w.line("half_a", vec(wall.halfA), "m");
+        w.line("half_b", vec(wall.halfB), "m");
+        break;
+      case Wall3Def::Kind::Polygons: {
+        std::string facets = "[";
+        for (std::size_t f = 0; f < wall.facets.size(); ++f) {
+          facets += f ? ", [" : "[";
+          for (std::size_t i = 0; i < wall.facets[f].size(); ++i)
+            facets += (i ? ", " : "") + vec(wall.facets[f][i]);
+          facets += "]";
+        }
+        w.line("facets", facets + "]", "m");
+        break;
+      }
+    }
+    w.line("velocity", vec(wall.velocity), "m/s");
+    w.line("stiffness", num(wall.stiffness), "N/m; 0 = stiffness_factor x stiffest contact");
+    w.line("stiffness_factor", num(wall.stiffnessFactor));
+    w.line("stiffness_ratio", num(wall.stiffnessRatio));
+    w.line("friction", num(wall.friction));
   }
   for (const WallDef& wall : s.walls) {
     w.header("[[wall]]");
@@ -277,18 +360,20 @@ std::string formatScenario(const ScenarioDef& s) {
   }
 
   const BladeDef& b = s.blade;
-  w.header("[blade]");
-  w.line("enabled", b.enabled ? "true" : "false");
-  w.line("style", quote(b.style));
-  w.line("face_angle_deg", degrees(b.faceAngle), "deg");
-  w.line("wedge_angle_deg", degrees(b.wedgeAngle), "deg");
-  w.line("tip_gap", num(b.tipGap), "m");
-  w.line("height", num(b.height), "m; 0 = to the droplet top");
-  w.line("clearance", num(b.clearance), "m");
-  w.line("velocity", num(b.velocity), "m/s");
-  w.line("travel", num(b.travel), "m");
-  w.line("stiffness_factor", num(b.stiffnessFactor));
-  w.line("friction", num(b.friction));
+  if (!threeD) {
+    w.header("[blade]");
+    w.line("enabled", b.enabled ? "true" : "false");
+    w.line("style", quote(b.style));
+    w.line("face_angle_deg", degrees(b.faceAngle), "deg");
+    w.line("wedge_angle_deg", degrees(b.wedgeAngle), "deg");
+    w.line("tip_gap", num(b.tipGap), "m");
+    w.line("height", num(b.height), "m; 0 = to the droplet top");
+    w.line("clearance", num(b.clearance), "m");
+    w.line("velocity", num(b.velocity), "m/s");
+    w.line("travel", num(b.travel), "m");
+    w.line("stiffness_factor", num(b.stiffnessFactor));
+    w.line("friction", num(b.friction));
+  }
 
   if (!s.loading.source.empty()) {
     w.header("[loading]");

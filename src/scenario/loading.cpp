@@ -2,13 +2,16 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // The loading sections of a scenario: [[boundary]] (fixity and prescribed
-// velocities on a selection of particles), [[wall]] (rigid polylines) and
-// [blade] (the microbond vise, docs/virtual-tests.md section 6). A prescribed value
-// for a component that is not fixed is an error, not silently ignored.
+// velocities on a selection of particles), [[wall]] (rigid polylines; in 3D
+// planes, rectangles and convex polygons) and [blade] (the microbond vise,
+// docs/virtual-tests.md section 6). A prescribed value for a component that
+// is not fixed is an error, not silently ignored.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 #include "scenario/sections.h"
 
@@ -19,7 +22,8 @@ namespace {
 void readVelocity(TableReader& r, Vec2& velocity, std::vector<VelocityPoint>& table,
                   Real& rampTime);
 
-void readSelection(TableReader& r, const std::vector<std::string>& groups, SelectionDef& sel) {
+void readSelection(TableReader& r, const std::vector<std::string>& groups, SelectionDef& sel,
+                   int dimension) {
   const toml::table* t = r.subtable("select", Need::Required);
   if (!t) return;
   TableReader q(r.sink(), *t, r.keyPath("select"));
@@ -27,32 +31,96 @@ void readSelection(TableReader& r, const std::vector<std::string>& groups, Selec
   if (q.stringList("groups", names) && checkNames(q, "groups", names, groups, "group", false))
     sel.groups = std::move(names);
   RegionDef region;
-  if (readRegion(q, "region", region, Need::Optional)) sel.region = std::move(region);
+  Region3Def region3;
+  if (dimension == 3 && readRegion3(q, "region", region3, Need::Optional))
+    sel.region3 = std::move(region3);
+  else if (dimension == 2 && readRegion(q, "region", region, Need::Optional))
+    sel.region = std::move(region);
   q.finish();
+}
+
+// `fix`: a non-empty list of distinct components, each one of `components`;
+// a component of the other dimension is named as such.
+bool readFix(TableReader& r, std::vector<std::string>& fix, int dimension) {
+  if (!r.stringList("fix", fix, Need::Required)) return false;
+  const std::vector<std::string> components =
+      dimension == 3 ? std::vector<std::string>{"vx", "vy", "vz", "wx", "wy", "wz"}
+                     : std::vector<std::string>{"vx", "vy", "spin"};
+  const std::vector<std::string> others = dimension == 3
+                                              ? std::vector<std::string>{"spin"}
+                                              : std::vector<std::string>{"vz", "wx", "wy", "wz"};
+  if (fix.empty())
+    r.error("fix",
+            fmt::format("fix is empty: name at least one of '{}'", fmt::join(components, "', '")));
+  for (std::size_t i = 0; i < fix.size(); ++i) {
+    const toml::node& element = *r.table().get("fix")->as_array()->get(i);
+    const std::string& c = fix[i];
+    if (std::find(components.begin(), components.end(), c) == components.end())
+      r.sink().add(
+          element.source(), indexPath(r.keyPath("fix"), i),
+          TableReader::badChoiceMessage(c, components) +
+              (std::find(others.begin(), others.end(), c) == others.end() ? ""
+               : dimension == 3 ? " (in 3D the spin has three components: 'wx', 'wy', 'wz')"
+                                : fmt::format(" ('{}' is a component of a 3D scenario, "
+                                              "world.dimension = 3)",
+                                              c)));
+    else if (std::find(fix.begin(), fix.begin() + static_cast<std::ptrdiff_t>(i), c) !=
+             fix.begin() + static_cast<std::ptrdiff_t>(i))
+      r.sink().add(element.source(), indexPath(r.keyPath("fix"), i),
+                   fmt::format("'{}' is listed twice", c));
+  }
+  return true;
+}
+
+bool fixes(const std::vector<std::string>& fix, std::string_view c) {
+  return std::find(fix.begin(), fix.end(), c) != fix.end();
+}
+
+std::string vecText(Vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+
+// A boundary of a 3D scenario: three velocity and three spin components.
+void readBoundary3(TableReader& r, const std::vector<std::string>& groups, BoundaryDef& b) {
+  r.text("name", b.name);
+  b.at = r.position("select");
+  readSelection(r, groups, b.select, 3);
+  r.notHere("velocity_table",
+            "in a 3D scenario (world.dimension = 3) yet: give velocity, "
+            "and ramp_time to start from rest");
+  std::vector<std::string> fix;
+  if (!readFix(r, fix, 3)) {
+    for (const char* key : {"velocity", "spin", "ramp_time"}) r.node(key);
+    return;
+  }
+  b.fixVx = fixes(fix, "vx");
+  b.fixVy = fixes(fix, "vy");
+  b.fixVz = fixes(fix, "vz");
+  b.fixWx = fixes(fix, "wx");
+  b.fixWy = fixes(fix, "wy");
+  b.fixSpin = fixes(fix, "wz");
+  if (r.vec3("velocity", b.velocity3, quantity::kVelocity) &&
+      ((b.velocity3.x != 0 && !b.fixVx) || (b.velocity3.y != 0 && !b.fixVy) ||
+       (b.velocity3.z != 0 && !b.fixVz)))
+    r.error("velocity", fmt::format("velocity {} prescribes a component that is not fixed; add it "
+                                    "to 'fix' ('vx', 'vy', 'vz') or set it to 0",
+                                    vecText(b.velocity3)));
+  r.real("ramp_time", b.rampTime, quantity::kTime, Bounds::positive());
+  if (r.vec3("spin", b.spin3, quantity::kAngularVelocity) &&
+      ((b.spin3.x != 0 && !b.fixWx) || (b.spin3.y != 0 && !b.fixWy) ||
+       (b.spin3.z != 0 && !b.fixSpin)))
+    r.error("spin", fmt::format("spin {} prescribes a component that is not fixed; add it to "
+                                "'fix' ('wx', 'wy', 'wz') or set it to 0",
+                                vecText(b.spin3)));
 }
 
 void readBoundary(TableReader& r, const std::vector<std::string>& groups, BoundaryDef& b) {
   r.text("name", b.name);
   b.at = r.position("select");
-  readSelection(r, groups, b.select);
+  readSelection(r, groups, b.select, 2);
   std::vector<std::string> fix;
-  if (r.stringList("fix", fix, Need::Required)) {
-    const std::vector<std::string> components = {"vx", "vy", "spin"};
-    if (fix.empty()) r.error("fix", "fix is empty: name at least one of 'vx', 'vy', 'spin'");
-    for (std::size_t i = 0; i < fix.size(); ++i) {
-      const toml::node& element = *r.table().get("fix")->as_array()->get(i);
-      const std::string& c = fix[i];
-      if (std::find(components.begin(), components.end(), c) == components.end())
-        r.sink().add(element.source(), indexPath(r.keyPath("fix"), i),
-                     TableReader::badChoiceMessage(c, components));
-      else if (std::find(fix.begin(), fix.begin() + static_cast<std::ptrdiff_t>(i), c) !=
-               fix.begin() + static_cast<std::ptrdiff_t>(i))
-        r.sink().add(element.source(), indexPath(r.keyPath("fix"), i),
-                     fmt::format("'{}' is listed twice", c));
-    }
-    b.fixVx = std::find(fix.begin(), fix.end(), "vx") != fix.end();
-    b.fixVy = std::find(fix.begin(), fix.end(), "vy") != fix.end();
-    b.fixSpin = std::find(fix.begin(), fix.end(), "spin") != fix.end();
+  if (readFix(r, fix, 2)) {
+    b.fixVx = fixes(fix, "vx");
+    b.fixVy = fixes(fix, "vy");
+    b.fixSpin = fixes(fix, "spin");
     readVelocity(r, b.velocity, b.velocityTable, b.rampTime);
     if ((b.velocity.x != 0 && !b.fixVx) || (b.velocity.y != 0 && !b.fixVy))
       r.error("velocity", fmt::format("velocity [{}, {}] prescribes a component that is not "
@@ -221,6 +289,115 @@ void checkWallName(TableReader& q, const std::string& name) {
     q.error("name", "wall name 'blade' is reserved for the [blade]");
 }
 
+// A convex polygon's vertices: an array of [x, y, z] points (lengths), at least three.
+bool readFacets(TableReader& r, std::vector<std::vector<Vec3>>& out) {
+  const toml::array* a = r.array("facets", Need::Required);
+  if (!a) return false;
+  std::vector<std::vector<Vec3>> facets;
+  bool ok = true;
+  for (std::size_t f = 0; f < a->size(); ++f) {
+    const toml::node& fn = *a->get(f);
+    const std::string path = indexPath(r.keyPath("facets"), f);
+    const auto* pts = fn.as_array();
+    if (!pts || pts->size() < 3) {
+      r.sink().add(fn.source(), path,
+                   fmt::format("expected a polygon [[x, y, z], ...] of at least 3 points, got {}",
+                               pts ? fmt::format("{} points", pts->size()) : typeName(fn)));
+      ok = false;
+      continue;
+    }
+    std::vector<Vec3> facet;
+    for (std::size_t i = 0; i < pts->size(); ++i) {
+      const toml::node& p = *pts->get(i);
+      const auto* xyz = p.as_array();
+      if (!xyz || xyz->size() != 3) {
+        r.sink().add(p.source(), indexPath(path, i),
+                     fmt::format("expected a point [x, y, z] (3 components), got {}",
+                                 xyz ? fmt::format("{} elements", xyz->size()) : typeName(p)));
+        ok = false;
+        continue;
+      }
+      Vec3 v;
+      std::string message;
+      if (!toReal(*xyz->get(0), quantity::kLength, v.x, message) ||
+          !toReal(*xyz->get(1), quantity::kLength, v.y, message) ||
+          !toReal(*xyz->get(2), quantity::kLength, v.z, message)) {
+        r.sink().add(p.source(), indexPath(path, i), message);
+        ok = false;
+        continue;
+      }
+      facet.push_back(v);
+    }
+    facets.push_back(std::move(facet));
+  }
+  if (ok && facets.empty()) {
+    r.error("facets", "facets is empty: give at least one polygon");
+    ok = false;
+  }
+  if (ok) out = std::move(facets);
+  return ok;
+}
+
+// A wall of a 3D scenario: a plane, a rectangle or convex polygons.
+void readWall3(TableReader& q, Wall3Def& w) {
+  using Kind = Wall3Def::Kind;
+  const std::vector<std::pair<std::string, Kind>> kinds = {
+      {"plane", Kind::Plane}, {"rectangle", Kind::Rectangle}, {"polygons", Kind::Polygons}};
+  q.notHere("points",
+            "in a 3D scenario (world.dimension = 3): a 2D polyline; give kind = \"plane\", "
+            "\"rectangle\" or \"polygons\"");
+  for (const char* k : {"velocity_table", "servo"})
+    q.notHere(k, "in a 3D scenario (world.dimension = 3) yet");
+  q.notHere("ramp_time", "in a 3D scenario (world.dimension = 3) yet");
+  const bool hasKind = q.choice("kind", w.kind, kinds, Need::Required);
+  std::string kindName;
+  for (const auto& [name, k] : kinds)
+    if (k == w.kind) kindName = name;
+  const std::string notHere = fmt::format("to wall kind '{}'", kindName);
+  if (!hasKind) {
+    for (const char* k : {"point", "center", "normal", "half_a", "half_b", "facets"}) q.node(k);
+  } else if (w.kind == Kind::Plane) {
+    q.vec3("point", w.point, quantity::kLength, Need::Required);
+    readUnitNormal(q, "normal", w.normal);
+    for (const char* k : {"center", "half_a", "half_b"})
+      q.notHere(k, notHere + " (it is a key of kind 'rectangle')");
+    q.notHere("facets", notHere + " (it is a key of kind 'polygons')");
+  } else if (w.kind == Kind::Rectangle) {
+    const bool centre = q.vec3("center", w.point, quantity::kLength, Need::Required);
+    const bool normal = readUnitNormal(q, "normal", w.normal);
+    const bool a = q.vec3("half_a", w.halfA, quantity::kLength, Need::Required);
+    const bool b = q.vec3("half_b", w.halfB, quantity::kLength, Need::Required);
+    (void)centre;
+    // In its plane and at right angles: relative to the edges' lengths, a
+    // rounding error of the given numbers passes, a tilt does not.
+    constexpr Real kTolerance = 1e-9;
+    for (const auto& [key, v, ok] :
+         {std::tuple{"half_a", w.halfA, a}, std::tuple{"half_b", w.halfB, b}}) {
+      if (!ok) continue;
+      if (!(length(v) > 0))
+        q.error(key, fmt::format("{} {} is zero: the rectangle has no extent", key, vecText(v)));
+      else if (normal && std::abs(dot(v, w.normal)) > kTolerance * length(v))
+        q.error(key, fmt::format("{} {} is not perpendicular to the normal {}: half_a and half_b "
+                                 "lie in the rectangle's plane",
+                                 key, vecText(v), vecText(w.normal)));
+    }
+    if (a && b && length(w.halfA) > 0 && length(w.halfB) > 0 &&
+        std::abs(dot(w.halfA, w.halfB)) > kTolerance * length(w.halfA) * length(w.halfB))
+      q.error("half_b", fmt::format("half_b {} is not perpendicular to half_a {}: a rectangle's "
+                                    "edges meet at right angles",
+                                    vecText(w.halfB), vecText(w.halfA)));
+    q.notHere("point", notHere + " (it is a key of kind 'plane'; a rectangle has a center)");
+    q.notHere("facets", notHere + " (it is a key of kind 'polygons')");
+  } else {
+    readFacets(q, w.facets);
+    q.notHere("point", notHere + " (it is a key of kind 'plane')");
+    q.notHere("normal", notHere + " (each polygon's winding gives its normal)");
+    for (const char* k : {"center", "half_a", "half_b"})
+      q.notHere(k, notHere + " (it is a key of kind 'rectangle')");
+  }
+  q.vec3("velocity", w.velocity, quantity::kVelocity);
+}
+
 }  // namespace
 
 void readBoundaries(TableReader& r, const std::vector<std::string>& groups, ScenarioDef& s) {
@@ -229,7 +406,10 @@ void readBoundaries(TableReader& r, const std::vector<std::string>& groups, Scen
     TableReader q(r.sink(), t, path);
     BoundaryDef b;
     b.name = fmt::format("boundary{}", s.boundaries.size());
-    readBoundary(q, groups, b);
+    if (s.dimension == 3)
+      readBoundary3(q, groups, b);
+    else
+      readBoundary(q, groups, b);
     if (q.has("name")) uniqueName(q, seen, b.name, "boundary");
     q.finish();
     s.boundaries.push_back(std::move(b));
@@ -240,6 +420,21 @@ void readWalls(TableReader& r, ScenarioDef& s) {
   std::vector<std::pair<std::string, const toml::node*>> seen;
   forEachEntry(r, "wall", [&](const toml::table& t, const std::string& path) {
     TableReader q(r.sink(), t, path);
+    if (s.dimension == 3) {
+      Wall3Def w;
+      w.at = q.position();
+      w.name = fmt::format("wall{}", s.walls3.size() + 1);
+      if (q.text("name", w.name)) checkWallName(q, w.name);
+      if (q.has("name")) uniqueName(q, seen, w.name, "wall");
+      readWall3(q, w);
+      q.real("stiffness", w.stiffness, quantity::kStiffness, Bounds::nonNegative());
+      q.real("stiffness_factor", w.stiffnessFactor, quantity::kNumber, Bounds::positive());
+      q.real("stiffness_ratio", w.stiffnessRatio, quantity::kNumber, Bounds::positive());
+      q.real("friction", w.friction, quantity::kNumber, Bounds::range(0, 10, false, false));
+      q.finish();
+      s.walls3.push_back(std::move(w));
+      return;
+    }
     WallDef w;
     w.name = fmt::format("wall{}", s.walls.size() + 1);
     if (q.text("name", w.name)) checkWallName(q, w.name);
@@ -295,7 +490,9 @@ void readLoading(TableReader& r, ScenarioDef& s) {
     if (source == "blade") {
       if (!s.blade.enabled) q.error("source", "source = \"blade\" but the scenario has no [blade]");
     } else if (colon != std::string::npos && (kind == "wall" || kind == "boundary")) {
-      defined = kind == "wall" ? names(s.walls) : names(s.boundaries);
+      defined = kind == "boundary" ? names(s.boundaries)
+                : s.dimension == 3 ? names(s.walls3)
+                                   : names(s.walls);
       if (std::find(defined.begin(), defined.end(), name) == defined.end())
         q.error(
             "source",

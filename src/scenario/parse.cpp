@@ -104,15 +104,39 @@ void noEffectWithFile(TableReader& r, std::string_view key) {
                            r.keyPath(key)));
 }
 
+// world.dimension, read before everything else: regions, vectors and
+// specimen kinds depend on it. An invalid value is reported here and the
+// scenario read as 2D.
+int readDimension(TableReader& top, DiagnosticSink& sink) {
+  const toml::table* t = top.table().get_as<toml::table>("world");
+  if (!t || !t->contains("dimension")) return 2;
+  TableReader r(sink, *t, "world");
+  std::int64_t d = 2;
+  if (!r.integer("dimension", d, Bounds::any())) return 2;
+  if (d != 2 && d != 3) {
+    r.error("dimension",
+            fmt::format("world.dimension must be 2 (discs) or 3 (spheres), got {}", d));
+    return 2;
+  }
+  return static_cast<int>(d);
+}
+
 void readWorld(TableReader& top, ScenarioDef& s, bool fromFile) {
   const toml::table* t = top.subtable("world");
   if (!t) return;
   TableReader r(top.sink(), *t, "world");
-  if (fromFile)
-    noEffectWithFile(r, "thickness");
-  else
-    r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
-  r.vec2("gravity", s.gravity, quantity::kAcceleration);
+  r.node("dimension");  // read by readDimension
+  if (s.dimension == 3) {
+    if (r.node("thickness"))
+      r.error("thickness", "world.thickness does not apply in 3D: spheres have no thickness");
+    r.vec3("gravity", s.gravity3, quantity::kAcceleration);
+  } else {
+    if (fromFile)
+      noEffectWithFile(r, "thickness");
+    else
+      r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
+    r.vec2("gravity", s.gravity, quantity::kAcceleration);
+  }
   r.real("density_scale", s.densityScale, quantity::kNumber, Bounds::positive());
   r.integer("sort_interval", s.sortInterval);
   if (const toml::table* d = r.subtable("damping")) {
@@ -203,11 +227,14 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
     if (q.text("material", g.material, Need::Required))
       checkNames(q, "material", {g.material}, materials, "material", false);
     RegionDef region;
+    Region3Def region3;
     if (fromCsv)
       q.notHere("region",
                 "with specimen.kind = \"csv\" or \"lammps\" (the particle list gives each "
                 "particle's group)");
-    else if (readRegion(q, "region", region, Need::Optional))
+    else if (s.dimension == 3 && readRegion3(q, "region", region3, Need::Optional))
+      g.region3 = std::move(region3);
+    else if (s.dimension == 2 && readRegion(q, "region", region, Need::Optional))
       g.region = std::move(region);
     if (!q.has("region") && !fromCsv) {
       if (rest)
@@ -224,6 +251,133 @@ void readGroups(TableReader& top, ScenarioDef& s, const std::vector<std::string>
     top.error("group", "no [[group]] is defined; a scenario needs at least one");
 }
 
+// A file of the specimen, relative to the scenario file that gives the key;
+// stored absolute, so that formatScenario's output means the same file
+// wherever it is written.
+void readSpecimenPath(TableReader& r, const char* key, std::string& out, Need need,
+                      std::string_view what) {
+  const bool given = r.text(key, out, need);
+  if (given && out.empty()) {
+    r.error(key, fmt::format("specimen.{} is empty: name {}", key, what));
+  } else if (given) {
+    const toml::source_region& src = r.table().get(key)->source();
+    fs::path p(out);
+    if (p.is_relative() && src.path && *src.path != kCommandLine)
+      p = fs::path(*src.path).parent_path() / p;
+    std::error_code ec;
+    p = fs::absolute(p, ec).lexically_normal();
+    out = p.string();
+    const fs::file_status status = fs::status(p, ec);
+    if (status.type() == fs::file_type::not_found)
+      r.error(key, fmt::format("specimen file '{}' does not exist", out));
+    else if (!fs::is_regular_file(status))
+      r.error(key, fmt::format("specimen file '{}' is not a regular file; {} is a plain file", out,
+                               what));
+  }
+}
+
+// The specimen kinds of each dimension, for the message on a kind of the other one.
+const std::vector<std::string> kKinds2 = {"random", "hexagonal", "square", "file", "csv", "lammps"};
+const std::vector<std::string> kKinds3 = {"random", "simple_cubic", "fcc", "hcp", "file"};
+
+// False (with the error) when specimen.kind names a kind of the other dimension only.
+bool kindOfThisDimension(TableReader& r, int dimension) {
+  const toml::node* n = r.table().get("kind");
+  const auto name = n ? n->value_exact<std::string>() : std::nullopt;
+  if (!name) return true;
+  const std::vector<std::string>& here = dimension == 3 ? kKinds3 : kKinds2;
+  const std::vector<std::string>& there = dimension == 3 ? kKinds2 : kKinds3;
+  if (std::find(here.begin(), here.end(), *name) != here.end() ||
+      std::find(there.begin(), there.end(), *name) == there.end())
+    return true;
+  r.node("kind");
+  std::string list;
+  for (std::size_t i = 0; i < here.size(); ++i)
+    list += fmt::format("{}'{}'", i == 0 ? "" : i + 1 == here.size() ? " or " : ", ", here[i]);
+  r.error("kind", dimension == 3
+                      ? fmt::format("specimen kind '{}' is a 2D kind; a 3D scenario "
+                                    "(world.dimension = 3) takes {}",
+                                    *name, list)
+                      : fmt::format("specimen kind '{}' is a 3D kind (world.dimension = 3); a 2D "
+                                    "scenario takes {}",
+                                    *name, list));
+  return false;
+}
+
+// [specimen] of a 3D scenario: a sphere packing, a lattice of spheres, or a
+// saved sphere world (whose dimension the world file checks at load).
+void readSpecimen3(TableReader& top, SpecimenDef& sp) {
+  const toml::table* t = top.subtable("specimen", Need::Required);
+  if (!t) return;
+  TableReader r(top.sink(), *t, "specimen");
+  sp.at = r.position();
+  sp.regionAt = r.position("region");
+  sp.fileAt = r.position("file");
+  sp.porosity = 0.38;  // the 3D default
+  using Kind = SpecimenDef::Kind;
+  const std::vector<std::pair<std::string, Kind>> kinds = {{"random", Kind::Random},
+                                                           {"simple_cubic", Kind::SimpleCubic},
+                                                           {"fcc", Kind::Fcc},
+                                                           {"hcp", Kind::Hcp},
+                                                           {"file", Kind::File}};
+  const bool hasKind =
+      kindOfThisDimension(r, 3) && r.choice("kind", sp.kind, kinds, Need::Required);
+  if (!hasKind) {
+    // Without a valid kind the other keys cannot be judged; accept them quietly.
+    for (const auto& [key, value] : *t) r.node(key.str());
+    r.finish();
+    return;
+  }
+  const bool random = sp.kind == Kind::Random;
+  const bool lattice = sp.kind == Kind::SimpleCubic || sp.kind == Kind::Fcc || sp.kind == Kind::Hcp;
+  const bool file = sp.kind == Kind::File;
+  std::string kindName;
+  for (const auto& [name, k] : kinds)
+    if (k == sp.kind) kindName = name;
+  const std::string notHere = fmt::format("to specimen kind '{}'", kindName);
+  if (random || lattice)
+    readRegion3(r, "region", sp.region3, Need::Required);
+  else
+    r.notHere("region", notHere + " (the file gives the geometry)");
+  if (random) {
+    const bool lo = r.real("radius_min", sp.radiusMin, quantity::kLength, Bounds::positive()) ||
+                    !r.has("radius_min");
+    const bool hi = r.real("radius_max", sp.radiusMax, quantity::kLength, Bounds::positive()) ||
+                    !r.has("radius_max");
+    if (lo && hi && sp.radiusMin > sp.radiusMax)
+      r.error(r.has("radius_min") ? "radius_min" : "radius_max",
+              fmt::format("radius_min ({} m) is larger than radius_max ({} m)", sp.radiusMin,
+                          sp.radiusMax));
+    // The sphere packer's range (SpherePackParams::validate).
+    r.real("porosity", sp.porosity, quantity::kNumber, Bounds::range(0.35, 0.7, false, false));
+    std::int64_t seed = static_cast<std::int64_t>(sp.seed);
+    if (r.integer("seed", seed, Bounds::nonNegative())) sp.seed = static_cast<std::uint64_t>(seed);
+  } else {
+    for (const char* k : {"radius_min", "radius_max", "porosity", "seed"})
+      r.notHere(k, notHere + " (it is a key of kind 'random')");
+  }
+  if (lattice)
+    r.real("radius", sp.radius, quantity::kLength, Bounds::positive(), Need::Required);
+  else
+    r.notHere("radius", notHere + " (it is a key of kinds 'simple_cubic', 'fcc' and 'hcp')");
+  if (file) {
+    readSpecimenPath(r, "file", sp.file, Need::Required, "a saved world (.dbw)");
+    using Reorder = SpecimenDef::Reorder;
+    r.choice("reorder", sp.reorder,
+             std::vector<std::pair<std::string, Reorder>>{
+                 {"auto", Reorder::Auto}, {"always", Reorder::Always}, {"never", Reorder::Never}},
+             Need::Optional);
+  } else {
+    r.notHere("file", notHere + " (it is a key of kind 'file')");
+    r.notHere("reorder", notHere + " (it is a key of kind 'file')");
+  }
+  for (const char* k : {"particles", "bonds", "max_overlap", "data", "atom_types", "bond_types"})
+    r.notHere(k,
+              "in a 3D scenario (world.dimension = 3): it is a key of the 2D kinds 'csv' and "
+              "'lammps'");
+  r.finish();
+}
+
 void readSpecimen(TableReader& top, SpecimenDef& sp) {
   const toml::table* t = top.subtable("specimen", Need::Required);
   if (!t) return;
@@ -236,7 +390,8 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
       {"random", Kind::Random}, {"hexagonal", Kind::Hexagonal},
       {"square", Kind::Square}, {"file", Kind::File},
       {"csv", Kind::Csv},       {"lammps", Kind::Lammps}};
-  const bool hasKind = r.choice("kind", sp.kind, kinds, Need::Required);
+  const bool hasKind =
+      kindOfThisDimension(r, 2) && r.choice("kind", sp.kind, kinds, Need::Required);
   const bool random = !hasKind || sp.kind == Kind::Random;
   const bool lattice = !hasKind || sp.kind == Kind::Hexagonal || sp.kind == Kind::Square;
   const bool file = !hasKind || sp.kind == Kind::File;
@@ -275,28 +430,8 @@ void readSpecimen(TableReader& top, SpecimenDef& sp) {
            hasKind ? Need::Required : Need::Optional);
   else
     r.notHere("radius", notHere + " (it is a key of kinds 'hexagonal' and 'square')");
-  // A file of the specimen, relative to the scenario file that gives the key;
-  // stored absolute, so that formatScenario's output means the same file
-  // wherever it is written.
   auto path = [&](const char* key, std::string& out, Need need, std::string_view what) {
-    const bool given = r.text(key, out, hasKind ? need : Need::Optional);
-    if (given && out.empty()) {
-      r.error(key, fmt::format("specimen.{} is empty: name {}", key, what));
-    } else if (given) {
-      const toml::source_region& src = r.table().get(key)->source();
-      fs::path p(out);
-      if (p.is_relative() && src.path && *src.path != kCommandLine)
-        p = fs::path(*src.path).parent_path() / p;
-      std::error_code ec;
-      p = fs::absolute(p, ec).lexically_normal();
-      out = p.string();
-      const fs::file_status status = fs::status(p, ec);
-      if (status.type() == fs::file_type::not_found)
-        r.error(key, fmt::format("specimen file '{}' does not exist", out));
-      else if (!fs::is_regular_file(status))
-        r.error(key, fmt::format("specimen file '{}' is not a regular file; {} is a plain file",
-                                 out, what));
-    }
+    readSpecimenPath(r, key, out, hasKind ? need : Need::Optional, what);
   };
   if (file)
     path("file", sp.file, Need::Required, "a saved specimen (.dbw)");
@@ -404,9 +539,14 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
   r.choice(
       "type", s.type,
       {{"generic", "generic"}, {"tension", "tension"}, {"microbond", "microbond"}, {"dcb", "dcb"}});
-  // The specimen first: a saved one (kind "file") brings its own particles,
+  // The dimension first: it decides the shapes, vectors and kinds below.
+  s.dimension = readDimension(r, sink);
+  // Then the specimen: a saved one (kind "file") brings its own particles,
   // materials, groups, bonds and thickness, and the scenario may not give them.
-  readSpecimen(r, s.specimen);
+  if (s.dimension == 3)
+    readSpecimen3(r, s.specimen);
+  else
+    readSpecimen(r, s.specimen);
   const toml::table* specimen = root.get_as<toml::table>("specimen");
   const toml::node* kind = specimen ? specimen->get("kind") : nullptr;
   const bool fromFile = kind && kind->value_exact<std::string>() == "file";
@@ -425,7 +565,10 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
     readBoundaries(r, groups, s);
   }
   readWalls(r, s);
-  readBlade(r, s.blade);
+  if (s.dimension == 3 && r.node("blade"))
+    r.error("blade", "[blade] is not available in 3D yet (world.dimension = 3); use [[wall]]s");
+  else
+    readBlade(r, s.blade);
   readLoading(r, s);
   const bool bladeLoads =
       s.blade.enabled && (s.loading.source.empty() || s.loading.source == "blade");

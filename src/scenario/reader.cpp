@@ -197,26 +197,47 @@ bool TableReader::text(std::string_view key, std::string& out, Need need) {
   return true;
 }
 
-bool TableReader::vec2(std::string_view key, Vec2& out, const QuantityKind& kind, Need need) {
+bool TableReader::vector(std::string_view key, Real* out, std::size_t count,
+                         const QuantityKind& kind, Need need) {
   const toml::node* n = need == Need::Required ? (require(key) ? node(key) : nullptr) : node(key);
   if (!n) return false;
   const auto* a = n->as_array();
-  if (!a || a->size() != 2) {
-    error(key, fmt::format("expected [x, y] ({} each), got {}", kind.name,
-                           a ? fmt::format("{} elements", a->size()) : typeName(*n)));
+  if (!a || a->size() != count) {
+    // A vector of the other dimension is most likely a scenario of the other dimension.
+    const bool other = a && a->size() == (count == 2 ? 3 : 2);
+    error(key, fmt::format("expected {} ({} components, {} each), got {}{}",
+                           count == 2 ? "[x, y]" : "[x, y, z]", count, kind.name,
+                           a ? fmt::format("{} elements", a->size()) : typeName(*n),
+                           !other       ? ""
+                           : count == 2 ? " (3 components are for world.dimension = 3)"
+                                        : " (a 3D scenario, world.dimension = 3, takes 3)"));
     return false;
   }
-  Real xy[2] = {0, 0};
+  Real values[3] = {0, 0, 0};
   bool ok = true;
-  for (std::size_t i = 0; i < 2; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     std::string message;
-    if (!toReal(*a->get(i), kind, xy[i], message)) {
+    if (!toReal(*a->get(i), kind, values[i], message)) {
       m_sink.add(a->get(i)->source(), indexPath(keyPath(key), i), message);
       ok = false;
     }
   }
-  if (ok) out = {xy[0], xy[1]};
+  if (ok) std::copy(values, values + count, out);
   return ok;
+}
+
+bool TableReader::vec2(std::string_view key, Vec2& out, const QuantityKind& kind, Need need) {
+  Real xy[2] = {0, 0};
+  if (!vector(key, xy, 2, kind, need)) return false;
+  out = {xy[0], xy[1]};
+  return true;
+}
+
+bool TableReader::vec3(std::string_view key, Vec3& out, const QuantityKind& kind, Need need) {
+  Real xyz[3] = {0, 0, 0};
+  if (!vector(key, xyz, 3, kind, need)) return false;
+  out = {xyz[0], xyz[1], xyz[2]};
+  return true;
 }
 
 bool TableReader::realList(std::string_view key, std::vector<Real>& out, const QuantityKind& kind,

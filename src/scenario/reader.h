@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/vec3.h"
 #include "scenario/parse.h"
 #include "scenario/units.h"
 
@@ -98,6 +99,8 @@ class TableReader {
   bool boolean(std::string_view key, bool& out);
   bool text(std::string_view key, std::string& out, Need need = Need::Optional);
   bool vec2(std::string_view key, Vec2& out, const QuantityKind& kind, Need need = Need::Optional);
+  /// [x, y, z]: the vectors of a 3D scenario (world.dimension = 3).
+  bool vec3(std::string_view key, Vec3& out, const QuantityKind& kind, Need need = Need::Optional);
   bool realList(std::string_view key, std::vector<Real>& out, const QuantityKind& kind, Bounds b);
   bool stringList(std::string_view key, std::vector<std::string>& out, Need need = Need::Optional);
   const toml::table* subtable(std::string_view key, Need need = Need::Optional);
@@ -135,6 +138,9 @@ class TableReader {
   std::string m_path;
   std::vector<std::string> m_known;
   std::vector<std::pair<std::string, std::string>> m_elsewhere;
+
+  bool vector(std::string_view key, Real* out, std::size_t count, const QuantityKind& kind,
+              Need need);
 };
 
 /// Key path of an array element: "material[2]".

@@ -153,7 +153,8 @@ struct BondDef {
   /// Bond only the pairs whose contact point lies inside (e.g. the DCB's
   /// initial crack leaves part of the interface unbonded); none = anywhere.
   std::optional<RegionDef> region;
-  SourcePos at;  ///< the [[bonds.rule]] entry
+  std::optional<Region3Def> region3;  ///< the same in 3D
+  SourcePos at;                       ///< the [[bonds.rule]] entry
 
   friend bool operator==(const BondDef&, const BondDef&) = default;
 };

@@ -19,6 +19,10 @@ namespace debond {
 
 /// A region from an inline table at `key` of `r` (docs/scenarios.md, "Regions").
 bool readRegion(TableReader& r, std::string_view key, RegionDef& out, Need need);
+/// The same in a 3D scenario (world.dimension = 3): the 3D shapes.
+bool readRegion3(TableReader& r, std::string_view key, Region3Def& out, Need need);
+/// A direction at `key` (required, 3 numbers), normalised; a zero vector is an error.
+bool readUnitNormal(TableReader& r, std::string_view key, Vec3& out);
 
 /// Calls `fn(table, path)` for every entry of the array of tables at `key`;
 /// reports entries that are not tables and a plain table given instead of [[key]].

@@ -10,6 +10,7 @@ debond_add_test_exe(debond_tests_scenario
   scenario/test_file_specimen.cpp
   scenario/test_hostile.cpp
   scenario/test_parse.cpp
+  scenario/test_scenario3d.cpp
   scenario/test_units.cpp
 )
 target_compile_definitions(debond_tests_scenario PRIVATE
