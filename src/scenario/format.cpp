@@ -250,7 +250,7 @@ std::string formatScenario(const ScenarioDef& s) {
     if (m.bulkDensity > 0)
       w.line("bulk_density", num(m.bulkDensity), "kg/m^3, of the packed assembly");
     else
-      w.line("density", num(m.density), "kg/m^3, of the discs");
+      w.line("density", num(m.density), threeD ? "kg/m^3, of the spheres" : "kg/m^3, of the discs");
     if (m.contactModulus > 0) w.line("contact_modulus", num(m.contactModulus), "Pa");
     if (m.contactStiffness > 0) w.line("contact_stiffness", num(m.contactStiffness), "N/m");
     w.line("stiffness_ratio", num(m.stiffnessRatio), "Kn / Ks");
@@ -309,11 +309,11 @@ std::string formatScenario(const ScenarioDef& s) {
     switch (wall.kind) {
       case Wall3Def::Kind::Plane:
         w.line("point", vec(wall.point), "m");
-        w.line("normal", vec(wall.normal), "unit, out of the solid side");
+        w.line("normal", vec(wall.normal), "unit; towards the spheres");
         break;
       case Wall3Def::Kind::Rectangle:
         w.line("center", vec(wall.point), "m");
-        w.line("normal", vec(wall.normal), "unit, out of the solid side");
+        w.line("normal", vec(wall.normal), "unit; towards the spheres");
         w.line("half_a", vec(wall.halfA), "m");
         w.line("half_b", vec(wall.halfB), "m");
         break;
