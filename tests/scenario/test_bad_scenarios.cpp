@@ -116,6 +116,8 @@ const BadCase kCases[] = {
     {"number_as_string", 4, "specimen.porosity", "write the number without quotes"},
     {"porosity_unreachable", 4, "specimen.porosity", "must be in [0.05, 0.4], got 0.45"},
     {"specimen_file_empty", 3, "specimen.file", "specimen.file is empty"},
+    {"wall_rectangle_tilted_3d", 22, "wall[0].half_a", "is not perpendicular to the normal"},
+    {"shape_2d_in_3d", 15, "specimen.region.shape", "shape 'ellipse' is a 2D shape"},
 };
 
 // Parse, then fail to build; `key` and `fragment` are looked for in the message.
