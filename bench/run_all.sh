@@ -9,6 +9,10 @@
 #   the yardstick beside B1: the bare bond kernel (bench/naive_bond_kernel.cpp)
 #   on 10 080 discs, one thread, median of three, and the ratio B1 / naive
 #   with B1 at 10 000 discs on one thread (written to naive.csv).
+#   the sphere engine: B1-3D (bonded tension) and B2-3D (granular) at 10 000
+#   and 100 000 spheres on 1 and 2 threads, medians of three (bench3d.csv),
+#   and B2-3D beside LAMMPS on one thread (bench/lammps3d/run.sh, only where
+#   lmp is on PATH; lammps3d.csv).
 # Quick look: bench/run_all.sh build --quick (10 000 discs only).
 set -euo pipefail
 build=${1:-build}
@@ -86,3 +90,40 @@ with open(sys.argv[3], "w") as f:
               f"{full:.3g} steps for 50 um at 0.1 m/s: projected {proj/60:.0f} min")
 PY
 echo "wrote $csv, $out/microbond.csv and $out/naive.csv"
+
+# The sphere engine.
+csv3="$out/bench3d.csv"
+echo "case,particles,threads,steps,seconds,ns_per_particle_step,ns_min,ns_max,world_bytes_per_particle,peak_rss_bytes_per_particle,touching_per_particle,bonds_per_particle,records_per_particle" > "$csv3"
+sizes3=(10000 100000)
+[ "$quick" = "--quick" ] && sizes3=(10000)
+for n in "${sizes3[@]}"; do
+  case $n in
+    10000) steps=300; warmup=300 ;;
+    *) steps=200; warmup=200 ;;
+  esac
+  for c in B1 B2; do
+    for t in 1 2; do
+      "$build/bench/debond_bench3d" --case "$c" -n "$n" --steps "$steps" --warmup "$warmup" \
+        --threads "$t" --repeat 3 --csv "$csv3" | tail -n +2
+    done
+  done
+done
+/usr/bin/python3 - "$csv3" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+t = {(r["case"], int(r["particles"]), int(r["threads"])): r for r in rows}
+print(f"{'case':<8}{'spheres':>9}{'ns/p-step 1T':>14}{'ns/p-step 2T':>14}{'efficiency':>12}"
+      f"{'B/particle':>12}{'touch/p':>9}{'bonds/p':>9}")
+for (c, n, th), r in sorted(t.items(), key=lambda k: (k[0][1], k[0][0], k[0][2])):
+    if th != 1:
+        continue
+    one = float(r["ns_per_particle_step"])
+    two = t.get((c, n, 2))
+    two_ns = float(two["ns_per_particle_step"]) if two else float("nan")
+    eff = one / (2 * two_ns) if two else float("nan")
+    print(f"{c + '-3D':<8}{n:>9}{one:>14.2f}{two_ns:>14.2f}{eff:>11.0%} "
+          f"{float(r['world_bytes_per_particle']):>11.0f}{float(r['touching_per_particle']):>9.2f}"
+          f"{float(r['bonds_per_particle']):>9.2f}")
+PY
+echo "wrote $csv3"
+bash "$root/bench/lammps3d/run.sh" "$build" "$quick"
