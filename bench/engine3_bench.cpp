@@ -5,8 +5,11 @@
 // timed over a number of steps; the program prints spheres, steps, seconds,
 // ns per particle-step (median of the repeats), the bytes per particle of the
 // world's arrays (the capacity of every vector World3 holds, over N; the
-// cell grid's private arrays are not counted) and the peak RSS per particle,
-// the interactions per particle, and can append CSV rows.
+// cell grid's private arrays are not counted; "used": their size instead)
+// and the peak RSS per particle, the interactions per particle, the process
+// CPU time per particle-step (less sensitive than the wall time to other
+// work on a shared machine; on two threads it includes the waits), and can
+// append CSV rows.
 //   B1-3D: bonded tension. Equal spheres (R = 1.25 um, 2540 kg/m^3) on a
 //          simple cubic lattice, a bar about ten times as long (z) as it is
 //          wide; every touching pair parallel-bonded (E = 60 GPa, kratio
@@ -23,6 +26,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -158,14 +162,17 @@ World3 bondedBar3(std::size_t n) {
   return w;
 }
 
+bool g_used = false;  // worldBytes: size() instead of capacity()
+
 template <class T>
 std::size_t bytesOf(const std::vector<T>& v) {
-  return v.capacity() * sizeof(T);
+  return (g_used ? v.size() : v.capacity()) * sizeof(T);
 }
 
-/// The capacity of every vector the world holds (the cell grid's private
-/// arrays excepted), in bytes.
-std::size_t worldBytes(const World3& w) {
+/// The capacity (used: the size) of every vector the world holds (the cell
+/// grid's private arrays excepted), in bytes.
+std::size_t worldBytes(const World3& w, bool used) {
+  g_used = used;
   const ParticleStore3& P = w.particles;
   std::size_t b = bytesOf(P.pos) + bytesOf(P.vel) + bytesOf(P.spin) + bytesOf(P.angle) +
                   bytesOf(P.force) + bytesOf(P.moment) + bytesOf(P.radius) + bytesOf(P.mass) +
@@ -280,10 +287,20 @@ struct Timing {
   std::size_t particles = 0;
   std::int64_t steps = 0;
   double seconds = 0;
-  double bytesPerParticle = 0;
+  double cpuSeconds = 0;  // CPU time of the process over the timed steps
+  double bytesPerParticle = 0, usedBytesPerParticle = 0;
   Interactions inter;
   double nsPerParticleStep() const { return seconds * 1e9 / (double(particles) * double(steps)); }
+  double cpuNsPerParticleStep() const {
+    return cpuSeconds * 1e9 / (double(particles) * double(steps));
+  }
 };
+
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 void failOn(const World3& w, std::uint32_t status) {
   if (status & (kStepNaN | kStepEnergyBlowUp)) {
@@ -300,12 +317,20 @@ Timing timeCase(const std::string& name, std::size_t n, std::int64_t steps, std:
     std::exit(1);
   }
   failOn(w, run(w, warmup));
+  const double c0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint32_t s = run(w, steps);
   const auto t1 = std::chrono::steady_clock::now();
+  const double c1 = processCpuSeconds();
   failOn(w, s);
-  return {w.particles.size(), steps, std::chrono::duration<double>(t1 - t0).count(),
-          double(worldBytes(w)) / double(w.particles.size()), interactionsOf(w)};
+  const double count = double(w.particles.size());
+  return {w.particles.size(),
+          steps,
+          std::chrono::duration<double>(t1 - t0).count(),
+          c1 - c0,
+          double(worldBytes(w, false)) / count,
+          double(worldBytes(w, true)) / count,
+          interactionsOf(w)};
 }
 
 }  // namespace
@@ -333,29 +358,36 @@ int main(int argc, char** argv) {
   }
   omp_set_num_threads(threads);
 
-  fmt::print("{:<5} {:>9} {:>7} {:>6} {:>9} {:>13} {:>7} {:>7} {:>11} {:>8} {:>8} {:>8}\n", "case",
-             "spheres", "threads", "steps", "seconds", "ns/p-step med", "min", "max", "world B/p",
-             "RSS B/p", "touch/p", "bonds/p");
+  fmt::print(
+      "{:<5} {:>9} {:>7} {:>6} {:>9} {:>13} {:>7} {:>7} {:>11} {:>8} {:>8} {:>8} {:>9} {:>9}\n",
+      "case", "spheres", "threads", "steps", "seconds", "ns/p-step med", "min", "max", "world B/p",
+      "RSS B/p", "touch/p", "bonds/p", "cpu ns", "used B/p");
   for (const auto& name : cases) {
     std::vector<Timing> runs;
     for (int r = 0; r < repeat; ++r) runs.push_back(timeCase(name, n, steps, warmup));
     const double rss = peakRssBytes() / static_cast<double>(runs.front().particles);
+    std::vector<double> cpu;
+    for (const Timing& t : runs) cpu.push_back(t.cpuNsPerParticleStep());
+    std::sort(cpu.begin(), cpu.end());
     std::sort(runs.begin(), runs.end(),
               [](const Timing& a, const Timing& b) { return a.seconds < b.seconds; });
     const Timing& med = runs[runs.size() / 2];
+    const double cpuMed = cpu[cpu.size() / 2];
     fmt::print(
         "{:<5} {:>9} {:>7} {:>6} {:>9.3f} {:>13.2f} {:>7.2f} {:>7.2f} {:>11.0f} {:>8.0f} "
-        "{:>8.2f} {:>8.2f}\n",
+        "{:>8.2f} {:>8.2f} {:>9.2f} {:>9.0f}\n",
         name, med.particles, threads, med.steps, med.seconds, med.nsPerParticleStep(),
         runs.front().nsPerParticleStep(), runs.back().nsPerParticleStep(), med.bytesPerParticle,
-        rss, med.inter.touching, med.inter.bonds);
+        rss, med.inter.touching, med.inter.bonds, cpuMed, med.usedBytesPerParticle);
     if (!csv.empty()) {
       std::ofstream out(csv, std::ios::app);
       out << fmt::format(
-          "{},{},{},{},{:.6f},{:.3f},{:.3f},{:.3f},{:.0f},{:.0f},{:.3f},{:.3f},{:.3f}\n", name,
-          med.particles, threads, med.steps, med.seconds, med.nsPerParticleStep(),
+          "{},{},{},{},{:.6f},{:.3f},{:.3f},{:.3f},{:.0f},{:.0f},{:.3f},{:.3f},{:.3f},{:.3f},{:.0f}"
+          "\n",
+          name, med.particles, threads, med.steps, med.seconds, med.nsPerParticleStep(),
           runs.front().nsPerParticleStep(), runs.back().nsPerParticleStep(), med.bytesPerParticle,
-          rss, med.inter.touching, med.inter.bonds, med.inter.records);
+          rss, med.inter.touching, med.inter.bonds, med.inter.records, cpuMed,
+          med.usedBytesPerParticle);
     }
   }
   return 0;

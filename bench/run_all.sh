@@ -93,7 +93,7 @@ echo "wrote $csv, $out/microbond.csv and $out/naive.csv"
 
 # The sphere engine.
 csv3="$out/bench3d.csv"
-echo "case,particles,threads,steps,seconds,ns_per_particle_step,ns_min,ns_max,world_bytes_per_particle,peak_rss_bytes_per_particle,touching_per_particle,bonds_per_particle,records_per_particle" > "$csv3"
+echo "case,particles,threads,steps,seconds,ns_per_particle_step,ns_min,ns_max,world_bytes_per_particle,peak_rss_bytes_per_particle,touching_per_particle,bonds_per_particle,records_per_particle,cpu_ns_per_particle_step,used_world_bytes_per_particle" > "$csv3"
 sizes3=(10000 100000)
 [ "$quick" = "--quick" ] && sizes3=(10000)
 for n in "${sizes3[@]}"; do
@@ -113,7 +113,7 @@ import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 t = {(r["case"], int(r["particles"]), int(r["threads"])): r for r in rows}
 print(f"{'case':<8}{'spheres':>9}{'ns/p-step 1T':>14}{'ns/p-step 2T':>14}{'efficiency':>12}"
-      f"{'B/particle':>12}{'touch/p':>9}{'bonds/p':>9}")
+      f"{'B/particle':>12}{'touch/p':>9}{'bonds/p':>9}{'cpu ns 1T':>11}")
 for (c, n, th), r in sorted(t.items(), key=lambda k: (k[0][1], k[0][0], k[0][2])):
     if th != 1:
         continue
@@ -123,7 +123,7 @@ for (c, n, th), r in sorted(t.items(), key=lambda k: (k[0][1], k[0][0], k[0][2])
     eff = one / (2 * two_ns) if two else float("nan")
     print(f"{c + '-3D':<8}{n:>9}{one:>14.2f}{two_ns:>14.2f}{eff:>11.0%} "
           f"{float(r['world_bytes_per_particle']):>11.0f}{float(r['touching_per_particle']):>9.2f}"
-          f"{float(r['bonds_per_particle']):>9.2f}")
+          f"{float(r['bonds_per_particle']):>9.2f}{float(r['cpu_ns_per_particle_step']):>11.2f}")
 PY
 echo "wrote $csv3"
 bash "$root/bench/lammps3d/run.sh" "$build" "$quick"
