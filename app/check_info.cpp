@@ -45,22 +45,24 @@ int checkCommand(const std::string& scenario, const std::vector<std::string>& ov
   fmt::print("{}", formatScenario(def));
   // What each density means; `run` prints every group's after packing.
   const bool random = def.specimen.kind == SpecimenDef::Kind::Random;
+  const char* const bodies = def.dimension == 3 ? "spheres" : "discs";
   for (const MaterialDef& m : def.materials) {
     if (m.bulkDensity > 0)
       fmt::print(stderr,
-                 "material {}: bulk_density {:g} kg/m^3 is the packed assembly's; its discs get "
+                 "material {}: bulk_density {:g} kg/m^3 is the packed assembly's; its {} get "
                  "bulk_density / (1 - the porosity of their group), measured after packing\n",
-                 m.name, m.bulkDensity);
+                 m.name, m.bulkDensity, bodies);
     else if (random)
       fmt::print(stderr,
-                 "material {}: density {:g} kg/m^3 is the discs'; a packed group's bulk density "
+                 "material {}: density {:g} kg/m^3 is the {}'; a packed group's bulk density "
                  "is density x (1 - its porosity), about {:g} kg/m^3 at the target porosity {:g}\n",
-                 m.name, m.density, m.density * (1 - def.specimen.porosity), def.specimen.porosity);
+                 m.name, m.density, bodies, m.density * (1 - def.specimen.porosity),
+                 def.specimen.porosity);
     else
       fmt::print(stderr,
-                 "material {}: density {:g} kg/m^3 is the discs'; a packed group's bulk density "
+                 "material {}: density {:g} kg/m^3 is the {}'; a packed group's bulk density "
                  "is density x (1 - its porosity)\n",
-                 m.name, m.density);
+                 m.name, m.density, bodies);
   }
   fmt::print(stderr, "{}: ok\n", scenario);
   return 0;
