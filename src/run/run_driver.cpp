@@ -18,6 +18,7 @@
 #include "io/csv_writer.h"
 #include "io/json_summary.h"
 #include "io/progress.h"
+#include "report/picture3.h"
 #include "report/world_report.h"
 #include "report/world_report3.h"
 #include "run/run_say.h"
@@ -81,8 +82,20 @@ std::string describeStatus(const World3& w, std::uint32_t status) {
 /// listed; the 3D picture writer is to be called from here.
 bool drawStage3(const World3& w, const fs::path& pngPath, const fs::path& svgPath,
                 const std::string& title) {
-  (void)w, (void)pngPath, (void)svgPath, (void)title;
-  return false;
+  // A section through the middle of the spheres' box, normal to z, seen from
+  // +z with y up: spheres cut by it as discs, damage dots within half a mean
+  // diameter of it.
+  if (w.particles.size() == 0) return false;
+  Vec3 lo = w.particles.pos[0], hi = lo;
+  for (const Vec3& x : w.particles.pos) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  SectionView3 view;
+  view.origin = 0.5 * (lo + hi);
+  writeWorldPicture3(w, pngPath, svgPath, title + " (section z = mid-plane)", view,
+                     Picture3Mode::Section);
+  return true;
 }
 
 /// The caller's callback for the world's dimension.

@@ -64,6 +64,7 @@ struct BondRule3 {
   std::int32_t groupA = kAnyGroup, groupB = kAnyGroup;
   std::string kind;
   BondParams params;
+  std::optional<Region3> region;  ///< only pairs whose contact point lies inside
   bool matches(std::int32_t a, std::int32_t b) const {
     const auto ok = [](std::int32_t want, std::int32_t g) {
       return want == kAnyGroup || want == g;
@@ -132,10 +133,7 @@ void refuseTwoDimensional(const ScenarioDef& def, BuildResult3& out) {
   if (def.sortInterval != 0)
     fail(whole(def), "world.sort_interval is not available with world.dimension = 3");
   for (const auto& b : def.bonds)
-    if (b.region)
-      fail(b.at,
-           "bonds.rule region: a bond rule's region is not available with "
-           "world.dimension = 3");
+    if (b.region) fail(b.at, "bonds.rule region: a 2D region in a 3D scenario (give a 3D shape)");
   for (const auto& bc : def.boundaries) {
     if (!bc.velocityTable.empty())
       fail(bc.at, fmt::format("boundary '{}': velocity_table is not available with "
@@ -201,6 +199,7 @@ std::vector<BondRule3> bondRulesOf3(const ScenarioDef& def, BuildResult3& out) {
       continue;
     }
     r.params = b.params;
+    if (b.region3) r.region = toRegion3(*b.region3);
     for (auto& e : std::visit([](const auto& q) { return q.validate(); }, r.params))
       out.errors.push_back(at(b.at, fmt::format("bond rule '{}': {}", r.kind, e)));
     rules.push_back(r);
@@ -220,8 +219,13 @@ void installByGap3(const ScenarioDef& def, const std::vector<BondRule3>& rules, 
   std::vector<std::size_t> perRule(rules.size(), 0);
   std::size_t unmatched = 0;
   for (const IndexPair p : pairs) {
+    // The contact point of the pair (docs/models.md section 1): x_i + R_i n
+    // for touching spheres, on the line of centres.
+    const Vec3 d = P.pos[p.j] - P.pos[p.i];
+    const Real L = length(d);
+    const Vec3 xc = L > 0 ? P.pos[p.i] + (P.radius[p.i] / L) * d : P.pos[p.i];
     const auto rule = std::find_if(rules.begin(), rules.end(), [&](const BondRule3& r) {
-      return r.matches(P.group[p.i], P.group[p.j]);
+      return r.matches(P.group[p.i], P.group[p.j]) && (!r.region || r.region->contains(xc));
     });
     if (rule == rules.end()) {
       ++unmatched;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "setup/build_world3.h"
 #include "world3_defs.h"
@@ -58,6 +59,24 @@ TEST(BuildWorld3, SimpleCubicLatticeCountsAndTouchingBonds) {
   EXPECT_FALSE(b.specimen.empty());
   // Mass of a sphere: rho 4/3 pi R^3.
   EXPECT_NEAR(b.world.particles.mass[0], 2500 * 4 * kPi / 3 * R * R * R, 1e-27);
+}
+
+TEST(BuildWorld3, ABondRulesRegionTakesThePairsWhoseContactPointLiesInside) {
+  // 5 x 4 x 3 spheres, centres at R, 3R, ... The first rule takes the pairs
+  // whose contact point has x < 4.5R: the x-contacts at 2R and 4R (2 x 4 x 3)
+  // and the y- and z-contacts of the two columns at x = R, 3R (2 x 3 x 3 and
+  // 2 x 4 x 2); the second rule the other 133 - 58.
+  ScenarioDef def = cubicBar(R, 5, 4, 3);
+  BondDef left = parallelRule("bar", "bar", "left", 1e15, 1e7);
+  left.region3 = box3({-R, -R, -R}, {4.5 * R, 9 * R, 7 * R});
+  def.bonds.push_back(left);
+  def.bonds.push_back(parallelRule("bar", "bar", "rest", 1e15, 1e7));
+  const BuildResult3 b = buildWorld3(def);
+  ASSERT_TRUE(b.errors.empty()) << allErrors(b);
+  std::printf("[ bond region ] left %zu, rest %zu\n", bondsOfKind(b.world, "left"),
+              bondsOfKind(b.world, "rest"));
+  EXPECT_EQ(bondsOfKind(b.world, "left"), 24u + 18 + 16);
+  EXPECT_EQ(bondsOfKind(b.world, "rest"), 133u - 58);
 }
 
 TEST(BuildWorld3, FccInteriorSphereHasTwelveBonds) {
