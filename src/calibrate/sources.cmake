@@ -4,6 +4,7 @@
 # and the material file it writes.
 add_library(debond_calibrate STATIC
   src/calibrate/tension.cpp
+  src/calibrate/tension3.cpp
   src/calibrate/targets.cpp
   src/calibrate/search.cpp
   src/calibrate/material_file.cpp
