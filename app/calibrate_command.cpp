@@ -7,7 +7,9 @@
 // targets, achieved values and errors. `debond tension SCENARIO`: one virtual
 // tension test of a scenario of type "tension" into a fresh run folder
 // (tension.csv, summary.json, pictures at the start and the end, and the
-// stress-strain plot), the tool behind Figs. 4, 5, 10 and 11.
+// stress-strain plot), the tool behind Figs. 4, 5, 10 and 11. A scenario with
+// world.dimension = 3 runs the sphere world's test (calibrate/tension3.h),
+// with the same files and the lateral strain and Poisson's ratio in z beside y.
 #include "app/calibrate_command.h"
 
 #include <fmt/format.h>
@@ -21,9 +23,11 @@
 #include "calibrate/search.h"
 #include "calibrate/targets.h"
 #include "calibrate/tension.h"
+#include "calibrate/tension3.h"
 #include "io/atomic_file.h"
 #include "io/csv_writer.h"
 #include "io/json_summary.h"
+#include "report/picture3.h"
 #include "report/world_report.h"
 #include "scenario/parse.h"
 
@@ -50,6 +54,120 @@ nlohmann::json resultJson(const TensionResult& r) {
           {"failure_strain", number(r.failureStrain)},
           {"gauge_length_m", r.gaugeLength},
           {"width_m", r.width}};
+}
+
+/// The sphere world's tension test: the 2D command's outputs, with the
+/// lateral strain in z beside the one in y and both Poisson's ratios.
+int tensionCommand3(const TensionCommandOptions& opt, const ScenarioDef& def, const fs::path& dir,
+                    TensionOptions topt) {
+  BuildResult3 built;
+  const TensionResult3 r = runTension3(def, topt, built);
+  if (!built.errors.empty()) {
+    for (const auto& e : built.errors) fmt::print(stderr, "{}: {}\n", opt.scenario, e);
+    return 2;
+  }
+  World3& w = built.world;
+  for (const auto& n : built.notes) fmt::print("  {}\n", n);
+  std::vector<std::string> columns = {"time_s",
+                                      "step",
+                                      "strain",
+                                      "stress_Pa",
+                                      "axial_strain_middle",
+                                      "lateral_strain_middle",
+                                      "lateral_strain_z_middle",
+                                      "force_left_N",
+                                      "force_right_N",
+                                      "kinetic_over_strain",
+                                      "bonds_yielded",
+                                      "bonds_broken"};
+  for (const std::string& c : energyColumns()) columns.push_back(c);
+  {
+    CsvWriter csv = CsvWriter::create(dir / "tension.csv", columns);
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      const TensionSample& s = r.samples[k];
+      std::vector<double> row = {s.time,
+                                 double(s.step),
+                                 s.strain,
+                                 s.stress,
+                                 s.axialStrainMiddle,
+                                 s.lateralStrain,
+                                 r.lateralStrainZ[k],
+                                 s.forceLeft,
+                                 s.forceRight,
+                                 s.kineticOverStrain,
+                                 double(s.yielded),
+                                 double(s.broken)};
+      for (double e : energyValues(s.energy)) row.push_back(e);
+      csv.writeRow(row);
+    }
+    csv.close();
+  }
+  // The end picture: the section through the spheres' mid-plane in z.
+  SectionView3 view;
+  if (w.particles.size() > 0) {
+    Real zLo = w.particles.pos[0].z, zHi = zLo;
+    for (const Vec3& x : w.particles.pos) zLo = std::min(zLo, x.z), zHi = std::max(zHi, x.z);
+    view.origin = {0, 0, 0.5 * (zLo + zHi)};
+  }
+  writeWorldPicture3(
+      w, dir / "end.png", dir / "end.svg",
+      fmt::format("{}: end (strain {:.3f} %), section z = {:.3g} m", def.name,
+                  r.samples.empty() ? 0.0 : 100 * r.samples.back().strain, view.origin.z),
+      view);
+
+  nlohmann::json summary = makeSummary(def.name);
+  summary["scenario_file"] = opt.scenario;
+  summary["dimension"] = 3;
+  summary["particles"] = r.particleCount;
+  summary["packing"] = {{"porosity", built.packing.stats.porosity},
+                        {"mean_coordination", built.packing.stats.meanCoordination},
+                        {"bond_coordination", built.packing.bondCoordination},
+                        {"fabric_anisotropy", built.packing.stats.anisotropy}};
+  summary["steps"] = r.steps;
+  summary["time_step_s"] = r.timeStep;
+  summary["results"] = resultJson(r);
+  summary["results"]["poisson_y"] = number(r.poissonY);
+  summary["results"]["poisson_z"] = number(r.poissonZ);
+  summary["results"]["area_m2"] = r.area;
+  summary["results"].erase("width_m");
+  updateStrainEnergy(w);
+  const std::vector<std::string> energyNames = energyColumns();
+  const std::vector<double> energy = energyValues(w.energy);
+  for (std::size_t k = 0; k < energyNames.size(); ++k)
+    summary["results"]["energy"][energyNames[k]] = energy[k];
+  summary["performance"] = {
+      {"wall_time_s", r.wallSeconds},
+      {"particle_steps_per_s",
+       r.wallSeconds > 0 ? double(r.particleCount) * double(r.steps) / r.wallSeconds : 0}};
+  summary["status"] = r.ok() ? r.status : r.errors.front();
+  writeJsonFile(dir / "summary.json", summary);
+
+  const std::string plot = (dir / "stress-strain.png").string();
+  const std::string cmd = fmt::format(
+      "/usr/bin/python3 {}/scripts/plot_history.py '{}' --x strain --y stress_Pa --xscale 100 "
+      "--yscale 1e-6 --xlabel 'strain (%)' --ylabel 'stress (MPa)' --out '{}' > /dev/null 2>&1",
+      opt.sourceDir, (dir / "tension.csv").string(), plot);
+  const bool plotted = std::system(cmd.c_str()) == 0;
+
+  fmt::print("  spheres {}   steps {}   dt {:.3e} s   wall {:.1f} s\n", r.particleCount, r.steps,
+             r.timeStep, r.wallSeconds);
+  fmt::print(
+      "  E = {:.4g} GPa (grip strain: {:.4g} GPa)   nu = {:.4f} (y {:.4f}, z {:.4f})   peak "
+      "{:.4g} MPa at {:.4f} %\n",
+      r.modulus * 1e-9, r.gripModulus * 1e-9, r.poisson, r.poissonY, r.poissonZ,
+      r.peakStress * 1e-6, 100 * r.peakStrain);
+  if (r.hasYield)
+    fmt::print("  yield (0.2 % offset) {:.4g} MPa at {:.4f} %\n", r.yieldStress * 1e-6,
+               100 * r.yieldStrain);
+  if (r.hasPlateauEnd) fmt::print("  plateau ends at {:.4f} %\n", 100 * r.plateauStrain);
+  if (r.failed) fmt::print("  failed at {:.4f} %\n", 100 * r.failureStrain);
+  fmt::print("wrote {}\n", dir.string());
+  if (plotted) fmt::print("  stress-strain plot: {}\n", plot);
+  if (!r.ok()) {
+    for (const auto& e : r.errors) fmt::print(stderr, "debond: {}\n", e);
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -91,6 +209,7 @@ int tensionCommand(const TensionCommandOptions& opt) {
     fmt::print(stderr, "  strain {:.4f} %  stress {:9.4g} MPa  yielded {}  broken {}\n",
                100 * s.strain, s.stress * 1e-6, s.yielded, s.broken);
   };
+  if (def.dimension == 3) return tensionCommand3(opt, def, dir, topt);
   BuildResult built;
   const TensionResult r = runTension(def, topt, built);
   if (!built.errors.empty()) {
