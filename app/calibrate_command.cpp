@@ -328,8 +328,13 @@ int calibrateCommand(const CalibrateOptions& opt) {
   if (t.softening())
     fmt::print(", yield = {:.4g} MPa, plateau end = {:.4g} %", t.yieldStress * 1e-6,
                100 * t.plateauStrain);
-  fmt::print("\n  specimen: {:g} x {:g} um, at most {} virtual tests\n", t.specimen.length * 1e6,
-             t.specimen.width * 1e6, t.maxTests);
+  if (t.specimen.dimension == 3)
+    fmt::print("\n  specimen: {:g} x {:g} x {:g} um of spheres ({}), at most {} virtual tests\n",
+               t.specimen.length * 1e6, t.specimen.width * 1e6, t.specimen.height * 1e6,
+               t.specimen.kind, t.maxTests);
+  else
+    fmt::print("\n  specimen: {:g} x {:g} um, at most {} virtual tests\n", t.specimen.length * 1e6,
+               t.specimen.width * 1e6, t.maxTests);
   const auto report = [&](const CalibrationTest& test) {
     if (opt.quiet) return;
     fmt::print("  {}  ({} particles, {:.0f} s)\n", describeTest(test), test.result.particleCount,

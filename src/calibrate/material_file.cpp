@@ -95,9 +95,14 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
   line(out.allMet() ? "All reachable targets met." : "NOT every target was met: see above.");
   for (const auto& e : out.errors) line("Error: " + e);
   line("");
-  line("2D is read as plane stress: the disc assembly is a sheet of thickness t, stress is the");
-  line("grip force / (width x t), and E and nu are the in-plane values, compared directly with");
-  line("the 3D targets (a plane-strain reading would compare E/(1 - nu^2) and nu/(1 - nu)).");
+  if (sp.dimension == 3) {
+    line("3D: stress is the grip force / the bar's y-z cross-section; nu is the mean of the");
+    line("lateral ratios in y and z.");
+  } else {
+    line("2D is read as plane stress: the disc assembly is a sheet of thickness t, stress is the");
+    line("grip force / (width x t), and E and nu are the in-plane values, compared directly with");
+    line("the 3D targets (a plane-strain reading would compare E/(1 - nu^2) and nu/(1 - nu)).");
+  }
   line(fmt::format(
       "E and nu are least-squares slopes in the elastic window ({:g}-{:g} % of the peak",
       100 * t.window.lo, 100 * t.window.hi));
@@ -110,18 +115,33 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
                     "below {:g} x its peak.",
                     t.criteria.plateauFraction));
   line("");
-  line(
-      fmt::format("Specimen: {:g} x {:g} um rectangle, radii uniform in [{:g}, {:g}] um, porosity "
-                  "target {:g} (reached {:.3f}),",
-                  sp.length * 1e6, sp.width * 1e6, sp.radiusMin * 1e6, sp.radiusMax * 1e6,
-                  sp.porosity, r.porosity));
+  if (sp.dimension == 3 && sp.kind != "random")
+    line(
+        fmt::format("Specimen: {:g} x {:g} x {:g} um box, {} lattice of spheres of radius {:g} um,",
+                    sp.length * 1e6, sp.width * 1e6, sp.height * 1e6, sp.kind, sp.radius * 1e6));
+  else if (sp.dimension == 3)
+    line(
+        fmt::format("Specimen: {:g} x {:g} x {:g} um box of spheres, radii uniform in [{:g}, {:g}] "
+                    "um, porosity target {:g} (reached {:.3f}),",
+                    sp.length * 1e6, sp.width * 1e6, sp.height * 1e6, sp.radiusMin * 1e6,
+                    sp.radiusMax * 1e6, sp.porosity, r.porosity));
+  else
+    line(fmt::format(
+        "Specimen: {:g} x {:g} um rectangle, radii uniform in [{:g}, {:g}] um, porosity "
+        "target {:g} (reached {:.3f}),",
+        sp.length * 1e6, sp.width * 1e6, sp.radiusMin * 1e6, sp.radiusMax * 1e6, sp.porosity,
+        r.porosity));
   line(
       fmt::format("seed {}, {} particles, bond gap tolerance {:g} um; grips of {:g} um at each end "
                   "pulled apart at",
                   sp.seed, r.particleCount, sp.gapTolerance * 1e6, sp.gripLength * 1e6));
-  line(fmt::format(
-      "+-{:g} m/s (speed ramped up over {:g} % strain), local damping {:g}, t = {:g} m.",
-      sp.velocity, 100 * t.rampStrain, sp.localDamping, sp.thickness));
+  if (sp.dimension == 3)
+    line(fmt::format("+-{:g} m/s (speed ramped up over {:g} % strain), local damping {:g}.",
+                     sp.velocity, 100 * t.rampStrain, sp.localDamping));
+  else
+    line(fmt::format(
+        "+-{:g} m/s (speed ramped up over {:g} % strain), local damping {:g}, t = {:g} m.",
+        sp.velocity, 100 * t.rampStrain, sp.localDamping, sp.thickness));
   int elastic = 0, strength = 0;
   for (const auto& test : out.tests) (test.phase == "elastic" ? elastic : strength) += 1;
   line(fmt::format("Virtual tests: {} ({} elastic to {:g} % strain{}), wall time {:.0f} s.",

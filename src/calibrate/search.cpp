@@ -15,6 +15,8 @@
 #include <cmath>
 #include <limits>
 
+#include "calibrate/tension3.h"
+
 namespace debond {
 
 namespace {
@@ -29,7 +31,7 @@ struct Point {
 /// Next x for y(x) = target, y increasing in x, within [lo, hi] and at most
 /// `maxStep` from the nearest point: regula falsi between the closest
 /// points that straddle the target, else a secant through the two points
-/// nearest the target (a slope of the wrong sign, from noise, is replaced
+/// nearest the target (a slope of the wrong sign, from noise, or none, is replaced
 /// by `slopeGuess`), else a step with `slopeGuess` from the only point.
 Real nextX(std::vector<Point> pts, Real target, Real slopeGuess, Real lo, Real hi, Real maxStep) {
   std::sort(pts.begin(), pts.end(), [](Point a, Point b) { return a.x < b.x; });
@@ -44,9 +46,15 @@ Real nextX(std::vector<Point> pts, Real target, Real slopeGuess, Real lo, Real h
     x = below->x + (target - below->y) * (above->x - below->x) / (above->y - below->y);
     return std::clamp(x, lo, hi);
   }
+  // Nearest the target first; of equally near points (a flat y, as nu of a
+  // simple cubic lattice), the one farthest along the way to the target, so
+  // that the search keeps moving towards the end of the range.
   std::vector<Point> near = pts;
-  std::sort(near.begin(), near.end(),
-            [target](Point a, Point b) { return std::abs(a.y - target) < std::abs(b.y - target); });
+  std::sort(near.begin(), near.end(), [target](Point a, Point b) {
+    const Real da = std::abs(a.y - target), db = std::abs(b.y - target);
+    if (da != db) return da < db;
+    return a.y < target ? a.x > b.x : a.x < b.x;
+  });
   const Point& p0 = near[0];
   Real slope = slopeGuess;
   if (near.size() >= 2 && std::abs(near[1].x - p0.x) > 1e-12) {
@@ -139,7 +147,11 @@ CalibrationOutcome calibrate(const CalibrationTargets& t,
 
   // One virtual test, recorded (without its samples) and reported.
   auto runTest = [&](const char* phase, bool toFailure) {
-    TensionResult r = runTension(tensionScenario(t, p), tensionOptions(t, toFailure));
+    // The sphere world's test reduces to the same result (nu the mean of y and z).
+    TensionResult r =
+        t.specimen.dimension == 3
+            ? TensionResult(runTension3(tensionScenario(t, p), tensionOptions(t, toFailure)))
+            : runTension(tensionScenario(t, p), tensionOptions(t, toFailure));
     ++used;
     CalibrationTest test{used, phase, p, r};
     test.result.samples.clear();
@@ -177,9 +189,12 @@ CalibrationOutcome calibrate(const CalibrationTargets& t,
         (atLo && r.poisson > t.poisson + t.poissonTolerance)) {
       nuReachable = false;
       nuNote = fmt::format(
-          "out of reach: nu = {:.4f} at kratio = {:g}, the {} end of the search range; 2D "
-          "disc packings bound nu (1/3 for a hexagonal lattice)",
-          r.poisson, p.stiffnessRatio, atHi ? "upper" : "lower");
+          "out of reach: nu = {:.4f} at kratio = {:g}, the {} end of the search range; {}",
+          r.poisson, p.stiffnessRatio, atHi ? "upper" : "lower",
+          t.specimen.dimension == 3
+              ? "3D sphere packings with normal and shear springs bound nu (1/4 for an affine "
+                "deformation, 0 for a simple cubic lattice)"
+              : "2D disc packings bound nu (1/3 for a hexagonal lattice)");
     }
     c[1].reachable = nuReachable;
     if (!nuReachable) c[1].note = nuNote;

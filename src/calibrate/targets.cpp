@@ -73,19 +73,50 @@ void readSpecimen(TableReader& top, CalibrationSpecimen& s) {
   const toml::table* tab = top.subtable("specimen", Need::Required);
   if (!tab) return;
   TableReader r(top.sink(), *tab, "specimen");
+  std::int64_t dimension = 2;
+  if (r.integer("dimension", dimension, Bounds::range(2, 3, false, false)))
+    s.dimension = int(dimension);
+  const bool three = s.dimension == 3;
   r.real("length", s.length, quantity::kLength, Bounds::positive(), Need::Required);
   r.real("width", s.width, quantity::kLength, Bounds::positive(), Need::Required);
-  const bool lo = r.real("radius_min", s.radiusMin, quantity::kLength, Bounds::positive());
-  const bool hi = r.real("radius_max", s.radiusMax, quantity::kLength, Bounds::positive());
-  if ((lo || hi) && s.radiusMin > s.radiusMax)
-    r.error(hi ? "radius_max" : "radius_min", "radius_min is larger than radius_max");
-  r.real("porosity", s.porosity, quantity::kNumber, Bounds::range(0, 0.5, true, true));
+  const bool lattice = three &&
+                       r.choice("kind", s.kind,
+                                {{"random", std::string("random")},
+                                 {"simple_cubic", std::string("simple_cubic")},
+                                 {"fcc", std::string("fcc")}}) &&
+                       s.kind != "random";
+  if (three) {
+    r.real("height", s.height, quantity::kLength, Bounds::positive());
+    if (s.height <= 0) s.height = s.width;
+    r.notHere("thickness", "with dimension = 3 (spheres have no thickness)");
+  } else {
+    for (const char* k : {"kind", "height", "radius"})
+      r.notHere(k, "with dimension = 2 (a key of the 3D specimen)");
+  }
+  if (lattice) {
+    r.real("radius", s.radius, quantity::kLength, Bounds::positive(), Need::Required);
+    s.radiusMin = s.radiusMax = s.radius;
+    for (const char* k : {"radius_min", "radius_max", "porosity", "seed"})
+      r.notHere(k, "to a lattice specimen (it is a key of kind = \"random\")");
+  } else {
+    if (three) r.notHere("radius", "to kind = \"random\" (it is a key of the lattices)");
+    const bool lo = r.real("radius_min", s.radiusMin, quantity::kLength, Bounds::positive());
+    const bool hi = r.real("radius_max", s.radiusMax, quantity::kLength, Bounds::positive());
+    if ((lo || hi) && s.radiusMin > s.radiusMax)
+      r.error(hi ? "radius_max" : "radius_min", "radius_min is larger than radius_max");
+    if (three) {
+      s.porosity = 0.38;
+      r.real("porosity", s.porosity, quantity::kNumber, Bounds::range(0.35, 0.7, false, false));
+    } else {
+      r.real("porosity", s.porosity, quantity::kNumber, Bounds::range(0, 0.5, true, true));
+    }
+  }
   std::int64_t seed = static_cast<std::int64_t>(s.seed);
   if (r.integer("seed", seed)) s.seed = static_cast<std::uint64_t>(seed);
   r.real("gap_tolerance", s.gapTolerance, quantity::kLength, Bounds::nonNegative());
   r.real("grip_length", s.gripLength, quantity::kLength, Bounds::positive());
   r.real("velocity", s.velocity, quantity::kVelocity, Bounds::positive());
-  r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
+  if (!three) r.real("thickness", s.thickness, quantity::kLength, Bounds::positive());
   r.real("local_damping", s.localDamping, quantity::kNumber, Bounds::range(0, 1, false, true));
   r.real("time_step_safety", s.timeStepSafety, quantity::kNumber, Bounds::range(0, 1, true, false));
   r.finish();
@@ -239,7 +270,56 @@ BondDef bondDef(const CalibrationTargets& t, const MicroParams& p) {
   return b;
 }
 
+namespace {
+
+/// The 3D test's scenario: a box of spheres with grips of vx fixed only.
+ScenarioDef tensionScenario3(const CalibrationTargets& t, const MicroParams& p) {
+  const CalibrationSpecimen& sp = t.specimen;
+  ScenarioDef s;
+  s.name = "calibrate-" + t.name;
+  s.file = t.file;
+  s.type = "tension";
+  s.dimension = 3;
+  s.localDamping = sp.localDamping;
+  s.viscousDamping = 0;
+  s.timeStepSafety = sp.timeStepSafety;
+  s.materials.push_back(materialDef(t, p));
+  s.groups.push_back({t.group, t.name, std::nullopt, {}, {}});
+  using K = SpecimenDef::Kind;
+  s.specimen.kind = sp.kind == "simple_cubic" ? K::SimpleCubic
+                    : sp.kind == "fcc"        ? K::Fcc
+                                              : K::Random;
+  s.specimen.region3.shape = Region3Def::Shape::Box;
+  s.specimen.region3.min = {0, 0, 0};
+  s.specimen.region3.max = {sp.length, sp.width, sp.height};
+  s.specimen.radius = sp.radius;
+  s.specimen.radiusMin = sp.radiusMin;
+  s.specimen.radiusMax = sp.radiusMax;
+  s.specimen.porosity = sp.porosity;
+  s.specimen.seed = sp.seed;
+  s.bondGapTolerance = sp.gapTolerance;
+  s.bonds.push_back(bondDef(t, p));
+  const Real m = 2 * sp.radiusMax;
+  for (int side = 0; side < 2; ++side) {
+    BoundaryDef g;
+    g.name = side == 0 ? "left_grip" : "right_grip";
+    Region3Def box;
+    box.shape = Region3Def::Shape::Box;
+    box.min = {side == 0 ? -m : sp.length - sp.gripLength, -m, -m};
+    box.max = {side == 0 ? sp.gripLength : sp.length + m, sp.width + m, sp.height + m};
+    g.select.region3 = box;
+    g.fixVx = true;
+    g.velocity3 = {side == 0 ? -sp.velocity : sp.velocity, 0, 0};
+    s.boundaries.push_back(g);
+  }
+  s.stop.forceDropFraction = t.criteria.failureFraction;
+  return s;
+}
+
+}  // namespace
+
 ScenarioDef tensionScenario(const CalibrationTargets& t, const MicroParams& p) {
+  if (t.specimen.dimension == 3) return tensionScenario3(t, p);
   const CalibrationSpecimen& sp = t.specimen;
   ScenarioDef s;
   s.name = "calibrate-" + t.name;

@@ -26,13 +26,19 @@ namespace debond {
 
 /// The specimen of the virtual tests: a rectangle [0, length] x [0, width],
 /// random dense packing, grips of `gripLength` at each end pulled apart at
-/// +-velocity.
+/// +-velocity. With dimension 3: a box [0, length] x [0, width] x [0, height]
+/// of spheres, a random packing or a lattice (tension3.h).
 struct CalibrationSpecimen {
+  int dimension = 2;  ///< 2: discs; 3: spheres
+  /// 3D only: "random", "simple_cubic" or "fcc".
+  std::string kind = "random";
+  Real radius = 0;          ///< 3D lattices: sphere radius (unit: m), > 0
+  Real height = 0;          ///< 3D: extent in z (unit: m); 0 = width
   Real length = 1e-3;       ///< (unit: m), > 0
   Real width = 28.4e-6;     ///< (unit: m), > 0
   Real radiusMin = 1e-6;    ///< (unit: m), > 0
   Real radiusMax = 1.5e-6;  ///< (unit: m), >= radiusMin
-  Real porosity = 0.16;     ///< target 2D porosity, in (0, 0.5)
+  Real porosity = 0.16;     ///< target porosity: 2D in (0, 0.5); 3D default 0.38, in [0.35, 0.7]
   std::uint64_t seed = 1;
   Real gapTolerance = 0.1e-6;  ///< bond installation gap (unit: m), >= 0
   Real gripLength = 0;         ///< (unit: m); 0 = 3 mean diameters

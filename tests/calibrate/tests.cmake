@@ -8,5 +8,6 @@ debond_add_test_exe(debond_tests_calibrate
   calibrate/test_tension.cpp
   calibrate/test_calibration.cpp
   calibrate/test_tension3.cpp
+  calibrate/test_calibration3.cpp
 )
 target_compile_definitions(debond_tests_calibrate PRIVATE DEBOND_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
