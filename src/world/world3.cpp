@@ -2,11 +2,13 @@
 // SPDX-FileCopyrightText: debond authors
 //
 // The step of the sphere world: rebuild the neighbour lists when a particle
-// or a wall has moved half the skin, evaluate every interaction into its own
-// force record (contacts, each bond model, wall contacts) in parallel over
-// fixed blocks, gather and integrate with the shared particle stage
-// (integrateParticles<Dim3>), then move the walls and book the energy.
-// Sums are reduced in block order: bitwise the same on any thread count.
+// or a wall has moved half the skin, evaluate every interaction (contacts,
+// each bond model, wall contacts) in parallel over fixed blocks, on one
+// thread straight onto the particles, on several into its own force record
+// that the particles gather in record order, integrate with the shared
+// particle stage (integrateParticles<Dim3>), then move the walls and book
+// the energy. Sums are reduced in block order: bitwise the same on any
+// thread count.
 #include "world/world3.h"
 
 #include <fmt/format.h>
@@ -202,64 +204,124 @@ ForceRecord3 recordOf(const ContactFrame3& f, const FrameForce3& q) {
   return {forceOnJ(f, q), momentOnI(f, q), momentOnJ(f, q)};
 }
 
-/// Sphere-sphere contacts into their records; returns the friction work.
-Real evaluateContacts3(World3& w) {
+/// Block partials of a stage: `count` slots, each block writes its own (no
+/// zeroing, no allocation once the vector has grown).
+Real* blockPartials(std::vector<Real>& scratch, std::size_t count) {
+  if (scratch.size() < count) scratch.resize(count);
+  return scratch.data();
+}
+
+/// Where a 3D force stage puts an interaction's force (as ForceTarget in 2D):
+/// on one thread straight onto the particles, on several into its record for
+/// the ordered gather. Each particle receives its contributions in record
+/// order either way (contacts, bonds, wall contacts, each in store order),
+/// with the same operations as the gather: the same bits.
+struct Target3 {
+  const Vec3* pos;
+  const Vec3* vel;
+  const Vec3* spin;
+  const Real* radius;
+  Vec3* force;
+  Vec3* moment;
+  ForceRecord3* records;
+  bool scatter;
+
+  Target3(ParticleStore3& p, ForceRecord3* recordsOut, bool scatterToParticles)
+      : pos(p.pos.data()),
+        vel(p.vel.data()),
+        spin(p.spin.data()),
+        radius(p.radius.data()),
+        force(p.force.data()),
+        moment(p.moment.data()),
+        records(recordsOut),
+        scatter(scatterToParticles) {}
+
+  void deliver(std::size_t r, std::uint32_t i, std::uint32_t j, const ForceRecord3& rec) const {
+    if (!scatter) {
+      records[r] = rec;
+      return;
+    }
+    force[i] -= rec.fj;
+    moment[i] += rec.mi;
+    force[j] += rec.fj;
+    moment[j] += rec.mj;
+  }
+  /// A wall contact: the sphere j alone.
+  void deliverWall(std::size_t r, std::uint32_t j, const ForceRecord3& rec) const {
+    if (!scatter) {
+      records[r] = rec;
+      return;
+    }
+    force[j] += rec.fj;
+    moment[j] += rec.mj;
+  }
+  void clear(std::size_t r) const {
+    if (!scatter) records[r] = {};
+  }
+};
+
+/// Sphere-sphere contacts into their records (or onto the particles);
+/// returns the friction work.
+Real evaluateContacts3(World3& w, const Target3& target) {
   ContactStore3& C = w.contacts;
-  const ParticleStore3& P = w.particles;
   const std::size_t blocks = blockCount(C.size(), kBlock3);
-  w.blockScratch.assign(std::max<std::size_t>(blocks, 1), 0);
-  Real* partial = w.blockScratch.data();
-  ForceRecord3* rec = w.records.data();
+  Real* partial = blockPartials(w.blockScratch, blocks);
   const Real dt = w.dt;
   parallelForBlocks(C.size(), kBlock3, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    const Target3 t = target;
+    const IndexPair* pair = C.pair.data();
+    Vec3* shear = C.shear.data();
+    Vec3* normal = C.normal.data();
+    const Real *kn = C.kn.data(), *ks = C.ks.data(), *mu = C.mu.data();
     Real friction = 0;
     for (std::size_t c = begin; c < end; ++c) {
-      const auto [i, j] = C.pair[c];
-      const Real reach = P.radius[i] + P.radius[j];
-      if (lengthSq(P.pos[j] - P.pos[i]) >= reach * reach) {
-        C.shear[c] = {};
-        C.normal[c] = {};
-        rec[c] = {};
+      const auto [i, j] = pair[c];
+      const Real reach = t.radius[i] + t.radius[j];
+      if (lengthSq(t.pos[j] - t.pos[i]) >= reach * reach) {
+        shear[c] = {};
+        normal[c] = {};
+        t.clear(c);
         continue;
       }
-      const ContactFrame3 f = sphereFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
-                                          P.vel[j], P.spin[i], P.spin[j], dt, C.normal[c]);
-      const LinearSlipResult3 r = linearSlip3(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
-      C.normal[c] = f.n;
+      const ContactFrame3 f = sphereFrame(t.pos[i], t.pos[j], t.radius[i], t.radius[j], t.vel[i],
+                                          t.vel[j], t.spin[i], t.spin[j], dt, normal[c]);
+      const LinearSlipResult3 r = linearSlip3(kn[c], ks[c], mu[c], f, shear[c]);
+      normal[c] = f.n;
       friction += r.frictionWork;
-      rec[c] = recordOf(f, r.force);
+      t.deliver(c, i, j, recordOf(f, r.force));
     }
     partial[blk] = friction;
   });
   return sumBlocks(w.blockScratch, blocks);
 }
 
-/// One bond store into its records; returns the dissipated work, and sets
-/// `events` when a bond yielded or broke.
+/// One bond store into its records (or onto the particles); returns the
+/// dissipated work, and sets `events` when a bond yielded or broke.
 template <class Store>
-Real evaluateBonds3(World3& w, Store& B, std::size_t offset, bool& events) {
+Real evaluateBonds3(World3& w, Store& B, const Target3& target, std::size_t offset, bool& events) {
   using M = typename Store::Model;
-  const ParticleStore3& P = w.particles;
   const std::size_t blocks = blockCount(B.size(), kBlock3);
-  w.blockScratch.assign(2 * std::max<std::size_t>(blocks, 1), 0);
-  Real* partial = w.blockScratch.data();
-  ForceRecord3* rec = w.records.data() + offset;
+  Real* partial = blockPartials(w.blockScratch, 2 * blocks);
   const Real dt = w.dt;
   parallelForBlocks(B.size(), kBlock3, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    const Target3 t = target;
+    const std::uint32_t *bi = B.i.data(), *bj = B.j.data();
+    BondState3* state = B.state.data();
+    const typename M::Coeffs* coeffs = B.coeffs.data();
     Real dissipated = 0, flagged = 0;
     for (std::size_t b = begin; b < end; ++b) {
-      BondState3& s = B.state[b];
+      BondState3& s = state[b];
       if (s.status == BondStatus::Broken) {
-        rec[b] = {};
+        t.clear(offset + b);
         continue;
       }
-      const std::uint32_t i = B.i[b], j = B.j[b];
-      const ContactFrame3 f = sphereFrame(P.pos[i], P.pos[j], P.radius[i], P.radius[j], P.vel[i],
-                                          P.vel[j], P.spin[i], P.spin[j], dt, s.normalDir);
-      const BondStepResult3 r = M::step(B.coeffs[b], f, s);
+      const std::uint32_t i = bi[b], j = bj[b];
+      const ContactFrame3 f = sphereFrame(t.pos[i], t.pos[j], t.radius[i], t.radius[j], t.vel[i],
+                                          t.vel[j], t.spin[i], t.spin[j], dt, s.normalDir);
+      const BondStepResult3 r = M::step(coeffs[b], f, s);
       dissipated += r.dissipated;
       if (r.yielded || r.broke) flagged = 1;
-      rec[b] = recordOf(f, r.force);
+      t.deliver(offset + b, i, j, recordOf(f, r.force));
     }
     partial[2 * blk] = dissipated;
     partial[2 * blk + 1] = flagged;
@@ -272,47 +334,56 @@ Real evaluateBonds3(World3& w, Store& B, std::size_t offset, bool& events) {
   return dissipated;
 }
 
-/// Sphere-facet contacts into their records (the sphere plays j); the walls'
-/// loads summed afterwards in record order. Returns the friction work.
-Real evaluateWallContacts3(World3& w, std::size_t offset) {
+/// Sphere-facet contacts into their records or onto the spheres (the sphere
+/// plays j); the walls' loads summed in candidate order, at the contact
+/// point of the force pass. Returns the friction work.
+Real evaluateWallContacts3(World3& w, const Target3& target, std::size_t offset) {
   WallContactStore3& C = w.wallContacts;
-  const ParticleStore3& P = w.particles;
   const std::size_t blocks = blockCount(C.size(), kBlock3);
-  w.blockScratch.assign(std::max<std::size_t>(blocks, 1), 0);
-  Real* partial = w.blockScratch.data();
-  ForceRecord3* rec = w.records.data() + offset;
+  Real* partial = blockPartials(w.blockScratch, blocks);
+  if (w.wallPointScratch.size() < C.size()) w.wallPointScratch.resize(C.size());
+  Vec3* point = w.wallPointScratch.data();
+  for (Wall3& wall : w.walls) wall.load = {};
   const Real dt = w.dt;
+  const bool scatter = target.scatter;
+  // One thread: the walls' loads summed here, in candidate order; several:
+  // afterwards, in the same order and with the same operations.
+  auto addLoad = [&w](const WallCandidate3& k, Vec3 at, const ForceRecord3& r) {
+    if (r.fj == Vec3{} && r.mj == Vec3{}) return;
+    Wall3& wall = w.walls[k.wall];
+    addWallContactForce(wall.load, wall.momentCentre(), at, -r.fj);
+  };
   parallelForBlocks(C.size(), kBlock3, [&](std::size_t begin, std::size_t end, std::size_t blk) {
+    const Target3 t = target;
     Real friction = 0;
     for (std::size_t c = begin; c < end; ++c) {
       const WallCandidate3& k = C.candidate[c];
       const Wall3& wall = w.walls[k.wall];
       const std::uint32_t p = k.sphere;
       WallPoint3 at;
-      if (!wallContactPoint3(wall, k.facet, P.pos[p], at) || !(at.distance < P.radius[p])) {
+      if (!wallContactPoint3(wall, k.facet, t.pos[p], at) || !(at.distance < t.radius[p])) {
         C.shear[c] = {};
         C.normal[c] = {};
-        rec[c] = {};
+        t.clear(offset + c);
         continue;
       }
-      const ContactFrame3 f = makeWallFrame3(at.point, wall.velocity, P.pos[p], P.radius[p],
-                                             P.vel[p], P.spin[p], dt, C.normal[c]);
+      const ContactFrame3 f = makeWallFrame3(at.point, wall.velocity, t.pos[p], t.radius[p],
+                                             t.vel[p], t.spin[p], dt, C.normal[c]);
       const LinearSlipResult3 r = linearSlip3(C.kn[c], C.ks[c], C.mu[c], f, C.shear[c]);
       C.normal[c] = f.n;
       friction += r.frictionWork;
-      rec[c] = recordOf(f, r.force);
+      const ForceRecord3 rec = recordOf(f, r.force);
+      t.deliverWall(offset + c, p, rec);
+      if (scatter)
+        addLoad(k, at.point, rec);
+      else
+        point[c] = at.point;
     }
     partial[blk] = friction;
   });
-  for (Wall3& wall : w.walls) wall.load = {};
-  for (std::size_t c = 0; c < C.size(); ++c) {
-    const ForceRecord3& r = rec[c];
-    if (r.fj == Vec3{} && r.mj == Vec3{}) continue;
-    Wall3& wall = w.walls[C.candidate[c].wall];
-    const Vec3 x = P.pos[C.candidate[c].sphere];
-    WallPoint3 at;
-    wallContactPoint3(wall, C.candidate[c].facet, x, at);
-    addWallContactForce(wall.load, wall.momentCentre(), at.point, -r.fj);
+  if (!scatter) {
+    const ForceRecord3* rec = w.records.data() + offset;
+    for (std::size_t c = 0; c < C.size(); ++c) addLoad(C.candidate[c], point[c], rec[c]);
   }
   return sumBlocks(w.blockScratch, blocks);
 }
@@ -442,19 +513,27 @@ std::uint32_t step(World3& w) {
     if (w.settings.fixedTimeStep > 2 * w.dtEstimate) status |= kStepDtUnstable;
   }
   const Layout3 L = layoutOf(w);
-  Real friction = evaluateContacts3(w);
+  const bool scatter = omp_get_max_threads() == 1;
+  if (scatter) {
+    std::fill(w.particles.force.begin(), w.particles.force.end(), Vec3{});
+    std::fill(w.particles.moment.begin(), w.particles.moment.end(), Vec3{});
+  }
+  const Target3 target(w.particles, w.records.data(), scatter);
+  Real friction = evaluateContacts3(w, target);
   Real dissipated = 0;
   bool events = false;
   std::size_t m = 0;
   forEachStore(w.bonds, [&](auto& store) {
-    dissipated += evaluateBonds3(w, store, L.bondOffset[m++], events);
+    dissipated += evaluateBonds3(w, store, target, L.bondOffset[m++], events);
   });
-  friction += evaluateWallContacts3(w, L.walls);
+  friction += evaluateWallContacts3(w, target, L.walls);
 
   const IntegrationSettingsT<Dim3> integration{w.dt, w.settings.localDamping,
                                                w.settings.viscousDamping, w.settings.gravity,
                                                w.posAtRebuild.data()};
-  const ForceGatherT<Dim3> gather{w.records.data(), w.incidenceStart.data(), w.incidence.data()};
+  const ForceGatherT<Dim3> gather =
+      scatter ? ForceGatherT<Dim3>{}
+              : ForceGatherT<Dim3>{w.records.data(), w.incidenceStart.data(), w.incidence.data()};
   const ParticleStageTotals pt =
       integrateParticles<Dim3>(w.particles, integration, gather, w.blockScratch);
 

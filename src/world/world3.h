@@ -6,9 +6,10 @@
 // particle stage integrateParticles<D>, the bond stores, the energy ledger,
 // the step status bits), with the 3D contact frame, the 3D laws and the
 // facet walls where the geometry differs (DESIGN.md, "One engine, two
-// dimensions"). Every interaction writes its own force record and the
-// particles gather theirs in record order, so the result is bitwise the
-// same on any number of threads.
+// dimensions"). On one thread every interaction adds its force straight
+// onto its particles; on several it writes its own force record and the
+// particles gather theirs in record order: the same sums in the same order,
+// so the result is bitwise the same on any number of threads.
 #pragma once
 
 #include <cstdint>
@@ -86,6 +87,7 @@ struct World3 {
   std::vector<std::uint32_t> incidence;       ///< (record << 1) | isJ
   std::vector<std::uint32_t> nearScratch;
   std::vector<Real> blockScratch;
+  std::vector<Vec3> wallPointScratch;  ///< contact point of each wall candidate (several threads)
   Real maxDispSq = 0;
 
   std::int32_t groupCount() const { return static_cast<std::int32_t>(groupNames.size()); }

@@ -6,7 +6,8 @@
 // sliding impact gives, a sphere rolling down an incline (a = 5/7 g sin) and
 // sliding on a steep one, the energy ledger of a damped compression, the
 // cell grid against the brute-force search, and bitwise thread-count
-// independence.
+// independence (one thread adds the forces straight onto the particles,
+// several gather them from per-interaction records), with and without bonds.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -15,6 +16,8 @@
 #include <cstdio>
 #include <random>
 
+#include "laws/contact_bond3.h"
+#include "laws/parallel_bond3.h"
 #include "world/world3.h"
 
 namespace debond {
@@ -246,6 +249,59 @@ TEST(Engine3Threads, OneAndTwoThreadsGiveTheSameBits) {
   }
   EXPECT_EQ(a.energy.kinetic, b.energy.kinetic);
   EXPECT_EQ(a.walls.back().load.force, b.walls.back().load.force);
+}
+
+/// The compression box with its lattice neighbours bonded: parallel bonds
+/// along x, contact bonds along y (two bond stores, over 1024 bonds each:
+/// several blocks), weak enough that some break under the moving lid.
+World3 bondedCompression(std::uint64_t seed, int n) {
+  World3 w = compression(seed, n);
+  ParallelBond3::Params pb;
+  pb.modulus = 6.4e7;  // kn_b A = 1e4 N/m at R = 1e-4 m
+  pb.stiffnessRatio = 2;
+  pb.tensileStrength = 1e4;
+  pb.shearStrength = 1e4;
+  ContactBond3::Params cb;
+  cb.normalStiffness = 1e4;
+  cb.stiffnessRatio = 2;
+  cb.tensileStrength = 2e-4;
+  cb.shearStrength = 2e-4;
+  const BondKindId kind = w.bondKind("bonded");
+  auto at = [n](int x, int y, int z) { return std::uint32_t((z * n + y) * n + x); };
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        if (x + 1 < n) w.addBond<ParallelBond3>(at(x, y, z), at(x + 1, y, z), pb, kind);
+        if (y + 1 < n) w.addBond<ContactBond3>(at(x, y, z), at(x, y + 1, z), cb, kind);
+      }
+  return w;
+}
+
+TEST(Engine3Threads, BondedBoxOneAndTwoThreadsGiveTheSameBits) {
+  auto runWith = [](int threads) {
+    omp_set_num_threads(threads);
+    World3 w = bondedCompression(5, 12);
+    EXPECT_TRUE(initialize(w).empty());
+    for (int s = 0; s < 800; ++s) EXPECT_EQ(step(w) & kStepFailure, 0u);
+    return w;
+  };
+  const int before = omp_get_max_threads();
+  const World3 a = runWith(1), b = runWith(2);
+  omp_set_num_threads(before);
+  std::size_t broken = 0;
+  for (const auto& k : a.bondCounts.byKind) broken += k[static_cast<int>(BondStatus::Broken)];
+  std::printf("[ threads ] %zu spheres, %zu contacts, %zu bonds broken after %lld steps\n",
+              a.particles.size(), a.contacts.size(), broken, static_cast<long long>(a.stepCount));
+  EXPECT_GT(broken, 0u);
+  ASSERT_EQ(a.particles.size(), b.particles.size());
+  for (std::size_t p = 0; p < a.particles.size(); ++p) {
+    ASSERT_EQ(a.particles.pos[p], b.particles.pos[p]) << p;
+    ASSERT_EQ(a.particles.spin[p], b.particles.spin[p]) << p;
+  }
+  EXPECT_EQ(a.energy.kinetic, b.energy.kinetic);
+  EXPECT_EQ(a.energy.softening, b.energy.softening);
+  EXPECT_EQ(a.walls.back().load.force, b.walls.back().load.force);
+  EXPECT_EQ(a.walls.back().load.moment, b.walls.back().load.moment);
 }
 
 TEST(Engine3Grid, CellGridPairsEqualTheBruteForcePairs) {
