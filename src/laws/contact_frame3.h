@@ -30,7 +30,8 @@
 //      a rigid body, at any axis and step (the first-order (wbar . n) dt
 //      leaves a direction error of (2 pi)^3 c s^2 / (12 N^2) per turn at N
 //      steps, c and s the cosine and sine between the axis and n);
-//   3. project onto the plane normal to n (removes round-off).
+//   3. project onto the plane normal to n (removes round-off; done before
+//      the spin, with which it commutes).
 // The frame holds the two rotations; carry(f, v) applies them. The caller
 // passes the normal it kept from the previous step as n_old. An interaction
 // without history (a first contact, a freshly installed bond) passes the zero
@@ -53,11 +54,14 @@ struct ContactFrame3 {
   Real dUn;       ///< normal displacement increment of this step (unit: m), > 0 closing
   Vec3 dUs;       ///< shear displacement increment, in the contact plane (unit: m)
   Vec3 dTheta;    ///< relative rotation increment (w_j - w_i) dt (unit: rad)
-  Vec3 tiltAxis;  ///< unit axis n_old x n / |n_old x n| of the tilt (any unit vector if none)
-  Real tiltCos;   ///< cosine of the tilt angle (1: no tilt)
-  Real tiltSin;   ///< sine of the tilt angle, >= 0
-  Real spinCos;   ///< cosine of the spin dphi about n
-  Real spinSin;   ///< sine of the spin dphi about n
+  // The tilt: v -> tiltCos v + tiltSin (a x v) + tiltAlong (a . v) a, a = tiltAxis.
+  Vec3 tiltAxis;   ///< a: n_old x n for a tilt under a quarter turn, else the unit axis
+  Real tiltCos;    ///< cosine of the tilt angle
+  Real tiltSin;    ///< 1 with a = n_old x n, else the sine of the tilt angle (>= 0)
+  Real tiltAlong;  ///< 1 / (1 + cos) with a = n_old x n, else 1 - cos
+  bool tilt;       ///< false: no tilt (no history, or n_old == n)
+  Real spinCos;    ///< cosine of the spin dphi about n
+  Real spinSin;    ///< sine of the spin dphi about n
 };
 
 /// Forces of one 3D interaction in its contact frame.
@@ -94,54 +98,92 @@ inline Real tanHalfStep(Real x) {
   return x * (1 + x2 * (1.0 / 3 + x2 * (2.0 / 15 + x2 * (17.0 / 315))));
 }
 
+/// 1 / (1 + x) for |x| < 1e-4 by its series (the first term left out, x^5, is below 1e-20): the
+/// normalisation of the spin's half-angle tangent without a division.
+inline Real inverseOnePlus(Real x) {
+  if (!(std::abs(x) < 1e-4)) return 1 / (1 + x);
+  return 1 - x * (1 - x * (1 - x * (1 - x)));
+}
+
 /// Fills the frame's tilt (from nOld to f.n) and spin (about f.n by
-/// spinAbout(f.n, meanSpin, dt)). nOld zero: no tilt. Exact for any angle;
-/// robust when nOld == n (no rotation) and when nOld is (nearly)
-/// antiparallel to n (a half turn about an axis normal to nOld, then the
-/// projection).
+/// spinAbout(f.n, meanSpin, dt)). nOld zero or equal to f.n: no tilt. Exact
+/// for any angle; robust when nOld is (nearly) antiparallel to n (a half
+/// turn about an axis normal to nOld, then the projection). The common case
+/// (a small spin, a tilt under a quarter turn) takes no square root and no
+/// division: the spin's half-angle tangent by its series in |meanSpin|^2
+/// (tanHalfStep(x) / |meanSpin| with x = |meanSpin| dt / 2 is an even series
+/// in x), the tilt by Rodrigues' formula with the unnormalised axis
+/// a = n_old x n, |a| = sin:
+///   v -> cos v + a x v + (a . v) a / (1 + cos).
 inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
   // The spin about n of spinAbout() through its half-angle tangent t:
   // cos = (1 - t^2) / (1 + t^2), sin = 2 t / (1 + t^2), no atan, cos or sin.
   const Real w2 = lengthSq(meanSpin);
-  if (w2 > 0) {
-    const Real w = std::sqrt(w2);
-    const Real t = tanHalfStep(0.5 * w * dt) * (dot(meanSpin, f.n) / w);
-    const Real inv = 1 / (1 + t * t);
-    f.spinCos = (1 - t * t) * inv;
-    f.spinSin = 2 * t * inv;
+  const Real x2 = 0.25 * w2 * dt * dt;  // the half angle squared
+  Real t;
+  if (x2 < 1e-4) {
+    // tan(x) / x by the series of tanHalfStep (x = |w| dt / 2 < 0.01).
+    t = 0.5 * dt * dot(meanSpin, f.n) * (1 + x2 * (1.0 / 3 + x2 * (2.0 / 15 + x2 * (17.0 / 315))));
   } else {
-    f.spinCos = 1;
-    f.spinSin = 0;
+    const Real w = std::sqrt(w2);
+    t = std::tan(0.5 * w * dt) * (dot(meanSpin, f.n) / w);
   }
+  const Real t2 = t * t;
+  const Real inv = inverseOnePlus(t2);
+  f.spinCos = (1 - t2) * inv;
+  f.spinSin = 2 * t * inv;
   f.tiltAxis = {1, 0, 0};
   f.tiltCos = 1;
   f.tiltSin = 0;
-  if (nOld == Vec3{}) return;
+  f.tiltAlong = 0;
+  f.tilt = false;
+  if (nOld == Vec3{} || nOld == f.n) return;
   const Vec3 axis = cross(nOld, f.n);
-  const Real s = length(axis);
   const Real c = dot(nOld, f.n);
+  if (c > 0) {
+    // Under a quarter turn: 1 + cos is far from zero, and a tilt however
+    // small takes its axis from the cross product (the axis's error times
+    // the angle stays at round-off).
+    if (axis == Vec3{}) return;
+    f.tiltAxis = axis;
+    f.tiltCos = c;
+    f.tiltSin = 1;
+    f.tiltAlong = 1 / (1 + c);
+    f.tilt = true;
+    return;
+  }
+  const Real s = length(axis);
   const Real h = std::sqrt(s * s + c * c);  // 1 up to round-off; normalises (cos, sin)
-  // A small tilt takes its axis from the cross product however small (the
-  // axis's error times the angle stays at round-off); near a half turn the
-  // axis of a tiny cross product is noise, so any normal to nOld serves.
-  if (s > 0 && (c > 0 || s > 1e-8 * h)) {
+  // Near a half turn the axis of a tiny cross product is noise, so any
+  // normal to nOld serves.
+  if (s > 1e-8 * h) {
     f.tiltAxis = (1 / s) * axis;
     f.tiltCos = c / h;
     f.tiltSin = s / h;
+    f.tiltAlong = 1 - f.tiltCos;
+    f.tilt = true;
   } else if (c < 0) {
     f.tiltAxis = anyNormalTo((1 / length(nOld)) * nOld);
     f.tiltCos = -1;
     f.tiltSin = 0;
+    f.tiltAlong = 2;
+    f.tilt = true;
   }
 }
 
 /// A stored vector of the interaction carried to this step's contact plane:
-/// tilted with the normal, spun about it, projected onto the plane.
+/// tilted with the normal, projected onto the plane, spun about the normal
+/// (the spin about n commutes with the projection, so it turns the projected
+/// vector within the plane). A zero vector stays zero.
 inline Vec3 carry(const ContactFrame3& f, Vec3 stored) {
+  if (stored == Vec3{}) return {};
   Vec3 v = stored;
-  if (f.tiltCos != 1) v = rotateAbout(v, f.tiltAxis, f.tiltCos, f.tiltSin);
-  v = rotateAbout(v, f.n, f.spinCos, f.spinSin);
-  return v - dot(v, f.n) * f.n;
+  if (f.tilt)
+    v = f.tiltCos * v + f.tiltSin * cross(f.tiltAxis, v) +
+        (f.tiltAlong * dot(f.tiltAxis, v)) * f.tiltAxis;
+  const Vec3 p = v - dot(v, f.n) * f.n;
+  if (f.spinSin == 0) return p;
+  return f.spinCos * p + f.spinSin * cross(f.n, p);
 }
 
 /// Sphere-sphere frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt
@@ -151,7 +193,7 @@ inline ContactFrame3 sphereFrame(Vec3 xi, Vec3 xj, Real ri, Real rj, Vec3 vi, Ve
   ContactFrame3 f;
   const Vec3 d = xj - xi;
   f.distance = length(d);
-  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec3{1, 0, 0};
+  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec3{1, 0, 0};  // one root, one division
   f.overlap = ri + rj - f.distance;
   f.armI = ri - 0.5 * f.overlap;
   f.armJ = rj - 0.5 * f.overlap;

@@ -50,9 +50,9 @@ inline LinearSlipResult3 linearSlip3(Real kn, Real ks, Real mu, const ContactFra
   const Vec3 old = carry(f, shear);
   const Vec3 trial = old - ks * f.dUs;
   const Real limit = mu * r.force.normal;
-  const Real trialMagnitude = length(trial);
-  if (trialMagnitude > limit) {
-    const Vec3 capped = (limit / trialMagnitude) * trial;
+  // The magnitude (a square root) only when the contact slips.
+  if (lengthSq(trial) > limit * limit) {
+    const Vec3 capped = (limit / length(trial)) * trial;
     // As in 2D: the step's trapezoidal work minus the change of the spring's
     // energy, (F_old + F_new) . slip / 2 with slip = (trial - F_new) / Ks
     // (along the trial force). In 2D this is the scalar formula of

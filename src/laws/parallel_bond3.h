@@ -88,9 +88,16 @@ struct ParallelBond3 {
     const Real twistTurn = dot(f.dTheta, f.n);
     q.twist = s.twist - c.kTwist * twistTurn;
     q.bend = carry(f, s.bend) - c.kBend * (f.dTheta - twistTurn * f.n);
-    const bool tensileFailure = -q.normal + c.bendArm * length(q.bend) >= c.tensileForce;
-    const bool shearFailure = length(q.shear) + c.twistArm * std::abs(q.twist) >=
-                              std::max(c.shearForce + c.shearSlope * q.normal, Real(0));
+    // Both strength tests without a square root: each magnitude against what
+    // the rest of its test leaves, compared squared where that is positive:
+    //   tensile: bendArm |Mb| >= tensileForce + Fn
+    //   shear:   |Fs| >= max(shearForce + shearSlope Fn, 0) - twistArm |Mt|
+    const Real tensileRest = c.tensileForce + q.normal;
+    const bool tensileFailure =
+        tensileRest <= 0 || c.bendArm * c.bendArm * lengthSq(q.bend) >= tensileRest * tensileRest;
+    const Real shearRest =
+        std::max(c.shearForce + c.shearSlope * q.normal, Real(0)) - c.twistArm * std::abs(q.twist);
+    const bool shearFailure = shearRest <= 0 || lengthSq(q.shear) >= shearRest * shearRest;
     return !(tensileFailure | shearFailure);
   }
   static void keepElastic(BondState3& s, const BondTrial3& q) { keepTrial(s, q); }

@@ -95,6 +95,36 @@ TEST(Frame3, CarryIsExactForLargeAndAntiparallelTilts) {
   EXPECT_EQ(carry(f, v), v - dot(v, nOld) * nOld);
 }
 
+TEST(Frame3, CarryMatchesTheExactRotationsOnEveryPath) {
+  // Tilts under a quarter turn (the unnormalised-axis form), above it (the
+  // unit axis), spins by the series and by the library tangent: each carry
+  // against the tilt about n_old x n by the angle between the normals, the
+  // projection and the spin 2 atan(tan(theta / 2) (w . n) / |w|) about n.
+  const Vec3 nOld = unit({1, 2, 3});
+  const Vec3 axis = unit(cross(nOld, {0, 0, 1}));
+  const Vec3 v = cross(nOld, {1, 0, 0});  // in the old plane
+  for (Real tilt : {1e-9, 1e-4, 0.3, 1.2, 2.5}) {
+    for (Real spinStep : {0.0, 1e-5, 1e-3, 0.05, 0.5}) {
+      ContactFrame3 f{};
+      f.n = rotated(nOld, axis, tilt);
+      const Vec3 w = Vec3{0.3, -0.8, 0.5};  // rad/s, with dt below: |w| dt = spinStep
+      const Real dt = spinStep / length(w);
+      setCarry(f, nOld, w, dt);
+      const Real phi = spinStep > 0 ? spinAbout(f.n, w, dt) : 0;
+      const Vec3 tilted = rotated(v, axis, tilt);
+      const Vec3 expected = rotated(tilted - dot(tilted, f.n) * f.n, f.n, phi);
+      const Real err = length(carry(f, v) - expected) / length(v);
+      EXPECT_LT(err, 4e-15) << "tilt " << tilt << " spin " << spinStep;
+    }
+  }
+  // A zero stored vector stays zero; the same normal is no tilt.
+  ContactFrame3 f{};
+  f.n = nOld;
+  setCarry(f, nOld, {1, 2, 3}, 1e-3);
+  EXPECT_FALSE(f.tilt);
+  EXPECT_EQ(carry(f, {}), Vec3{});
+}
+
 // --- A full turn with prescribed kinematics ------------------------------
 
 /// Turns the pair (i, j) rigidly about the oblique unit axis `u` at rate
