@@ -36,6 +36,10 @@
 // passes the normal it kept from the previous step as n_old. An interaction
 // without history (a first contact, a freshly installed bond) passes the zero
 // vector (or n itself): the tilt is then the identity.
+//
+// The frame, the carry and their helpers are forced inline: out of line the
+// frame goes through memory, and the hot loops spend a third of their time
+// storing and reloading it.
 #pragma once
 
 #include <cmath>
@@ -115,7 +119,7 @@ inline Real inverseOnePlus(Real x) {
 /// in x), the tilt by Rodrigues' formula with the unnormalised axis
 /// a = n_old x n, |a| = sin:
 ///   v -> cos v + a x v + (a . v) a / (1 + cos).
-inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
+[[gnu::always_inline]] inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
   // The spin about n of spinAbout() through its half-angle tangent t:
   // cos = (1 - t^2) / (1 + t^2), sin = 2 t / (1 + t^2), no atan, cos or sin.
   const Real w2 = lengthSq(meanSpin);
@@ -148,7 +152,11 @@ inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
     f.tiltAxis = axis;
     f.tiltCos = c;
     f.tiltSin = 1;
-    f.tiltAlong = 1 / (1 + c);
+    // 1 / (1 + cos) = 0.5 / (1 - q) with q = (1 - cos) / 2 = |n - n_old|^2 / 4
+    // (no cancellation); for the small tilts of a step by its series
+    // (the first term left out, q^5, below 1e-20): no division.
+    const Real q = 0.25 * lengthSq(f.n - nOld);
+    f.tiltAlong = q < 1e-4 ? 0.5 * (1 + q * (1 + q * (1 + q * (1 + q)))) : 1 / (1 + c);
     f.tilt = true;
     return;
   }
@@ -175,7 +183,7 @@ inline void setCarry(ContactFrame3& f, Vec3 nOld, Vec3 meanSpin, Real dt) {
 /// tilted with the normal, projected onto the plane, spun about the normal
 /// (the spin about n commutes with the projection, so it turns the projected
 /// vector within the plane). A zero vector stays zero.
-inline Vec3 carry(const ContactFrame3& f, Vec3 stored) {
+[[gnu::always_inline]] inline Vec3 carry(const ContactFrame3& f, Vec3 stored) {
   if (stored == Vec3{}) return {};
   Vec3 v = stored;
   if (f.tilt)
@@ -186,14 +194,17 @@ inline Vec3 carry(const ContactFrame3& f, Vec3 stored) {
   return f.spinCos * p + f.spinSin * cross(f.n, p);
 }
 
-/// Sphere-sphere frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt
-/// the step; nOld the normal of the previous step (zero: no history).
-inline ContactFrame3 sphereFrame(Vec3 xi, Vec3 xj, Real ri, Real rj, Vec3 vi, Vec3 vj, Vec3 wi,
-                                 Vec3 wj, Real dt, Vec3 nOld) {
+/// Sphere-sphere frame from the centre offset d = x_j - x_i, its length L
+/// and 1 / L (0 when L = 0), computed beforehand (a stage forms them for a
+/// batch of interactions, where the roots and divisions overlap); otherwise
+/// as sphereFrame.
+[[gnu::always_inline]] inline ContactFrame3 sphereFrameAt(Vec3 xi, Vec3 d, Real distance,
+                                                          Real invDistance, Real ri, Real rj,
+                                                          Vec3 vi, Vec3 vj, Vec3 wi, Vec3 wj,
+                                                          Real dt, Vec3 nOld) {
   ContactFrame3 f;
-  const Vec3 d = xj - xi;
-  f.distance = length(d);
-  f.n = f.distance > 0 ? (1 / f.distance) * d : Vec3{1, 0, 0};  // one root, one division
+  f.distance = distance;
+  f.n = distance > 0 ? invDistance * d : Vec3{1, 0, 0};
   f.overlap = ri + rj - f.distance;
   f.armI = ri - 0.5 * f.overlap;
   f.armJ = rj - 0.5 * f.overlap;
@@ -205,6 +216,16 @@ inline ContactFrame3 sphereFrame(Vec3 xi, Vec3 xj, Real ri, Real rj, Vec3 vi, Ve
   f.dTheta = (wj - wi) * dt;
   setCarry(f, nOld, 0.5 * (wi + wj), dt);
   return f;
+}
+
+/// Sphere-sphere frame. ri, rj radii; vi, vj velocities; wi, wj spins; dt
+/// the step; nOld the normal of the previous step (zero: no history).
+inline ContactFrame3 sphereFrame(Vec3 xi, Vec3 xj, Real ri, Real rj, Vec3 vi, Vec3 vj, Vec3 wi,
+                                 Vec3 wj, Real dt, Vec3 nOld) {
+  const Vec3 d = xj - xi;
+  const Real distance = length(d);
+  return sphereFrameAt(xi, d, distance, distance > 0 ? 1 / distance : 0, ri, rj, vi, vj, wi, wj, dt,
+                       nOld);
 }
 
 /// Sphere-wall frame: the wall plays i (a point `xw` on the wall moving with

@@ -260,8 +260,118 @@ struct Target3 {
   }
 };
 
+/// A batch of touching sphere-sphere contacts in lanes (structure of
+/// arrays): the inputs gathered from the particles and the contact store,
+/// the outputs for the ordered delivery.
+struct ContactLanes3 {
+  static constexpr std::size_t kSize = 32;
+  Real dx[kSize], dy[kSize], dz[kSize], dist[kSize], inv[kSize];
+  Real ri[kSize], rj[kSize];
+  Real vx[kSize], vy[kSize], vz[kSize];     // v_j - v_i
+  Real wix[kSize], wiy[kSize], wiz[kSize];  // spins
+  Real wjx[kSize], wjy[kSize], wjz[kSize];
+  Real ox[kSize], oy[kSize], oz[kSize];  // the normal of the last step
+  Real sx[kSize], sy[kSize], sz[kSize];  // the shear force: in, then out
+  Real kn[kSize], ks[kSize], mu[kSize];
+  // Out: the normal, the force on j, the moments on i and j, the friction work.
+  Real nx[kSize], ny[kSize], nz[kSize];
+  Real fx[kSize], fy[kSize], fz[kSize];
+  Real mix[kSize], miy[kSize], miz[kSize];
+  Real mjx[kSize], mjy[kSize], mjz[kSize];
+  Real work[kSize];
+  Real general[kSize];  // 1: the lane takes the general (scalar) path (no bytes among the
+                        // doubles: GCC 12 does not vectorise the loop then)
+};
+
+// Branch-free tests and selects for the vector lanes (the defaulted == of
+// Vec3 and a select of whole vectors branch, which stops the vectoriser).
+inline bool zeroLane(Vec3 v) { return (v.x == 0) & (v.y == 0) & (v.z == 0); }
+inline bool equalLane(Vec3 a, Vec3 b) { return (a.x == b.x) & (a.y == b.y) & (a.z == b.z); }
+inline Vec3 selectLane(bool b, Vec3 yes, Vec3 no) {
+  return {b ? yes.x : no.x, b ? yes.y : no.y, b ? yes.z : no.z};
+}
+
+/// The common case of sphereFrameAt + linearSlip3 on every lane, written
+/// without branches so that the loop runs in vector lanes: the same
+/// operations in the same order as the scalar functions for a small spin
+/// (tanHalfStep by its series, 1 / (1 + t^2) by its series), a tilt under a
+/// quarter turn by its series (or none) and a positive overlap. A lane off
+/// that case is marked `general` and left to the scalar functions.
+void contactLanes3(ContactLanes3& L, std::size_t count, Real dt) {
+  // No "omp simd" here: with it GCC 12 gives up on this loop, without it
+  // the loop runs in 64-byte vectors.
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec3 n{L.inv[k] * L.dx[k], L.inv[k] * L.dy[k], L.inv[k] * L.dz[k]};
+    const Real overlap = L.ri[k] + L.rj[k] - L.dist[k];
+    const Real armI = L.ri[k] - 0.5 * overlap;
+    const Real armJ = L.rj[k] - 0.5 * overlap;
+    const Vec3 wi{L.wix[k], L.wiy[k], L.wiz[k]}, wj{L.wjx[k], L.wjy[k], L.wjz[k]};
+    const Vec3 vrel = Vec3{L.vx[k], L.vy[k], L.vz[k]} - cross(armJ * wj + armI * wi, n);
+    const Real vn = dot(vrel, n);
+    const Vec3 dUs = (vrel - vn * n) * dt;
+    // The spin (setCarry's series branch).
+    const Vec3 meanSpin = 0.5 * (wi + wj);
+    const Real w2 = lengthSq(meanSpin);
+    const Real x2 = 0.25 * w2 * dt * dt;
+    const Real t =
+        0.5 * dt * dot(meanSpin, n) * (1 + x2 * (1.0 / 3 + x2 * (2.0 / 15 + x2 * (17.0 / 315))));
+    const Real t2 = t * t;
+    const Real invT = 1 - t2 * (1 - t2 * (1 - t2 * (1 - t2)));
+    const Real spinCos = (1 - t2) * invT;
+    const Real spinSin = 2 * t * invT;
+    // The tilt (setCarry's quarter-turn branch).
+    const Vec3 nOld{L.ox[k], L.oy[k], L.oz[k]};
+    const Vec3 axis = cross(nOld, n);
+    const Real c = dot(nOld, n);
+    const Real q = 0.25 * lengthSq(n - nOld);
+    const Real along = 0.5 * (1 + q * (1 + q * (1 + q * (1 + q))));
+    const bool noTilt = zeroLane(nOld) | equalLane(nOld, n) | zeroLane(axis);
+    // The carry of the stored shear force, then the slip.
+    const Vec3 stored{L.sx[k], L.sy[k], L.sz[k]};
+    const Vec3 tilted = c * stored + cross(axis, stored) + (along * dot(axis, stored)) * axis;
+    const Vec3 v = selectLane(noTilt, stored, tilted);
+    const Vec3 pr = v - dot(v, n) * n;
+    const Vec3 spun = spinCos * pr + spinSin * cross(n, pr);
+    const Vec3 old = selectLane(zeroLane(stored), Vec3{}, selectLane(spinSin == 0, pr, spun));
+    const Real normal = L.kn[k] * overlap;
+    const Vec3 trial = old - L.ks[k] * dUs;
+    const Real limit = L.mu[k] * normal;
+    const Real trial2 = lengthSq(trial);
+    const bool slips = trial2 > limit * limit;
+    const Vec3 capped = (limit / std::sqrt(trial2)) * trial;
+    const Vec3 shear = selectLane(slips, capped, trial);
+    L.work[k] = slips ? 0.5 * dot(old + capped, trial - capped) / L.ks[k] : 0;
+    const bool common = (x2 < 1e-4) & (t2 < 1e-4) & (overlap > 0) & (L.dist[k] > 0) &
+                        (noTilt | ((c > 0) & (q < 1e-4)));
+    L.general[k] = common ? 0 : 1;
+    L.sx[k] = shear.x;
+    L.sy[k] = shear.y;
+    L.sz[k] = shear.z;
+    L.nx[k] = n.x;
+    L.ny[k] = n.y;
+    L.nz[k] = n.z;
+    const Vec3 fj = normal * n + shear;
+    const Vec3 arm = cross(n, shear);
+    const Vec3 mi = Vec3{} - armI * arm;  // momentOnI with no bond moment: -0 - a_i n x Fs
+    const Vec3 mj = Vec3{} - armJ * arm;
+    L.fx[k] = fj.x;
+    L.fy[k] = fj.y;
+    L.fz[k] = fj.z;
+    L.mix[k] = mi.x;
+    L.miy[k] = mi.y;
+    L.miz[k] = mi.z;
+    L.mjx[k] = mj.x;
+    L.mjy[k] = mj.y;
+    L.mjz[k] = mj.z;
+  }
+}
+
 /// Sphere-sphere contacts into their records (or onto the particles);
-/// returns the friction work.
+/// returns the friction work. In batches: the touching candidates first
+/// (most candidates do not touch: no frame for them), their distances, the
+/// laws in vector lanes (contactLanes3; the rare lanes off its common case
+/// through the scalar sphereFrameAt and linearSlip3), then the delivery in
+/// candidate order.
 Real evaluateContacts3(World3& w, const Target3& target) {
   ContactStore3& C = w.contacts;
   const std::size_t blocks = blockCount(C.size(), kBlock3);
@@ -274,21 +384,82 @@ Real evaluateContacts3(World3& w, const Target3& target) {
     Vec3* normal = C.normal.data();
     const Real *kn = C.kn.data(), *ks = C.ks.data(), *mu = C.mu.data();
     Real friction = 0;
-    for (std::size_t c = begin; c < end; ++c) {
-      const auto [i, j] = pair[c];
-      const Real reach = t.radius[i] + t.radius[j];
-      if (lengthSq(t.pos[j] - t.pos[i]) >= reach * reach) {
-        shear[c] = {};
-        normal[c] = {};
-        t.clear(c);
-        continue;
+    constexpr std::size_t kLanes = ContactLanes3::kSize;
+    std::uint32_t touching[kLanes];
+    ContactLanes3 L;
+    std::size_t next = begin;
+    while (next < end) {
+      // Gather up to kLanes touching candidates.
+      std::size_t count = 0;
+      for (; next < end && count < kLanes; ++next) {
+        const std::size_t c = next;
+        const auto [i, j] = pair[c];
+        const Real reach = t.radius[i] + t.radius[j];
+        const Vec3 d = t.pos[j] - t.pos[i];
+        const Real d2 = lengthSq(d);
+        if (d2 >= reach * reach) {
+          shear[c] = {};
+          normal[c] = {};
+          t.clear(c);
+          continue;
+        }
+        touching[count] = static_cast<std::uint32_t>(c);
+        const Vec3 dv = t.vel[j] - t.vel[i];
+        const Vec3 wi = t.spin[i], wj = t.spin[j], o = normal[c], sh = shear[c];
+        L.dx[count] = d.x;
+        L.dy[count] = d.y;
+        L.dz[count] = d.z;
+        L.dist[count] = d2;
+        L.ri[count] = t.radius[i];
+        L.rj[count] = t.radius[j];
+        L.vx[count] = dv.x;
+        L.vy[count] = dv.y;
+        L.vz[count] = dv.z;
+        L.wix[count] = wi.x;
+        L.wiy[count] = wi.y;
+        L.wiz[count] = wi.z;
+        L.wjx[count] = wj.x;
+        L.wjy[count] = wj.y;
+        L.wjz[count] = wj.z;
+        L.ox[count] = o.x;
+        L.oy[count] = o.y;
+        L.oz[count] = o.z;
+        L.sx[count] = sh.x;
+        L.sy[count] = sh.y;
+        L.sz[count] = sh.z;
+        L.kn[count] = kn[c];
+        L.ks[count] = ks[c];
+        L.mu[count] = mu[c];
+        ++count;
       }
-      const ContactFrame3 f = sphereFrame(t.pos[i], t.pos[j], t.radius[i], t.radius[j], t.vel[i],
-                                          t.vel[j], t.spin[i], t.spin[j], dt, normal[c]);
-      const LinearSlipResult3 r = linearSlip3(kn[c], ks[c], mu[c], f, shear[c]);
-      normal[c] = f.n;
-      friction += r.frictionWork;
-      t.deliver(c, i, j, recordOf(f, r.force));
+#pragma omp simd
+      for (std::size_t k = 0; k < count; ++k) {
+        const Real d = std::sqrt(L.dist[k]);
+        L.dist[k] = d;
+        L.inv[k] = d > 0 ? 1 / d : 0;
+      }
+      contactLanes3(L, count, dt);
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t c = touching[k];
+        const auto [i, j] = pair[c];
+        if (L.general[k] != 0) {
+          const ContactFrame3 f =
+              sphereFrameAt(t.pos[i], {L.dx[k], L.dy[k], L.dz[k]}, L.dist[k], L.inv[k], t.radius[i],
+                            t.radius[j], t.vel[i], t.vel[j], t.spin[i], t.spin[j], dt, normal[c]);
+          const LinearSlipResult3 r = linearSlip3(kn[c], ks[c], mu[c], f, shear[c]);
+          normal[c] = f.n;
+          friction += r.frictionWork;
+          t.deliver(c, i, j, recordOf(f, r.force));
+          continue;
+        }
+        shear[c] = {L.sx[k], L.sy[k], L.sz[k]};
+        normal[c] = {L.nx[k], L.ny[k], L.nz[k]};
+        friction += L.work[k];
+        t.deliver(c, i, j,
+                  {{L.fx[k], L.fy[k], L.fz[k]},
+                   {L.mix[k], L.miy[k], L.miz[k]},
+                   {L.mjx[k], L.mjy[k], L.mjz[k]}});
+      }
     }
     partial[blk] = friction;
   });
