@@ -16,10 +16,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "core/parallel.h"
 #include "forces/force_target.h"
 #include "laws/linear_slip3.h"
+#include "laws/parallel_bond3.h"
 #include "particles/integrate.h"
 
 namespace debond {
@@ -291,59 +293,83 @@ inline Vec3 selectLane(bool b, Vec3 yes, Vec3 no) {
   return {b ? yes.x : no.x, b ? yes.y : no.y, b ? yes.z : no.z};
 }
 
-/// The common case of sphereFrameAt + linearSlip3 on every lane, written
-/// without branches so that the loop runs in vector lanes: the same
-/// operations in the same order as the scalar functions for a small spin
-/// (tanHalfStep by its series, 1 / (1 + t^2) by its series), a tilt under a
-/// quarter turn by its series (or none) and a positive overlap. A lane off
-/// that case is marked `general` and left to the scalar functions.
+/// The common case of sphereFrameAt for one lane: the same operations in
+/// the same order as the scalar function for a small spin (tanHalfStep by
+/// its series, 1 / (1 + t^2) by its series) and a tilt under a quarter turn
+/// by its series (or none), without branches. `common` is false off that
+/// case (or at a zero distance): the lane then takes the scalar path.
+struct LaneFrame3 {
+  Vec3 n, dUs, dTheta, axis;
+  Real overlap, armI, armJ, dUn, spinCos, spinSin, tiltCos, along;
+  bool noTilt, common;
+};
+
+inline LaneFrame3 laneFrame3(Vec3 d, Real dist, Real inv, Real ri, Real rj, Vec3 dv, Vec3 wi,
+                             Vec3 wj, Vec3 nOld, Real dt) {
+  LaneFrame3 F;
+  F.n = inv * d;
+  F.overlap = ri + rj - dist;
+  F.armI = ri - 0.5 * F.overlap;
+  F.armJ = rj - 0.5 * F.overlap;
+  const Vec3 vrel = dv - cross(F.armJ * wj + F.armI * wi, F.n);
+  const Real vn = dot(vrel, F.n);
+  F.dUn = -vn * dt;
+  F.dUs = (vrel - vn * F.n) * dt;
+  F.dTheta = (wj - wi) * dt;
+  // The spin (setCarry's series branch).
+  const Vec3 meanSpin = 0.5 * (wi + wj);
+  const Real w2 = lengthSq(meanSpin);
+  const Real x2 = 0.25 * w2 * dt * dt;
+  const Real t =
+      0.5 * dt * dot(meanSpin, F.n) * (1 + x2 * (1.0 / 3 + x2 * (2.0 / 15 + x2 * (17.0 / 315))));
+  const Real t2 = t * t;
+  const Real invT = 1 - t2 * (1 - t2 * (1 - t2 * (1 - t2)));
+  F.spinCos = (1 - t2) * invT;
+  F.spinSin = 2 * t * invT;
+  // The tilt (setCarry's quarter-turn branch).
+  F.axis = cross(nOld, F.n);
+  F.tiltCos = dot(nOld, F.n);
+  const Real q = 0.25 * lengthSq(F.n - nOld);
+  F.along = 0.5 * (1 + q * (1 + q * (1 + q * (1 + q))));
+  F.noTilt = zeroLane(nOld) | equalLane(nOld, F.n) | zeroLane(F.axis);
+  F.common = (x2 < 1e-4) & (t2 < 1e-4) & (dist > 0) & (F.noTilt | ((F.tiltCos > 0) & (q < 1e-4)));
+  return F;
+}
+
+/// carry() of a lane's frame, without branches.
+inline Vec3 laneCarry(const LaneFrame3& F, Vec3 stored) {
+  const Vec3 tilted =
+      F.tiltCos * stored + cross(F.axis, stored) + (F.along * dot(F.axis, stored)) * F.axis;
+  const Vec3 v = selectLane(F.noTilt, stored, tilted);
+  const Vec3 pr = v - dot(v, F.n) * F.n;
+  const Vec3 spun = F.spinCos * pr + F.spinSin * cross(F.n, pr);
+  return selectLane(zeroLane(stored), Vec3{}, selectLane(F.spinSin == 0, pr, spun));
+}
+
+/// The common case of sphereFrameAt + linearSlip3 on every lane (with a
+/// positive overlap), without branches so that the loop runs in vector
+/// lanes. A lane off that case is marked `general` and left to the scalar
+/// functions.
 void contactLanes3(ContactLanes3& L, std::size_t count, Real dt) {
   // No "omp simd" here: with it GCC 12 gives up on this loop, without it
   // the loop runs in 64-byte vectors.
   for (std::size_t k = 0; k < count; ++k) {
-    const Vec3 n{L.inv[k] * L.dx[k], L.inv[k] * L.dy[k], L.inv[k] * L.dz[k]};
-    const Real overlap = L.ri[k] + L.rj[k] - L.dist[k];
-    const Real armI = L.ri[k] - 0.5 * overlap;
-    const Real armJ = L.rj[k] - 0.5 * overlap;
     const Vec3 wi{L.wix[k], L.wiy[k], L.wiz[k]}, wj{L.wjx[k], L.wjy[k], L.wjz[k]};
-    const Vec3 vrel = Vec3{L.vx[k], L.vy[k], L.vz[k]} - cross(armJ * wj + armI * wi, n);
-    const Real vn = dot(vrel, n);
-    const Vec3 dUs = (vrel - vn * n) * dt;
-    // The spin (setCarry's series branch).
-    const Vec3 meanSpin = 0.5 * (wi + wj);
-    const Real w2 = lengthSq(meanSpin);
-    const Real x2 = 0.25 * w2 * dt * dt;
-    const Real t =
-        0.5 * dt * dot(meanSpin, n) * (1 + x2 * (1.0 / 3 + x2 * (2.0 / 15 + x2 * (17.0 / 315))));
-    const Real t2 = t * t;
-    const Real invT = 1 - t2 * (1 - t2 * (1 - t2 * (1 - t2)));
-    const Real spinCos = (1 - t2) * invT;
-    const Real spinSin = 2 * t * invT;
-    // The tilt (setCarry's quarter-turn branch).
-    const Vec3 nOld{L.ox[k], L.oy[k], L.oz[k]};
-    const Vec3 axis = cross(nOld, n);
-    const Real c = dot(nOld, n);
-    const Real q = 0.25 * lengthSq(n - nOld);
-    const Real along = 0.5 * (1 + q * (1 + q * (1 + q * (1 + q))));
-    const bool noTilt = zeroLane(nOld) | equalLane(nOld, n) | zeroLane(axis);
+    const LaneFrame3 F =
+        laneFrame3({L.dx[k], L.dy[k], L.dz[k]}, L.dist[k], L.inv[k], L.ri[k], L.rj[k],
+                   {L.vx[k], L.vy[k], L.vz[k]}, wi, wj, {L.ox[k], L.oy[k], L.oz[k]}, dt);
+    const Vec3 n = F.n;
     // The carry of the stored shear force, then the slip.
-    const Vec3 stored{L.sx[k], L.sy[k], L.sz[k]};
-    const Vec3 tilted = c * stored + cross(axis, stored) + (along * dot(axis, stored)) * axis;
-    const Vec3 v = selectLane(noTilt, stored, tilted);
-    const Vec3 pr = v - dot(v, n) * n;
-    const Vec3 spun = spinCos * pr + spinSin * cross(n, pr);
-    const Vec3 old = selectLane(zeroLane(stored), Vec3{}, selectLane(spinSin == 0, pr, spun));
-    const Real normal = L.kn[k] * overlap;
-    const Vec3 trial = old - L.ks[k] * dUs;
+    const Vec3 old = laneCarry(F, {L.sx[k], L.sy[k], L.sz[k]});
+    const Real normal = L.kn[k] * F.overlap;
+    const Vec3 trial = old - L.ks[k] * F.dUs;
     const Real limit = L.mu[k] * normal;
     const Real trial2 = lengthSq(trial);
     const bool slips = trial2 > limit * limit;
     const Vec3 capped = (limit / std::sqrt(trial2)) * trial;
     const Vec3 shear = selectLane(slips, capped, trial);
     L.work[k] = slips ? 0.5 * dot(old + capped, trial - capped) / L.ks[k] : 0;
-    const bool common = (x2 < 1e-4) & (t2 < 1e-4) & (overlap > 0) & (L.dist[k] > 0) &
-                        (noTilt | ((c > 0) & (q < 1e-4)));
-    L.general[k] = common ? 0 : 1;
+    L.general[k] = F.common & (F.overlap > 0) ? 0 : 1;
     L.sx[k] = shear.x;
     L.sy[k] = shear.y;
     L.sz[k] = shear.z;
@@ -352,8 +378,82 @@ void contactLanes3(ContactLanes3& L, std::size_t count, Real dt) {
     L.nz[k] = n.z;
     const Vec3 fj = normal * n + shear;
     const Vec3 arm = cross(n, shear);
-    const Vec3 mi = Vec3{} - armI * arm;  // momentOnI with no bond moment: -0 - a_i n x Fs
-    const Vec3 mj = Vec3{} - armJ * arm;
+    const Vec3 mi = Vec3{} - F.armI * arm;  // momentOnI with no bond moment: -0 - a_i n x Fs
+    const Vec3 mj = Vec3{} - F.armJ * arm;
+    L.fx[k] = fj.x;
+    L.fy[k] = fj.y;
+    L.fz[k] = fj.z;
+    L.mix[k] = mi.x;
+    L.miy[k] = mi.y;
+    L.miz[k] = mi.z;
+    L.mjx[k] = mj.x;
+    L.mjy[k] = mj.y;
+    L.mjz[k] = mj.z;
+  }
+}
+
+/// A batch of intact parallel bonds in lanes: the frame's inputs, the
+/// bond's state and constants; the new state and the forces out.
+struct ParallelBondLanes3 {
+  static constexpr std::size_t kSize = 32;
+  Real dx[kSize], dy[kSize], dz[kSize], dist[kSize], inv[kSize];
+  Real ri[kSize], rj[kSize];
+  Real vx[kSize], vy[kSize], vz[kSize];
+  Real wix[kSize], wiy[kSize], wiz[kSize];
+  Real wjx[kSize], wjy[kSize], wjz[kSize];
+  Real ox[kSize], oy[kSize], oz[kSize];  // normalDir in, the new normal out
+  Real normal[kSize], twist[kSize];      // in and out
+  Real sx[kSize], sy[kSize], sz[kSize];  // shear force in and out
+  Real bx[kSize], by[kSize], bz[kSize];  // bending moment in and out
+  Real kn[kSize], ks[kSize], kTwist[kSize], kBend[kSize];
+  Real tensileForce[kSize], bendArm[kSize], twistArm[kSize], shearForce[kSize], shearSlope[kSize];
+  Real fx[kSize], fy[kSize], fz[kSize];
+  Real mix[kSize], miy[kSize], miz[kSize];
+  Real mjx[kSize], mjy[kSize], mjz[kSize];
+  Real general[kSize];  // 1: the scalar path (off the frame's common case, or the bond breaks)
+};
+
+/// ParallelBond3::step for the lanes that stay elastic, without branches
+/// (ParallelBond3::elasticStep's operations, the frame of laneFrame3). A
+/// lane whose bond breaks, or off the frame's common case, is marked
+/// `general` and its state left alone for the scalar step.
+void parallelBondLanes3(ParallelBondLanes3& L, std::size_t count, Real dt) {
+  for (std::size_t k = 0; k < count; ++k) {
+    const Vec3 wi{L.wix[k], L.wiy[k], L.wiz[k]}, wj{L.wjx[k], L.wjy[k], L.wjz[k]};
+    const LaneFrame3 F =
+        laneFrame3({L.dx[k], L.dy[k], L.dz[k]}, L.dist[k], L.inv[k], L.ri[k], L.rj[k],
+                   {L.vx[k], L.vy[k], L.vz[k]}, wi, wj, {L.ox[k], L.oy[k], L.oz[k]}, dt);
+    const Vec3 n = F.n;
+    const Real normal = L.normal[k] + L.kn[k] * F.dUn;
+    const Vec3 shear = laneCarry(F, {L.sx[k], L.sy[k], L.sz[k]}) - L.ks[k] * F.dUs;
+    const Real twistTurn = dot(F.dTheta, n);
+    const Real twist = L.twist[k] - L.kTwist[k] * twistTurn;
+    const Vec3 bend =
+        laneCarry(F, {L.bx[k], L.by[k], L.bz[k]}) - L.kBend[k] * (F.dTheta - twistTurn * n);
+    const Real tensileRest = L.tensileForce[k] + normal;
+    const bool tensileFailure =
+        (tensileRest <= 0) |
+        (L.bendArm[k] * L.bendArm[k] * lengthSq(bend) >= tensileRest * tensileRest);
+    const Real limit = L.shearForce[k] + L.shearSlope[k] * normal;
+    const Real shearRest = (limit > 0 ? limit : 0) - L.twistArm[k] * std::abs(twist);
+    const bool shearFailure = (shearRest <= 0) | (lengthSq(shear) >= shearRest * shearRest);
+    L.general[k] = F.common & !(tensileFailure | shearFailure) ? 0 : 1;
+    L.normal[k] = normal;
+    L.twist[k] = twist;
+    L.sx[k] = shear.x;
+    L.sy[k] = shear.y;
+    L.sz[k] = shear.z;
+    L.bx[k] = bend.x;
+    L.by[k] = bend.y;
+    L.bz[k] = bend.z;
+    L.ox[k] = n.x;
+    L.oy[k] = n.y;
+    L.oz[k] = n.z;
+    const Vec3 moment = twist * n + bend;
+    const Vec3 fj = normal * n + shear;
+    const Vec3 arm = cross(n, shear);
+    const Vec3 mi = -moment - F.armI * arm;
+    const Vec3 mj = moment - F.armJ * arm;
     L.fx[k] = fj.x;
     L.fy[k] = fj.y;
     L.fz[k] = fj.z;
@@ -466,6 +566,106 @@ Real evaluateContacts3(World3& w, const Target3& target) {
   return sumBlocks(w.blockScratch, blocks);
 }
 
+/// One block [begin, end) of a parallel-bond store: the intact bonds in
+/// batches through parallelBondLanes3 (the breaking ones, and the rare
+/// lanes off the frame's common case, through the scalar step), delivered
+/// in bond order.
+template <class Store>
+void parallelBondBlock3(const Target3& t, Store& B, std::size_t offset, std::size_t begin,
+                        std::size_t end, Real dt, Real& dissipated, Real& flagged) {
+  const std::uint32_t *bi = B.i.data(), *bj = B.j.data();
+  BondState3* state = B.state.data();
+  const ParallelBond3::Coeffs* coeffs = B.coeffs.data();
+  constexpr std::size_t kLanes = ParallelBondLanes3::kSize;
+  std::uint32_t active[kLanes];
+  ParallelBondLanes3 L;
+  std::size_t next = begin;
+  while (next < end) {
+    std::size_t count = 0;
+    for (; next < end && count < kLanes; ++next) {
+      const std::size_t b = next;
+      const BondState3& s = state[b];
+      if (s.status == BondStatus::Broken) {
+        t.clear(offset + b);
+        continue;
+      }
+      const std::uint32_t i = bi[b], j = bj[b];
+      active[count] = static_cast<std::uint32_t>(b);
+      const Vec3 d = t.pos[j] - t.pos[i];
+      const Vec3 dv = t.vel[j] - t.vel[i];
+      const Vec3 wi = t.spin[i], wj = t.spin[j];
+      const ParallelBond3::Coeffs& c = coeffs[b];
+      L.dx[count] = d.x;
+      L.dy[count] = d.y;
+      L.dz[count] = d.z;
+      L.dist[count] = lengthSq(d);
+      L.ri[count] = t.radius[i];
+      L.rj[count] = t.radius[j];
+      L.vx[count] = dv.x;
+      L.vy[count] = dv.y;
+      L.vz[count] = dv.z;
+      L.wix[count] = wi.x;
+      L.wiy[count] = wi.y;
+      L.wiz[count] = wi.z;
+      L.wjx[count] = wj.x;
+      L.wjy[count] = wj.y;
+      L.wjz[count] = wj.z;
+      L.ox[count] = s.normalDir.x;
+      L.oy[count] = s.normalDir.y;
+      L.oz[count] = s.normalDir.z;
+      L.normal[count] = s.normal;
+      L.twist[count] = s.twist;
+      L.sx[count] = s.shear.x;
+      L.sy[count] = s.shear.y;
+      L.sz[count] = s.shear.z;
+      L.bx[count] = s.bend.x;
+      L.by[count] = s.bend.y;
+      L.bz[count] = s.bend.z;
+      L.kn[count] = c.kn;
+      L.ks[count] = c.ks;
+      L.kTwist[count] = c.kTwist;
+      L.kBend[count] = c.kBend;
+      L.tensileForce[count] = c.tensileForce;
+      L.bendArm[count] = c.bendArm;
+      L.twistArm[count] = c.twistArm;
+      L.shearForce[count] = c.shearForce;
+      L.shearSlope[count] = c.shearSlope;
+      ++count;
+    }
+#pragma omp simd
+    for (std::size_t k = 0; k < count; ++k) {
+      const Real d = std::sqrt(L.dist[k]);
+      L.dist[k] = d;
+      L.inv[k] = d > 0 ? 1 / d : 0;
+    }
+    parallelBondLanes3(L, count, dt);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t b = active[k];
+      const std::uint32_t i = bi[b], j = bj[b];
+      BondState3& s = state[b];
+      if (L.general[k] != 0) {
+        const ContactFrame3 f =
+            sphereFrameAt(t.pos[i], {L.dx[k], L.dy[k], L.dz[k]}, L.dist[k], L.inv[k], t.radius[i],
+                          t.radius[j], t.vel[i], t.vel[j], t.spin[i], t.spin[j], dt, s.normalDir);
+        const BondStepResult3 r = ParallelBond3::step(coeffs[b], f, s);
+        dissipated += r.dissipated;
+        if (r.yielded || r.broke) flagged = 1;
+        t.deliver(offset + b, i, j, recordOf(f, r.force));
+        continue;
+      }
+      s.normal = L.normal[k];
+      s.shear = {L.sx[k], L.sy[k], L.sz[k]};
+      s.twist = L.twist[k];
+      s.bend = {L.bx[k], L.by[k], L.bz[k]};
+      s.normalDir = {L.ox[k], L.oy[k], L.oz[k]};
+      t.deliver(offset + b, i, j,
+                {{L.fx[k], L.fy[k], L.fz[k]},
+                 {L.mix[k], L.miy[k], L.miz[k]},
+                 {L.mjx[k], L.mjy[k], L.mjz[k]}});
+    }
+  }
+}
+
 /// One bond store into its records (or onto the particles); returns the
 /// dissipated work, and sets `events` when a bond yielded or broke.
 template <class Store>
@@ -480,6 +680,12 @@ Real evaluateBonds3(World3& w, Store& B, const Target3& target, std::size_t offs
     BondState3* state = B.state.data();
     const typename M::Coeffs* coeffs = B.coeffs.data();
     Real dissipated = 0, flagged = 0;
+    if constexpr (std::is_same_v<M, ParallelBond3>) {
+      parallelBondBlock3(t, B, offset, begin, end, dt, dissipated, flagged);
+      partial[2 * blk] = dissipated;
+      partial[2 * blk + 1] = flagged;
+      return;
+    }
     for (std::size_t b = begin; b < end; ++b) {
       BondState3& s = state[b];
       if (s.status == BondStatus::Broken) {
