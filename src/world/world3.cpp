@@ -105,7 +105,8 @@ void rebuildIncidence(World3& w) {
   forEachEnd([&](std::uint32_t p, std::size_t, bool) { ++start[p + 1]; });
   for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
   w.incidence.resize(start[n]);
-  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+  std::vector<std::uint32_t>& cursor = w.cursorScratch;
+  cursor.assign(start.begin(), start.end() - 1);
   forEachEnd([&](std::uint32_t p, std::size_t r, bool isJ) {
     w.incidence[cursor[p]++] = static_cast<std::uint32_t>((r << 1) | (isJ ? 1u : 0u));
   });
@@ -114,10 +115,11 @@ void rebuildIncidence(World3& w) {
 
 void rebuildContacts3(World3& w, Real skin) {
   const ParticleStore3& P = w.particles;
-  std::vector<IndexPair> fresh;
-  w.grid.findPairs(P.pos, P.radius, skin, replacingBondPairs(w), fresh);
-  ContactStore3 next;
-  next.pair = std::move(fresh);
+  // Into the spare store (its vectors keep their capacity from rebuild to
+  // rebuild), swapped in at the end.
+  ContactStore3& next = w.contactsSpare;
+  next.pair.clear();
+  w.grid.findPairs(P.pos, P.radius, skin, replacingBondPairs(w), next.pair);
   const std::size_t nc = next.pair.size();
   next.shear.assign(nc, {});
   next.normal.assign(nc, {});
@@ -145,12 +147,13 @@ void rebuildContacts3(World3& w, Real skin) {
       if (overlap > 0) w.energy.contactFormation += 0.5 * next.kn[c] * overlap * overlap;
     }
   }
-  w.contacts = std::move(next);
+  std::swap(w.contacts, next);
 }
 
 void rebuildWallContacts3(World3& w, Real skin) {
   const ParticleStore3& P = w.particles;
-  WallContactStore3 next;
+  WallContactStore3& next = w.wallContactsSpare;
+  next.candidate.clear();
   findWallCandidates3(w.walls, P.pos, P.radius, skin, next.candidate, w.nearScratch);
   const std::size_t nc = next.size();
   next.shear.assign(nc, {});
@@ -175,8 +178,10 @@ void rebuildWallContacts3(World3& w, Real skin) {
     next.ks[c] = next.kn[c] / law.stiffnessRatio;
     next.mu[c] = law.friction;
   }
-  w.wallContacts = std::move(next);
+  std::swap(w.wallContacts, next);
 }
+
+Real estimateTimeStepInto(const World3& w, std::vector<Real>& k, std::vector<Real>& kRot);
 
 void rebuild(World3& w) {
   const Real skin = skinOf(w);
@@ -189,7 +194,7 @@ void rebuild(World3& w) {
   w.maxDispSq = 0;
   w.needsRebuild = false;
   ++w.rebuildCount;
-  w.dtEstimate = estimateTimeStep(w);
+  w.dtEstimate = estimateTimeStepInto(w, w.stiffnessScratch, w.rotStiffnessScratch);
   w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
                                       : w.settings.timeStepSafety * w.dtEstimate;
 }
@@ -799,10 +804,15 @@ BondKindId World3::bondKind(const std::string& name) {
   return static_cast<BondKindId>(bondKindNames.size() - 1);
 }
 
-Real estimateTimeStep(const World3& w) {
+namespace {
+
+/// estimateTimeStep with the per-particle stiffness sums in `k` and `kRot`
+/// (scratch: no allocation once they have grown).
+Real estimateTimeStepInto(const World3& w, std::vector<Real>& k, std::vector<Real>& kRot) {
   const ParticleStore3& P = w.particles;
   const std::size_t n = P.size();
-  std::vector<Real> k(n, 0), kRot(n, 0);
+  k.assign(n, 0);
+  kRot.assign(n, 0);
   for (std::size_t c = 0; c < w.contacts.size(); ++c) {
     const auto [i, j] = w.contacts.pair[c];
     const Real kc = w.contacts.kn[c] + w.contacts.ks[c];
@@ -837,6 +847,13 @@ Real estimateTimeStep(const World3& w) {
   }
   if (!std::isfinite(dt)) dt = w.dt > 0 ? w.dt : 1e-6;
   return dt;
+}
+
+}  // namespace
+
+Real estimateTimeStep(const World3& w) {
+  std::vector<Real> k, kRot;
+  return estimateTimeStepInto(w, k, kRot);
 }
 
 void restoreDerived(World3& w) {

@@ -88,6 +88,11 @@ struct World3 {
   std::vector<std::uint32_t> nearScratch;
   std::vector<Real> blockScratch;
   std::vector<Vec3> wallPointScratch;  ///< contact point of each wall candidate (several threads)
+  // Scratch of the rebuild (kept for their capacity: no allocation once grown).
+  ContactStore3 contactsSpare;
+  WallContactStore3 wallContactsSpare;
+  std::vector<std::uint32_t> cursorScratch;
+  std::vector<Real> stiffnessScratch, rotStiffnessScratch;
   Real maxDispSq = 0;
 
   std::int32_t groupCount() const { return static_cast<std::int32_t>(groupNames.size()); }
