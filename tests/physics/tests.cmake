@@ -25,3 +25,8 @@ debond_add_test_exe(debond_tests_engine3 physics/test_engine_3d.cpp)
 # lattice of contact bonds, a softening bond broken in tension and in shear.
 set(DEBOND_TEST_LIBS debond_core)
 debond_add_test_exe(debond_tests_bonded3 physics/test_bonded_3d.cpp)
+
+# A warmed-up World3 step allocates nothing (its own executable: it counts
+# operator new).
+set(DEBOND_TEST_LIBS debond_core)
+debond_add_test_exe(debond_tests_allocation3 physics/test_no_allocation_3d.cpp)
