@@ -232,8 +232,8 @@ inline ContactFrame3 sphereFrame(Vec3 xi, Vec3 xj, Real ri, Real rj, Vec3 vi, Ve
 /// velocity `vw`, no radius, no spin) and the sphere plays j. The contact
 /// point is the wall point: overlap R - |x_j - xw|, a_i = 0, a_j = |x_j - xw|.
 /// The mean spin is half the sphere's (the wall does not turn).
-inline ContactFrame3 makeWallFrame3(Vec3 xw, Vec3 vw, Vec3 xj, Real rj, Vec3 vj, Vec3 wj, Real dt,
-                                    Vec3 nOld) {
+[[gnu::always_inline]] inline ContactFrame3 makeWallFrame3(Vec3 xw, Vec3 vw, Vec3 xj, Real rj,
+                                                           Vec3 vj, Vec3 wj, Real dt, Vec3 nOld) {
   ContactFrame3 f;
   const Vec3 d = xj - xw;
   f.distance = length(d);
