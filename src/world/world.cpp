@@ -25,6 +25,7 @@
 #include "particles/integrate.h"
 #include "walls/wall_stage.h"
 #include "world/invariants.h"
+#include "world/world_tables.h"
 
 namespace debond {
 
@@ -174,38 +175,17 @@ void applyBoundaryMotions(World& w) {
 
 }  // namespace
 
-std::int32_t World::group(const std::string& name) {
-  for (std::size_t g = 0; g < groupNames.size(); ++g)
-    if (groupNames[g] == name) return static_cast<std::int32_t>(g);
-  const auto old = groupCount();
-  groupNames.push_back(name);
-  // Grow the contact-law table, keeping the existing entries.
-  std::vector<LinearContactParams> next(groupNames.size() * groupNames.size(),
-                                        contactLaw.empty() ? LinearContactParams{} : contactLaw[0]);
-  for (std::int32_t a = 0; a < old; ++a)
-    for (std::int32_t b = 0; b < old; ++b)
-      next[std::size_t(a) * groupNames.size() + std::size_t(b)] =
-          contactLaw[std::size_t(a) * std::size_t(old) + std::size_t(b)];
-  contactLaw = std::move(next);
-  return old;
-}
+std::int32_t World::group(const std::string& name) { return findOrAddGroup(*this, name); }
 
 void World::setContactLaw(std::int32_t a, std::int32_t b, const LinearContactParams& p) {
-  const auto n = std::size_t(groupCount());
-  contactLaw[std::size_t(a) * n + std::size_t(b)] = p;
-  contactLaw[std::size_t(b) * n + std::size_t(a)] = p;
+  setGroupContactLaw(*this, a, b, p);
 }
 
 void World::setContactLawAll(const LinearContactParams& p) {
   for (auto& law : contactLaw) law = p;
 }
 
-BondKindId World::bondKind(const std::string& name) {
-  for (std::size_t k = 0; k < bondKindNames.size(); ++k)
-    if (bondKindNames[k] == name) return static_cast<BondKindId>(k);
-  bondKindNames.push_back(name);
-  return static_cast<BondKindId>(bondKindNames.size() - 1);
-}
+BondKindId World::bondKind(const std::string& name) { return findOrAddBondKind(*this, name); }
 
 namespace {
 
@@ -497,17 +477,7 @@ void resetEnergy(World& w) {
   E.initial = kin + strain;
 }
 
-void countBonds(World& w) {
-  auto& byKind = w.bondCounts.byKind;
-  byKind.assign(std::max<std::size_t>(w.bondKindNames.size(), 1), {0, 0, 0});
-  forEachStore(w.bonds, [&](const auto& store) {
-    for (std::size_t b = 0; b < store.size(); ++b) {
-      const std::size_t k = store.kind[b];
-      if (k >= byKind.size()) byKind.resize(k + 1, {0, 0, 0});
-      ++byKind[k][static_cast<int>(store.state[b].status)];
-    }
-  });
-}
+void countBonds(World& w) { countBondsByKind(w); }
 
 std::string describeStatus(const World& w, std::uint32_t status) {
   const ParticleStore& P = w.particles;

@@ -23,6 +23,7 @@
 #include "laws/linear_slip3.h"
 #include "laws/parallel_bond3.h"
 #include "particles/integrate.h"
+#include "world/world_tables.h"
 
 namespace debond {
 
@@ -418,6 +419,32 @@ struct ParallelBondLanes3 {
   Real general[kSize];  // 1: the scalar path (off the frame's common case, or the bond breaks)
 };
 
+/// Lane k of a batch's frame inputs (ContactLanes3 or ParallelBondLanes3):
+/// the centre offset and its square, the radii, the velocity difference,
+/// both spins and the normal of the last step.
+template <class Lanes>
+inline void gatherFrameInputs(Lanes& L, std::size_t k, Vec3 d, Real d2, Real ri, Real rj, Vec3 dv,
+                              Vec3 wi, Vec3 wj, Vec3 nOld) {
+  L.dx[k] = d.x;
+  L.dy[k] = d.y;
+  L.dz[k] = d.z;
+  L.dist[k] = d2;
+  L.ri[k] = ri;
+  L.rj[k] = rj;
+  L.vx[k] = dv.x;
+  L.vy[k] = dv.y;
+  L.vz[k] = dv.z;
+  L.wix[k] = wi.x;
+  L.wiy[k] = wi.y;
+  L.wiz[k] = wi.z;
+  L.wjx[k] = wj.x;
+  L.wjy[k] = wj.y;
+  L.wjz[k] = wj.z;
+  L.ox[k] = nOld.x;
+  L.oy[k] = nOld.y;
+  L.oz[k] = nOld.z;
+}
+
 /// ParallelBond3::step for the lanes that stay elastic, without branches
 /// (ParallelBond3::elasticStep's operations, the frame of laneFrame3). A
 /// lane whose bond breaks, or off the frame's common case, is marked
@@ -511,24 +538,7 @@ Real evaluateContacts3(World3& w, const Target3& target) {
         touching[count] = static_cast<std::uint32_t>(c);
         const Vec3 dv = t.vel[j] - t.vel[i];
         const Vec3 wi = t.spin[i], wj = t.spin[j], o = normal[c], sh = shear[c];
-        L.dx[count] = d.x;
-        L.dy[count] = d.y;
-        L.dz[count] = d.z;
-        L.dist[count] = d2;
-        L.ri[count] = t.radius[i];
-        L.rj[count] = t.radius[j];
-        L.vx[count] = dv.x;
-        L.vy[count] = dv.y;
-        L.vz[count] = dv.z;
-        L.wix[count] = wi.x;
-        L.wiy[count] = wi.y;
-        L.wiz[count] = wi.z;
-        L.wjx[count] = wj.x;
-        L.wjy[count] = wj.y;
-        L.wjz[count] = wj.z;
-        L.ox[count] = o.x;
-        L.oy[count] = o.y;
-        L.oz[count] = o.z;
+        gatherFrameInputs(L, count, d, d2, t.radius[i], t.radius[j], dv, wi, wj, o);
         L.sx[count] = sh.x;
         L.sy[count] = sh.y;
         L.sz[count] = sh.z;
@@ -600,24 +610,8 @@ void parallelBondBlock3(const Target3& t, Store& B, std::size_t offset, std::siz
       const Vec3 dv = t.vel[j] - t.vel[i];
       const Vec3 wi = t.spin[i], wj = t.spin[j];
       const ParallelBond3::Coeffs& c = coeffs[b];
-      L.dx[count] = d.x;
-      L.dy[count] = d.y;
-      L.dz[count] = d.z;
-      L.dist[count] = lengthSq(d);
-      L.ri[count] = t.radius[i];
-      L.rj[count] = t.radius[j];
-      L.vx[count] = dv.x;
-      L.vy[count] = dv.y;
-      L.vz[count] = dv.z;
-      L.wix[count] = wi.x;
-      L.wiy[count] = wi.y;
-      L.wiz[count] = wi.z;
-      L.wjx[count] = wj.x;
-      L.wjy[count] = wj.y;
-      L.wjz[count] = wj.z;
-      L.ox[count] = s.normalDir.x;
-      L.oy[count] = s.normalDir.y;
-      L.oz[count] = s.normalDir.z;
+      gatherFrameInputs(L, count, d, lengthSq(d), t.radius[i], t.radius[j], dv, wi, wj,
+                        s.normalDir);
       L.normal[count] = s.normal;
       L.twist[count] = s.twist;
       L.sx[count] = s.shear.x;
@@ -772,37 +766,17 @@ Real evaluateWallContacts3(World3& w, const Target3& target, std::size_t offset)
 
 }  // namespace
 
-std::int32_t World3::group(const std::string& name) {
-  for (std::size_t g = 0; g < groupNames.size(); ++g)
-    if (groupNames[g] == name) return static_cast<std::int32_t>(g);
-  const auto old = groupCount();
-  groupNames.push_back(name);
-  std::vector<LinearContactParams> next(groupNames.size() * groupNames.size(),
-                                        contactLaw.empty() ? LinearContactParams{} : contactLaw[0]);
-  for (std::int32_t a = 0; a < old; ++a)
-    for (std::int32_t b = 0; b < old; ++b)
-      next[std::size_t(a) * groupNames.size() + std::size_t(b)] =
-          contactLaw[std::size_t(a) * std::size_t(old) + std::size_t(b)];
-  contactLaw = std::move(next);
-  return old;
-}
+std::int32_t World3::group(const std::string& name) { return findOrAddGroup(*this, name); }
 
 void World3::setContactLaw(std::int32_t a, std::int32_t b, const LinearContactParams& p) {
-  const auto n = std::size_t(groupCount());
-  contactLaw[std::size_t(a) * n + std::size_t(b)] = p;
-  contactLaw[std::size_t(b) * n + std::size_t(a)] = p;
+  setGroupContactLaw(*this, a, b, p);
 }
 
 void World3::setContactLawAll(const LinearContactParams& p) {
   for (auto& law : contactLaw) law = p;
 }
 
-BondKindId World3::bondKind(const std::string& name) {
-  for (std::size_t k = 0; k < bondKindNames.size(); ++k)
-    if (bondKindNames[k] == name) return static_cast<BondKindId>(k);
-  bondKindNames.push_back(name);
-  return static_cast<BondKindId>(bondKindNames.size() - 1);
-}
+BondKindId World3::bondKind(const std::string& name) { return findOrAddBondKind(*this, name); }
 
 namespace {
 
@@ -1008,16 +982,6 @@ void resetEnergy(World3& w) {
   E.initial = kin + strain;
 }
 
-void countBonds(World3& w) {
-  auto& byKind = w.bondCounts.byKind;
-  byKind.assign(std::max<std::size_t>(w.bondKindNames.size(), 1), {0, 0, 0});
-  forEachStore(w.bonds, [&](const auto& store) {
-    for (std::size_t b = 0; b < store.size(); ++b) {
-      const std::size_t k = store.kind[b];
-      if (k >= byKind.size()) byKind.resize(k + 1, {0, 0, 0});
-      ++byKind[k][static_cast<int>(store.state[b].status)];
-    }
-  });
-}
+void countBonds(World3& w) { countBondsByKind(w); }
 
 }  // namespace debond
