@@ -40,6 +40,30 @@ namespace {
 /// NaN is not JSON: null instead.
 nlohmann::json number(Real v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+/// The end of a tension run's folder, either dimension: the energy ledger
+/// and performance into summary.json, then the stress-strain plot (`plot`);
+/// true when the plot was drawn.
+template <class W>
+bool finishTensionRun(W& w, const TensionResult& r, nlohmann::json& summary, const fs::path& dir,
+                      const std::string& sourceDir, const std::string& plot) {
+  updateStrainEnergy(w);
+  const std::vector<std::string> energyNames = energyColumns();
+  const std::vector<double> energy = energyValues(w.energy);
+  for (std::size_t k = 0; k < energyNames.size(); ++k)
+    summary["results"]["energy"][energyNames[k]] = energy[k];
+  summary["performance"] = {
+      {"wall_time_s", r.wallSeconds},
+      {"particle_steps_per_s",
+       r.wallSeconds > 0 ? double(r.particleCount) * double(r.steps) / r.wallSeconds : 0}};
+  summary["status"] = r.ok() ? r.status : r.errors.front();
+  writeJsonFile(dir / "summary.json", summary);
+  const std::string cmd = fmt::format(
+      "/usr/bin/python3 {}/scripts/plot_history.py '{}' --x strain --y stress_Pa --xscale 100 "
+      "--yscale 1e-6 --xlabel 'strain (%)' --ylabel 'stress (MPa)' --out '{}' > /dev/null 2>&1",
+      sourceDir, (dir / "tension.csv").string(), plot);
+  return std::system(cmd.c_str()) == 0;
+}
+
 nlohmann::json resultJson(const TensionResult& r) {
   return {{"modulus_Pa", number(r.modulus)},
           {"grip_modulus_Pa", number(r.gripModulus)},
@@ -130,24 +154,8 @@ int tensionCommand3(const TensionCommandOptions& opt, const ScenarioDef& def, co
   summary["results"]["poisson_z"] = number(r.poissonZ);
   summary["results"]["area_m2"] = r.area;
   summary["results"].erase("width_m");
-  updateStrainEnergy(w);
-  const std::vector<std::string> energyNames = energyColumns();
-  const std::vector<double> energy = energyValues(w.energy);
-  for (std::size_t k = 0; k < energyNames.size(); ++k)
-    summary["results"]["energy"][energyNames[k]] = energy[k];
-  summary["performance"] = {
-      {"wall_time_s", r.wallSeconds},
-      {"particle_steps_per_s",
-       r.wallSeconds > 0 ? double(r.particleCount) * double(r.steps) / r.wallSeconds : 0}};
-  summary["status"] = r.ok() ? r.status : r.errors.front();
-  writeJsonFile(dir / "summary.json", summary);
-
   const std::string plot = (dir / "stress-strain.png").string();
-  const std::string cmd = fmt::format(
-      "/usr/bin/python3 {}/scripts/plot_history.py '{}' --x strain --y stress_Pa --xscale 100 "
-      "--yscale 1e-6 --xlabel 'strain (%)' --ylabel 'stress (MPa)' --out '{}' > /dev/null 2>&1",
-      opt.sourceDir, (dir / "tension.csv").string(), plot);
-  const bool plotted = std::system(cmd.c_str()) == 0;
+  const bool plotted = finishTensionRun(w, r, summary, dir, opt.sourceDir, plot);
 
   fmt::print("  spheres {}   steps {}   dt {:.3e} s   wall {:.1f} s\n", r.particleCount, r.steps,
              r.timeStep, r.wallSeconds);
@@ -266,24 +274,8 @@ int tensionCommand(const TensionCommandOptions& opt) {
   summary["time_step_s"] = r.timeStep;
   summary["results"] = resultJson(r);
   // The energy ledger at the end, as `debond run` reports it.
-  updateStrainEnergy(w);
-  const std::vector<std::string> energyNames = energyColumns();
-  const std::vector<double> energy = energyValues(w.energy);
-  for (std::size_t k = 0; k < energyNames.size(); ++k)
-    summary["results"]["energy"][energyNames[k]] = energy[k];
-  summary["performance"] = {
-      {"wall_time_s", r.wallSeconds},
-      {"particle_steps_per_s",
-       r.wallSeconds > 0 ? double(r.particleCount) * double(r.steps) / r.wallSeconds : 0}};
-  summary["status"] = r.ok() ? r.status : r.errors.front();
-  writeJsonFile(dir / "summary.json", summary);
-
   const std::string plot = (dir / "stress-strain.png").string();
-  const std::string cmd = fmt::format(
-      "/usr/bin/python3 {}/scripts/plot_history.py '{}' --x strain --y stress_Pa --xscale 100 "
-      "--yscale 1e-6 --xlabel 'strain (%)' --ylabel 'stress (MPa)' --out '{}' > /dev/null 2>&1",
-      opt.sourceDir, (dir / "tension.csv").string(), plot);
-  const bool plotted = std::system(cmd.c_str()) == 0;
+  const bool plotted = finishTensionRun(w, r, summary, dir, opt.sourceDir, plot);
 
   fmt::print("  particles {}   steps {}   dt {:.3e} s   wall {:.1f} s\n", r.particleCount, r.steps,
              r.timeStep, r.wallSeconds);
