@@ -24,7 +24,9 @@ expect() {  # what, exit code, expected code, stderr file, word
 }
 
 start ckpt "3 um" start.png
-mkdir "$tmp/ckpt/checkpoint.dbw.tmp"
+# The run may be writing its first checkpoint (its own .tmp file) at this
+# moment: retry until the folder stands in its way.
+for _ in $(seq 1 2000); do mkdir "$tmp/ckpt/checkpoint.dbw.tmp" 2> /dev/null && break; sleep 0.002; done
 wait "$pid"; rc=$?
 expect "checkpoint cannot be written" "$rc" 1 "$tmp/ckpt.err" "checkpoint.dbw.tmp"
 
