@@ -15,6 +15,8 @@
 #include <cmath>
 #include <limits>
 
+#include "calibrate/tension_loop.h"
+
 namespace debond {
 
 namespace {
@@ -267,65 +269,16 @@ TensionResult runTension(World& w, const TensionGeometry& g, const TensionOption
     r.errors.push_back("give a target strain or a maximum strain > 0 (and initialize the world)");
     return r;
   }
-  const Real duration = horizon * g.gaugeLength / g.separationRate;  // (unit: s)
-  const auto every = std::max<std::int64_t>(
-      1, std::int64_t(std::ceil(duration / w.dt / Real(std::max(opt.samples, 10)))));
-  // The prescribed grip velocities, scaled during the ramp.
-  ParticleStore& P = w.particles;
   std::vector<std::uint32_t> grips = g.leftGrip;
   grips.insert(grips.end(), g.rightGrip.begin(), g.rightGrip.end());
-  std::vector<Real> gripSpeed;
-  for (std::uint32_t tag : grips) gripSpeed.push_back(P.fixedVel[P.indexOf(tag)].x);
-  const Real rampTime = opt.rampStrain * g.gaugeLength / g.separationRate;  // (unit: s)
-  auto setGripSpeed = [&](Real factor) {
-    for (std::size_t k = 0; k < grips.size(); ++k) {
-      const std::uint32_t p = P.indexOf(grips[k]);
-      P.fixedVel[p].x = factor * gripSpeed[k];
-      P.vel[p].x = P.fixedVel[p].x;
-    }
-  };
-  const Real t0sim = w.time;
-  std::vector<TensionSample>& rec = r.samples;
-  if (rampTime > 0) setGripSpeed(0);
-  rec.push_back(measureTension(w, g));
-  Real peak = 0, peakStrain = 0;
-  const Real failLevel = opt.criteria.failureFraction;
-  while (true) {
-    std::uint32_t status = 0;
-    if (rampTime > 0 && w.time - t0sim < rampTime) {
-      for (std::int64_t k = 0; k < every && !(status & kStepFailure); ++k) {
-        const Real t = std::min(Real(1), (w.time - t0sim + 0.5 * w.dt) / rampTime);
-        setGripSpeed(0.5 * (1 - std::cos(kPi * t)));
-        status |= step(w);
-      }
-      if (w.time - t0sim >= rampTime) setGripSpeed(1);
-    } else {
-      status = run(w, every);
-    }
-    if (status & kStepFailure) {
-      r.status = describeStatus(w, status);
-      r.errors.push_back(r.status);
-      break;
-    }
-    rec.push_back(measureTension(w, g));
-    const TensionSample& s = rec.back();
-    if (opt.onSample) opt.onSample(s);
-    if (s.stress > peak) peak = s.stress, peakStrain = s.strain;
-    if (opt.targetStrain > 0 && s.strain >= opt.targetStrain) break;
-    if (s.strain >= opt.maxStrain) {
-      r.status = fmt::format("stopped at the maximum strain {:.4g}", opt.maxStrain);
-      break;
-    }
-    if (opt.stopAtFailure && peak > 0 && s.stress < failLevel * peak && s.strain > peakStrain) {
-      r.status = "failed";
-      break;
-    }
-  }
-  const std::vector<std::string> runErrors = r.errors;
-  TensionResult analysed = analyseTension(rec, opt.window, opt.criteria);
-  analysed.samples = std::move(rec);
-  analysed.status = r.status;
-  analysed.errors.insert(analysed.errors.begin(), runErrors.begin(), runErrors.end());
+  auto pulled = tension_detail::pullApart(
+      w, grips, g.gaugeLength, g.separationRate, opt,
+      [&](World& ww) { return measureTension(ww, g); },
+      [](const World& ww, std::uint32_t bits) { return describeStatus(ww, bits); });
+  TensionResult analysed = analyseTension(pulled.samples, opt.window, opt.criteria);
+  analysed.samples = std::move(pulled.samples);
+  analysed.status = pulled.status;
+  analysed.errors.insert(analysed.errors.begin(), pulled.errors.begin(), pulled.errors.end());
   analysed.particleCount = w.particles.size();
   analysed.steps = w.stepCount;
   analysed.timeStep = w.dt;
@@ -353,24 +306,10 @@ TensionResult runTension(const ScenarioDef& def, const TensionOptions& options,
     r.errors = g.errors;
     return r;
   }
-  // Without a target strain the scenario's [stop] sets it: a displacement is
-  // the mean travel of the driven particles (world_report.h), a time or a
-  // step count is turned into the strain reached by then.
-  if (opt.targetStrain <= 0) {
-    const World& w = built.world;
-    Real speed = 0;
-    for (std::uint32_t tag : built.loading.driven)
-      speed += std::abs(w.particles.fixedVel[w.particles.indexOf(tag)].x);
-    speed = built.loading.driven.empty() ? 0 : speed / Real(built.loading.driven.size());
-    Real time = 0;
-    if (def.stop.displacement > 0 && speed > 0)
-      time = def.stop.displacement / speed;
-    else if (def.stop.time > 0)
-      time = def.stop.time;
-    else if (def.stop.steps > 0)
-      time = Real(def.stop.steps) * w.dt;
-    if (time > 0) opt.targetStrain = time * g.separationRate / g.gaugeLength;
-  }
+  // Without a target strain the scenario's [stop] sets it.
+  if (opt.targetStrain <= 0)
+    opt.targetStrain = tension_detail::targetStrainFromStop(def, built.world, built.loading.driven,
+                                                            g.gaugeLength, g.separationRate);
   if (def.stop.forceDropFraction > 0) opt.criteria.failureFraction = def.stop.forceDropFraction;
   TensionResult out = runTension(built.world, g, opt);
   out.porosity = built.packing.porosity;

@@ -15,6 +15,8 @@
 #include <cmath>
 #include <limits>
 
+#include "calibrate/tension_loop.h"
+
 namespace debond {
 
 namespace {
@@ -205,68 +207,21 @@ TensionResult3 runTension3(World3& w, const TensionGeometry3& g, const TensionOp
     r.errors.push_back("give a target strain or a maximum strain > 0 (and initialize the world)");
     return r;
   }
-  const Real duration = horizon * g.gaugeLength / g.separationRate;  // (unit: s)
-  const auto every = std::max<std::int64_t>(
-      1, std::int64_t(std::ceil(duration / w.dt / Real(std::max(opt.samples, 10)))));
-  ParticleStore3& P = w.particles;
   std::vector<std::uint32_t> grips = g.leftGrip;
   grips.insert(grips.end(), g.rightGrip.begin(), g.rightGrip.end());
-  std::vector<Real> gripSpeed;
-  for (std::uint32_t tag : grips) gripSpeed.push_back(P.fixedVel[P.indexOf(tag)].x);
-  const Real rampTime = opt.rampStrain * g.gaugeLength / g.separationRate;  // (unit: s)
-  auto setGripSpeed = [&](Real factor) {
-    for (std::size_t k = 0; k < grips.size(); ++k) {
-      const std::uint32_t p = P.indexOf(grips[k]);
-      P.fixedVel[p].x = factor * gripSpeed[k];
-      P.vel[p].x = P.fixedVel[p].x;
-    }
-  };
-  const Real t0sim = w.time;
-  std::vector<TensionSample3> rec;
-  if (rampTime > 0) setGripSpeed(0);
-  rec.push_back(measureTension3(w, g));
-  Real peak = 0, peakStrain = 0;
-  std::string status = "completed";
-  std::vector<std::string> runErrors;
-  while (true) {
-    std::uint32_t bits = 0;
-    if (rampTime > 0 && w.time - t0sim < rampTime) {
-      for (std::int64_t k = 0; k < every && !(bits & kStepFailure); ++k) {
-        const Real t = std::min(Real(1), (w.time - t0sim + 0.5 * w.dt) / rampTime);
-        setGripSpeed(0.5 * (1 - std::cos(kPi * t)));
-        bits |= step(w);
-      }
-      if (w.time - t0sim >= rampTime) setGripSpeed(1);
-    } else {
-      bits = run(w, every);
-    }
-    if (bits & kStepFailure) {
-      status = describeStatus3(w, bits);
-      runErrors.push_back(status);
-      break;
-    }
-    rec.push_back(measureTension3(w, g));
-    const TensionSample3& s = rec.back();
-    if (opt.onSample) opt.onSample(s);
-    if (s.stress > peak) peak = s.stress, peakStrain = s.strain;
-    if (opt.targetStrain > 0 && s.strain >= opt.targetStrain) break;
-    if (s.strain >= opt.maxStrain) {
-      status = fmt::format("stopped at the maximum strain {:.4g}", opt.maxStrain);
-      break;
-    }
-    if (opt.stopAtFailure && peak > 0 && s.stress < opt.criteria.failureFraction * peak &&
-        s.strain > peakStrain) {
-      status = "failed";
-      break;
-    }
-  }
+  auto pulled = tension_detail::pullApart(
+      w, grips, g.gaugeLength, g.separationRate, opt,
+      [&](World3& ww) { return measureTension3(ww, g); }, describeStatus3);
+  const std::vector<TensionSample3>& rec = pulled.samples;
+  const std::string status = pulled.status;
+  const std::vector<std::string> runErrors = pulled.errors;
   r = analyseTension3(rec, opt.window, opt.criteria);
   r.samples.assign(rec.begin(), rec.end());
   r.lateralStrainZ.clear();
   for (const TensionSample3& s : rec) r.lateralStrainZ.push_back(s.lateralStrainZ);
   r.status = status;
   r.errors.insert(r.errors.begin(), runErrors.begin(), runErrors.end());
-  r.particleCount = P.size();
+  r.particleCount = w.particles.size();
   r.steps = w.stepCount;
   r.timeStep = w.dt;
   r.gaugeLength = g.gaugeLength;
@@ -293,21 +248,9 @@ TensionResult3 runTension3(const ScenarioDef& def, const TensionOptions& options
   }
   TensionOptions opt = options;
   // Without a target strain the scenario's [stop] sets it, as in 2D.
-  if (opt.targetStrain <= 0) {
-    const World3& w = built.world;
-    Real speed = 0;
-    for (std::uint32_t tag : built.loading.driven)
-      speed += std::abs(w.particles.fixedVel[w.particles.indexOf(tag)].x);
-    speed = built.loading.driven.empty() ? 0 : speed / Real(built.loading.driven.size());
-    Real time = 0;
-    if (def.stop.displacement > 0 && speed > 0)
-      time = def.stop.displacement / speed;
-    else if (def.stop.time > 0)
-      time = def.stop.time;
-    else if (def.stop.steps > 0)
-      time = Real(def.stop.steps) * w.dt;
-    if (time > 0) opt.targetStrain = time * g.separationRate / g.gaugeLength;
-  }
+  if (opt.targetStrain <= 0)
+    opt.targetStrain = tension_detail::targetStrainFromStop(def, built.world, built.loading.driven,
+                                                            g.gaugeLength, g.separationRate);
   if (def.stop.forceDropFraction > 0) opt.criteria.failureFraction = def.stop.forceDropFraction;
   TensionResult3 out = runTension3(built.world, g, opt);
   out.porosity = built.packing.stats.porosity;
