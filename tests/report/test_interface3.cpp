@@ -129,6 +129,52 @@ TEST(InterfaceBonds, TractionsResolveTheForceOnTheFibreOnTheAxisAndTheRadius) {
       fs, area, bonds[0].shearTraction, fs / area, fn, bonds[0].normalTraction, -fn / area);
 }
 
+/// The engine's own force on the fibre sphere, after a few steps of the fibre
+/// pulled towards -x past a matrix sphere bonded to it at theta = 0 (either
+/// end first): the traction's sign says the interface resists the pull.
+TEST(InterfaceBonds, ForceOnFibreIsTheEnginesAndResistsAPullTowardsMinusX) {
+  for (const bool fibreFirst : {true, false}) {
+    World3 w;
+    const std::int32_t fibre = w.group("fibre"), matrix = w.group("matrix");
+    LinearContactParams law;
+    law.normalStiffness = 1e6;
+    w.setContactLawAll(law);
+    const Real r = 2e-6;
+    const Vec3 fibreAt{0, 0, 0}, matrixAt{0, 2 * r * (1 + 1e-6), 0};
+    const std::uint32_t f = fibreFirst ? w.particles.add(fibreAt, r, 2500, 1, fibre)
+                                       : w.particles.add(matrixAt, r, 1200, 1, matrix);
+    const std::uint32_t m = fibreFirst ? w.particles.add(matrixAt, r, 1200, 1, matrix)
+                                       : w.particles.add(fibreAt, r, 2500, 1, fibre);
+    SofteningBond::Params sp;
+    sp.normalStiffness = 1e6;
+    sp.tensileStrength = 1;
+    sp.shearStrength = 1;
+    sp.maxPlasticDisp = 1e-6;
+    w.addBond<SofteningBond3>(f, m, sp, w.bondKind("interface"));
+    for (std::uint32_t p = 0; p < 2; ++p) {
+      w.particles.fixity[p] = kFixVx | kFixVy | kFixVz | kFixWx | kFixWy | kFixWz;
+      w.particles.fixedVel[p] = {};
+      w.particles.fixedSpin[p] = {};
+    }
+    const std::uint32_t fibreIndex = w.particles.indexOf(fibreFirst ? f : m);
+    w.particles.fixedVel[fibreIndex] = {-1e-3, 0, 0};
+    ASSERT_TRUE(initialize(w).empty());
+    for (int k = 0; k < 50; ++k) ASSERT_EQ(step(w) & kStepFailure, 0u);
+    const std::vector<InterfaceBond> bonds = interfaceBonds(w);
+    ASSERT_EQ(bonds.size(), 1u);
+    const Vec3 engine = w.particles.force[fibreIndex];
+    EXPECT_NEAR(length(bonds[0].forceOnFibre - engine), 0, 1e-12 * length(engine));
+    EXPECT_GT(engine.x, 0);  // the bond holds the fibre back
+    EXPECT_GT(bonds[0].shearTraction, 0);
+    EXPECT_NEAR(bonds[0].thetaDeg, 0, 1e-3);
+    std::printf(
+        "[ interface ] fibre %s, pulled to -x: engine force on it (%.4e, %.4e, %.4e) N, "
+        "reported (%.4e, %.4e, %.4e) N, tau = %.4e Pa\n",
+        fibreFirst ? "first" : "second", engine.x, engine.y, engine.z, bonds[0].forceOnFibre.x,
+        bonds[0].forceOnFibre.y, bonds[0].forceOnFibre.z, bonds[0].shearTraction);
+  }
+}
+
 /// A quarter model of a straight fibre: kFibre fibre spheres of radius kRf on
 /// the x axis, touching, at x = (2k + 1) kRf; around each, kRing matrix spheres
 /// at angles (m + 1/2) 90 / kRing degrees, each bonded to it by a parallel bond
