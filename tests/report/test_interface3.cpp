@@ -8,10 +8,12 @@
 // Cox / Greszczuk curve against its closed-form properties, and the picture
 // files.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +22,6 @@
 #include <string>
 #include <vector>
 
-#include "../io/io_test_dir.h"
 #include "io/csv_writer.h"
 #include "report/interface3.h"
 
@@ -28,7 +29,29 @@ namespace debond {
 namespace {
 
 namespace fs = std::filesystem;
-using test::ScratchDir;
+
+/// A fresh scratch folder per test, removed at its end unless
+/// DEBOND_KEEP_TEST_FILES is set (to look at the pictures).
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    m_path = fs::temp_directory_path() /
+             ("debond_interface3_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(m_path);
+    fs::create_directories(m_path);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    if (std::getenv("DEBOND_KEEP_TEST_FILES") == nullptr) fs::remove_all(m_path, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  fs::path operator/(const std::string& name) const { return m_path / name; }
+
+ private:
+  fs::path m_path;
+};
 
 constexpr Real kRf = 5e-6;  // fibre sphere radius = fibre radius (unit: m)
 
