@@ -24,6 +24,7 @@
 #include "core/parallel.h"
 #include "particles/integrate.h"
 #include "walls/wall_stage.h"
+#include "world/broken_pairs.h"
 #include "world/invariants.h"
 #include "world/world_tables.h"
 
@@ -115,11 +116,82 @@ void rebuildIncidence(World& w) {
   forEachEnd([&](std::uint32_t p, std::size_t, bool) { ++start[p + 1]; });
   for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
   w.incidence.resize(start[n]);
-  std::vector<std::uint32_t> cursor(start.begin(), start.end() - 1);
+  std::vector<std::uint32_t>& cursor = w.cursorScratch;
+  cursor.assign(start.begin(), start.end() - 1);
   forEachEnd([&](std::uint32_t p, std::size_t r, bool isJ) {
     w.incidence[cursor[p]++] = static_cast<std::uint32_t>((r << 1) | (isJ ? 1u : 0u));
   });
   w.records.assign(L.total, ForceRecord{});
+}
+
+Real estimateTimeStepInto(const World& w, std::vector<Real>& k, std::vector<Real>& kRot);
+
+void reestimateTimeStep(World& w) {
+  w.dtEstimate = estimateTimeStepInto(w, w.stiffnessScratch, w.rotStiffnessScratch);
+  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
+                                      : w.settings.timeStepSafety * w.dtEstimate;
+}
+
+/// Room for every pair that a breaking bond can hand back before the next
+/// rebuild, so that handing back allocates nothing.
+void reserveForHandBack(World& w) {
+  const std::size_t extra = intactReplacingBonds(w);
+  if (extra == 0) return;
+  ContactStore& C = w.contacts;
+  for (auto* v : {&C.shear, &C.kn, &C.ks, &C.mu}) v->reserve(C.size() + extra);
+  C.pair.reserve(C.size() + extra);
+  w.handBack.reserve(extra);
+  std::size_t records = C.size() + extra + w.wallContacts.size();
+  forEachStore(w.bonds, [&](const auto& store) { records += store.size(); });
+  w.records.reserve(records);
+  w.incidence.reserve(2 * records);
+}
+
+/// The serial pass after a bond broke: the pairs of contact-replacing bonds
+/// that broke become ordinary contacts now (fresh, as the next rebuild would
+/// have made them, DESIGN.md "The step"), and the time step follows the
+/// changed stiffnesses. No neighbour rebuild.
+void handBackBrokenPairs(World& w) {
+  pairsToHandBack(w, skinOf(w), w.handBack);
+  if (!w.handBack.empty()) {
+    ContactStore& C = w.contacts;
+    const std::size_t old = C.size(), total = old + w.handBack.size();
+    C.pair.resize(total);
+    for (auto* v : {&C.shear, &C.kn, &C.ks, &C.mu}) v->resize(total);
+    const ParticleStore& P = w.particles;
+    const ContactLawTable lawFor = lawTableOf(w);
+    mergeSortedFromBack(
+        old, w.handBack, [&](std::size_t c) { return C.pair[c]; },
+        [&](std::size_t from, std::size_t to) {
+          C.pair[to] = C.pair[from];
+          C.shear[to] = C.shear[from];
+          C.kn[to] = C.kn[from];
+          C.ks[to] = C.ks[from];
+          C.mu[to] = C.mu[from];
+        },
+        [&](std::size_t to, IndexPair p) {
+          const LinearContactParams& law = lawFor(P.group[p.i], P.group[p.j]);
+          C.pair[to] = p;
+          C.shear[to] = 0;
+          C.kn[to] =
+              contactNormalStiffness(law, P.radius[p.i], P.radius[p.j], w.settings.thickness);
+          C.ks[to] = C.kn[to] / law.stiffnessRatio;
+          C.mu[to] = law.friction;
+        });
+    // Spring energy of a pair that comes back overlapping (as the rebuild
+    // books it), in list order.
+    for (const IndexPair p : w.handBack) {
+      const std::size_t c = std::size_t(
+          std::lower_bound(C.pair.begin(), C.pair.end(), p,
+                           [](IndexPair a, IndexPair b) { return pairKey(a) < pairKey(b); }) -
+          C.pair.begin());
+      const auto [i, j] = p;
+      const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
+      if (overlap > 0) w.energy.contactFormation += 0.5 * C.kn[c] * overlap * overlap;
+    }
+    rebuildIncidence(w);
+  }
+  reestimateTimeStep(w);
 }
 
 void rebuild(World& w) {
@@ -130,6 +202,7 @@ void rebuild(World& w) {
                   w.settings.thickness, skin, w.energy.contactFormation);
   rebuildWallContacts(w.wallContacts, w.grid, w.particles, w.walls, w.segments,
                       w.settings.thickness, skin);
+  reserveForHandBack(w);
   rebuildIncidence(w);
   w.posAtRebuild = w.particles.pos;
   w.wallDispAtRebuild.resize(w.walls.size());
@@ -137,9 +210,7 @@ void rebuild(World& w) {
   w.maxDispSq = 0;
   w.needsRebuild = false;
   ++w.rebuildCount;
-  w.dtEstimate = estimateTimeStep(w);
-  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
-                                      : w.settings.timeStepSafety * w.dtEstimate;
+  reestimateTimeStep(w);
   checkInvariants(w);
 }
 
@@ -191,10 +262,11 @@ namespace {
 
 /// min sqrt(m/k) (and sqrt(I/k_rot)) over the particles for the current
 /// interactions; infinite when nothing interacts.
-Real stiffestRootMassOverStiffness(const World& w) {
+Real stiffestRootMassOverStiffness(const World& w, std::vector<Real>& k, std::vector<Real>& kRot) {
   const ParticleStore& P = w.particles;
   const std::size_t n = P.size();
-  std::vector<Real> k(n, 0), kRot(n, 0);
+  k.assign(n, 0);
+  kRot.assign(n, 0);
   for (std::size_t c = 0; c < w.contacts.size(); ++c) {
     const auto [i, j] = w.contacts.pair[c];
     const Real kc = w.contacts.kn[c] + w.contacts.ks[c];
@@ -230,18 +302,26 @@ Real stiffestRootMassOverStiffness(const World& w) {
   return dt;
 }
 
-}  // namespace
-
-Real criticalTimeStep(const World& w) { return 2 * stiffestRootMassOverStiffness(w); }
-
-Real estimateTimeStep(const World& w) {
-  Real dt = stiffestRootMassOverStiffness(w);
+Real estimateTimeStepInto(const World& w, std::vector<Real>& k, std::vector<Real>& kRot) {
+  Real dt = stiffestRootMassOverStiffness(w, k, kRot);
   if (!std::isfinite(dt)) {
     // No interaction yet: a free flight. Bound the step by the time to cross
     // a tenth of the smallest radius under gravity from rest for 1 s.
     dt = w.dt > 0 ? w.dt : 1e-6;
   }
   return dt;
+}
+
+}  // namespace
+
+Real criticalTimeStep(const World& w) {
+  std::vector<Real> k, kRot;
+  return 2 * stiffestRootMassOverStiffness(w, k, kRot);
+}
+
+Real estimateTimeStep(const World& w) {
+  std::vector<Real> k, kRot;
+  return estimateTimeStepInto(w, k, kRot);
 }
 
 void restoreDerived(World& w) {
@@ -408,8 +488,10 @@ std::uint32_t step(World& w) {
 
   // Serial pass: structural changes flagged by the parallel stages.
   if (bondTotals.events) {
+    const std::uint64_t brokenBefore = w.bondCounts.total(BondStatus::Broken);
     countBonds(w);
-    w.needsRebuild = true;  // a broken bond's pair becomes an ordinary contact
+    // A broken bond's pair becomes an ordinary contact, in place.
+    if (w.bondCounts.total(BondStatus::Broken) != brokenBefore) handBackBrokenPairs(w);
   }
 
   clock.lap(Stage::Bookkeeping);

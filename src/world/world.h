@@ -134,6 +134,10 @@ struct World {
   std::vector<std::uint32_t> incidenceStart;  ///< CSR: records touching particle p
   std::vector<std::uint32_t> incidence;       ///< (record << 1) | isJ
   std::vector<Real> blockScratch;
+  // Scratch kept for its capacity (no allocation in the step once grown).
+  std::vector<std::uint32_t> cursorScratch;
+  std::vector<Real> stiffnessScratch, rotStiffnessScratch;
+  std::vector<IndexPair> handBack;  ///< pairs of bonds that broke, back to the contact list
   Real maxDispSq = 0;
   /// Box of the particles at the first step of this process (derived, not
   /// saved): the reference of the runaway check.

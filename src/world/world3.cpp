@@ -23,6 +23,7 @@
 #include "laws/linear_slip3.h"
 #include "laws/parallel_bond3.h"
 #include "particles/integrate.h"
+#include "world/broken_pairs.h"
 #include "world/world_tables.h"
 
 namespace debond {
@@ -184,10 +185,83 @@ void rebuildWallContacts3(World3& w, Real skin) {
 
 Real estimateTimeStepInto(const World3& w, std::vector<Real>& k, std::vector<Real>& kRot);
 
+void reestimateTimeStep(World3& w) {
+  w.dtEstimate = estimateTimeStepInto(w, w.stiffnessScratch, w.rotStiffnessScratch);
+  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
+                                      : w.settings.timeStepSafety * w.dtEstimate;
+}
+
+/// Room for every pair that a breaking bond can hand back before the next
+/// rebuild, so that handing back allocates nothing.
+void reserveForHandBack(World3& w) {
+  const std::size_t extra = intactReplacingBonds(w);
+  if (extra == 0) return;
+  ContactStore3& C = w.contacts;
+  const std::size_t cap = C.size() + extra;
+  C.pair.reserve(cap);
+  C.shear.reserve(cap);
+  C.normal.reserve(cap);
+  for (auto* v : {&C.kn, &C.ks, &C.mu}) v->reserve(cap);
+  w.handBack.reserve(extra);
+  std::size_t records = cap + w.wallContacts.size();
+  forEachStore(w.bonds, [&](const auto& store) { records += store.size(); });
+  w.records.reserve(records);
+  w.incidence.reserve(2 * records);
+}
+
+/// The serial pass after a bond broke: the pairs of contact-replacing bonds
+/// that broke become ordinary contacts now (fresh, as the next rebuild would
+/// have made them), and the time step follows the changed stiffnesses. No
+/// neighbour rebuild.
+void handBackBrokenPairs(World3& w) {
+  pairsToHandBack(w, skinOf(w), w.handBack);
+  if (!w.handBack.empty()) {
+    ContactStore3& C = w.contacts;
+    const std::size_t old = C.size(), total = old + w.handBack.size();
+    C.pair.resize(total);
+    C.shear.resize(total);
+    C.normal.resize(total);
+    for (auto* v : {&C.kn, &C.ks, &C.mu}) v->resize(total);
+    const ParticleStore3& P = w.particles;
+    mergeSortedFromBack(
+        old, w.handBack, [&](std::size_t c) { return C.pair[c]; },
+        [&](std::size_t from, std::size_t to) {
+          C.pair[to] = C.pair[from];
+          C.shear[to] = C.shear[from];
+          C.normal[to] = C.normal[from];
+          C.kn[to] = C.kn[from];
+          C.ks[to] = C.ks[from];
+          C.mu[to] = C.mu[from];
+        },
+        [&](std::size_t to, IndexPair p) {
+          const LinearContactParams& law = lawOf(w, P.group[p.i], P.group[p.j]);
+          C.pair[to] = p;
+          C.shear[to] = {};
+          C.normal[to] = {};
+          C.kn[to] = contactNormalStiffness3(law, P.radius[p.i], P.radius[p.j]);
+          C.ks[to] = C.kn[to] / law.stiffnessRatio;
+          C.mu[to] = law.friction;
+        });
+    // Spring energy of a pair that comes back overlapping (as the rebuild
+    // books it), in list order.
+    for (const IndexPair p : w.handBack) {
+      const std::size_t c = std::size_t(
+          std::lower_bound(C.pair.begin(), C.pair.end(), p,
+                           [](IndexPair a, IndexPair b) { return pairKey(a) < pairKey(b); }) -
+          C.pair.begin());
+      const Real overlap = P.radius[p.i] + P.radius[p.j] - length(P.pos[p.j] - P.pos[p.i]);
+      if (overlap > 0) w.energy.contactFormation += 0.5 * C.kn[c] * overlap * overlap;
+    }
+    rebuildIncidence(w);
+  }
+  reestimateTimeStep(w);
+}
+
 void rebuild(World3& w) {
   const Real skin = skinOf(w);
   rebuildContacts3(w, skin);
   rebuildWallContacts3(w, skin);
+  reserveForHandBack(w);
   rebuildIncidence(w);
   w.posAtRebuild = w.particles.pos;
   w.wallDispAtRebuild.resize(w.walls.size());
@@ -195,9 +269,7 @@ void rebuild(World3& w) {
   w.maxDispSq = 0;
   w.needsRebuild = false;
   ++w.rebuildCount;
-  w.dtEstimate = estimateTimeStepInto(w, w.stiffnessScratch, w.rotStiffnessScratch);
-  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
-                                      : w.settings.timeStepSafety * w.dtEstimate;
+  reestimateTimeStep(w);
 }
 
 bool wallsMovedPastSkin(const World3& w, Real skin) {
@@ -922,8 +994,10 @@ std::uint32_t step(World3& w) {
   E.softening += dissipated;
   w.maxDispSq = pt.maxDispSq;
   if (events) {
+    const std::uint64_t brokenBefore = w.bondCounts.total(BondStatus::Broken);
     countBonds(w);
-    w.needsRebuild = true;  // a broken bond's pair becomes an ordinary contact
+    // A broken bond's pair becomes an ordinary contact, in place.
+    if (w.bondCounts.total(BondStatus::Broken) != brokenBefore) handBackBrokenPairs(w);
   }
   w.time += w.dt;
   ++w.stepCount;

@@ -93,6 +93,7 @@ struct World3 {
   WallContactStore3 wallContactsSpare;
   std::vector<std::uint32_t> cursorScratch;
   std::vector<Real> stiffnessScratch, rotStiffnessScratch;
+  std::vector<IndexPair> handBack;  ///< pairs of bonds that broke, back to the contact list
   Real maxDispSq = 0;
 
   std::int32_t groupCount() const { return static_cast<std::int32_t>(groupNames.size()); }

@@ -474,6 +474,49 @@ TEST(ContactBond3Lattice, SimpleCubicLatticeHasEEqualKnOver2RAndNoLateralStrain)
 }
 
 // ---------------------------------------------------------------------------
+// A broken contact bond's pair is an ordinary contact again at once.
+
+TEST(BrokenBond3, ContactBondPairRepelsWhenPushedBackWithNoNeighbourRebuild) {
+  const Real kn = 4e6, strength = 10;  // the contact law's Kn differs from the bond's
+  ContactBond3::Params cb;
+  cb.normalStiffness = 1e6;  // N/m
+  cb.tensileStrength = strength;
+  cb.shearStrength = 1e12;
+  World3 w;
+  w.group("sphere");
+  w.setContactLawAll(linearLaw(kn));
+  w.particles.add({0, 0, 0}, kR, kRho, 1, 0);
+  w.particles.add({2 * kR, 0, 0}, kR, kRho, 1, 0);
+  w.addBond<ContactBond3>(0, 1, cb, w.bondKind("bonded"));
+  prescribe(w, 0);
+  prescribe(w, 1);
+  ASSERT_TRUE(initialize(w).empty());
+  ASSERT_EQ(w.contacts.size(), 0u) << "the intact bond replaces the contact";
+  const std::int64_t rebuilds = w.rebuildCount;
+  auto& B = bondsOf<ContactBond3>(w);
+  // Open by twice the elastic limit Fnc / Kn over 2000 steps: it breaks.
+  const Real opening = strength / cb.normalStiffness;
+  const Real speed = opening / (1000 * w.dt);
+  w.particles.fixedVel[1] = {speed, 0, 0};
+  for (int k = 0; k < 2000 && B.state[0].status != BondStatus::Broken; ++k) step(w);
+  ASSERT_EQ(B.state[0].status, BondStatus::Broken);
+  ASSERT_EQ(w.contacts.size(), 1u) << "the broken pair is a contact at once";
+  EXPECT_EQ(w.rebuildCount, rebuilds) << "a break needs no neighbour rebuild";
+  // Push back into an overlap of about the opening: F^n = K^n U^n.
+  w.particles.fixedVel[1] = {-speed, 0, 0};
+  const auto overlapNow = [&] { return 2 * kR - length(w.particles.pos[1] - w.particles.pos[0]); };
+  while (overlapNow() < opening) step(w);
+  w.particles.fixedVel[1] = {};
+  step(w);  // forces at the held position
+  const Real overlap = overlapNow();
+  const Real push = w.particles.force[1].x;  // > 0: pushes sphere 1 away from sphere 0
+  std::printf("[ fall-back3 ] contact bond: compression %.6f N vs K^n U^n %.6f N\n", push,
+              kn * overlap);
+  EXPECT_NEAR(push / (kn * overlap), 1, 1e-6);
+  EXPECT_EQ(w.rebuildCount, rebuilds) << "the contact acted with no rebuild in between";
+}
+
+// ---------------------------------------------------------------------------
 // One 3D softening bond pulled apart through the engine.
 
 /// What a softening pull measured.

@@ -407,7 +407,7 @@ void fallsBackToLinearContact(const BondParams& params, Real openingAtBreak) {
     ASSERT_EQ(w.particles.force[1].x, 0);
     ASSERT_EQ(w.particles.force[1].y, 0);
   }
-  EXPECT_GT(w.rebuildCount, rebuildsAtBreak) << "a break asks for a rebuild";
+  EXPECT_EQ(w.rebuildCount, rebuildsAtBreak) << "a break needs no neighbour rebuild";
   ASSERT_EQ(w.contacts.size(), 1u) << "the broken pair is a contact candidate again";
 
   // Compression: F^n = K^n U^n of the contact law.
@@ -423,6 +423,7 @@ void fallsBackToLinearContact(const BondParams& params, Real openingAtBreak) {
               std::string(M::kName).c_str(), normal, kn * overlap, normal / (kn * overlap) - 1);
   EXPECT_NEAR(normal / (kn * overlap), 1, 1e-6);
   EXPECT_NEAR(dot(w.particles.force[1], perp(n)), 0, 1e-9 * normal);
+  EXPECT_EQ(w.rebuildCount, rebuildsAtBreak) << "the contact acted with no rebuild in between";
 
   // Shear: the tangential force grows elastically, then is capped at mu F^n.
   const Real ks = kn;  // kratio 1
