@@ -64,8 +64,8 @@ TEST(Determinism, BreakingContactBondsAreBitwiseTheSameOnOneAndTwoThreads) {
   ContactBond::Params cb;
   cb.modulus = 60e9;
   cb.stiffnessRatio = 2.5;
-  cb.tensileStrength = 20;  // N
-  cb.shearStrength = 20;
+  cb.tensileStrength = 2;  // N: the strip carries up to about 17 N by step 500
+  cb.shearStrength = 2;
   const BondRule rule{BondRule::kAnyGroup, BondRule::kAnyGroup, "fibre", cb};
   installBonds(scene, std::span(&rule, 1), 1e-9);
   auto& B = std::get<BondStore<ContactBond, BondState>>(scene.bonds);
