@@ -11,4 +11,4 @@ target_link_libraries(debond_bench3d PRIVATE debond_core CLI11::CLI11)
 # B1 on a random packing with bonds breaking a few at a time, against the same
 # packing with unbreakable bonds.
 add_executable(debond_break_bench break_bench.cpp)
-target_link_libraries(debond_break_bench PRIVATE debond_specimen CLI11::CLI11)
+target_link_libraries(debond_break_bench PRIVATE debond_specimen debond_core CLI11::CLI11)
