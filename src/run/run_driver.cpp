@@ -26,6 +26,7 @@
 #include "scenario/parse.h"
 #include "setup/build_world.h"
 #include "setup/build_world3.h"
+#include "setup/microbond3.h"
 #include "world/world_file.h"
 
 #ifndef DEBOND_SOURCE_DIR
@@ -80,8 +81,8 @@ std::string describeStatus(const World3& w, std::uint32_t status) {
 /// yielding, debonding, end, `output.picture_at`). The 3D pictures are not
 /// drawn yet: this writes nothing and returns false, so that no picture is
 /// listed; the 3D picture writer is to be called from here.
-bool drawStage3(const World3& w, const fs::path& pngPath, const fs::path& svgPath,
-                const std::string& title) {
+bool drawStage3(const World3& w, const ScenarioDef& def, const fs::path& pngPath,
+                const fs::path& svgPath, const std::string& title) {
   // A section through the middle of the spheres' box, normal to z, seen from
   // +z with y up: spheres cut by it as discs, damage dots within half a mean
   // diameter of it.
@@ -93,23 +94,175 @@ bool drawStage3(const World3& w, const fs::path& pngPath, const fs::path& svgPat
   }
   SectionView3 view;
   view.origin = 0.5 * (lo + hi);
-  writeWorldPicture3(w, pngPath, svgPath, title + " (section z = mid-plane)", view,
+  std::string where = "mid-plane";
+  if (def.microbond.enabled) {
+    // The axial section z = 0; in the quarter model the spheres lie in z >=
+    // 0, so the plane through the first layer, z = radius_max, stands for it.
+    const Real z = def.microbond.symmetry == "quarter" ? def.specimen.radiusMax : 0;
+    view.origin = {0, 0, z};
+    where = fmt::format("{:.2f} um, the axial section", z * 1e6);
+  }
+  writeWorldPicture3(w, pngPath, svgPath, fmt::format("{} (section z = {})", title, where), view,
                      Picture3Mode::Section);
   return true;
+}
+
+int kindIndexOf(const World3& w, const std::string& name) {
+  for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
+    if (w.bondKindNames[k] == name) return int(k);
+  return -1;
 }
 
 /// The caller's callback for the world's dimension.
 const auto& callbackOf(const RunHooks& hooks, const World&) { return hooks.callback; }
 const auto& callbackOf(const RunHooks& hooks, const World3&) { return hooks.callback3; }
 
+// ---- The 3D microbond's outputs (docs/virtual-tests.md, "The microbond test in 3D")
+
+/// The extra history columns of a 3D microbond (none otherwise).
+const std::vector<std::string> kMicrobondColumns = {"blade_disp_m", "blade_force_x_N",
+                                                    "held_reaction_x_N", "debonded_fraction"};
+
+/// The whole specimen's x-force of the blades on it (unit: N): the modelled
+/// part's times the symmetry factor.
+Real microbondBladeForce(const World3& w, const ScenarioDef& def) {
+  Real f = 0;
+  for (std::size_t k : microbondBlades(w)) f -= w.walls[k].load.force.x;
+  return def.microbond.forceFactor() * f;
+}
+
+/// The whole specimen's x-force of the held spheres' supports on it (unit: N).
+Real microbondHeldReaction(const World3& w, const ScenarioDef& def, const Loading& load) {
+  Real f = 0;
+  for (std::uint32_t tag : load.held) f -= w.particles.force[w.particles.indexOf(tag)].x;
+  return def.microbond.forceFactor() * f;
+}
+
+/// Broken interface bonds over all interface bonds, each weighted by its
+/// area pi ((R_i + R_j) / 2)^2; 0 without interface bonds.
+Real debondedFraction(const World3& w, int interfaceKind) {
+  if (interfaceKind < 0) return 0;
+  Real broken = 0, all = 0;
+  const ParticleStore3& P = w.particles;
+  forEachStore(w.bonds, [&](const auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      if (store.kind[b] != BondKindId(interfaceKind)) continue;
+      const Real rm = 0.5 * (P.radius[store.i[b]] + P.radius[store.j[b]]);
+      const Real area = kPi * rm * rm;
+      all += area;
+      if (store.state[b].status == BondStatus::Broken) broken += area;
+    }
+  });
+  return all > 0 ? broken / all : 0;
+}
+
+/// The history's columns and a row of them, with the microbond's columns in 3D.
+std::vector<std::string> runColumns(const World& w, const ScenarioDef&) {
+  return historyColumns(w);
+}
+std::vector<std::string> runColumns(const World3& w, const ScenarioDef& def) {
+  std::vector<std::string> c = historyColumns(w);
+  if (def.microbond.enabled) c.insert(c.end(), kMicrobondColumns.begin(), kMicrobondColumns.end());
+  return c;
+}
+std::vector<double> runRow(World& w, const ScenarioDef&, const Loading& load,
+                           const std::vector<Vec2>& start) {
+  return historyRow(w, load, start);
+}
+std::vector<double> runRow(World3& w, const ScenarioDef& def, const Loading& load,
+                           const std::vector<Vec3>& start) {
+  std::vector<double> row = historyRow(w, load, start);
+  if (def.microbond.enabled) {
+    row.push_back(loadingDisplacement(w, load, start));
+    row.push_back(microbondBladeForce(w, def));
+    row.push_back(microbondHeldReaction(w, def, load));
+    row.push_back(debondedFraction(w, kindIndexOf(w, "interface")));
+  }
+  return row;
+}
+
+/// The first damage of a 3D microbond: the bonds that first yielded or
+/// broke (in the same step), by kind, and the least distance of their
+/// contact points from a blade's edge in the xy-plane.
+struct FirstDamage3 {
+  bool seen = false;
+  std::vector<std::string> kinds;
+  Real edgeDistance = 0;  ///< (unit: m)
+  Vec3 at;                ///< contact point of the bond nearest an edge (unit: m)
+};
+
+void findFirstDamage(const World3& w, FirstDamage3& d) {
+  const ParticleStore3& P = w.particles;
+  const std::vector<std::size_t> blades = microbondBlades(w);
+  d.seen = true;
+  d.edgeDistance = std::numeric_limits<Real>::infinity();
+  forEachStore(w.bonds, [&](const auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      if (store.state[b].status == BondStatus::Intact) continue;
+      const std::string& kind = w.bondKindNames[std::size_t(store.kind[b])];
+      if (std::find(d.kinds.begin(), d.kinds.end(), kind) == d.kinds.end()) d.kinds.push_back(kind);
+      const Vec3 xi = P.pos[store.i[b]], xj = P.pos[store.j[b]];
+      const Vec3 dij = xj - xi;
+      const Real L = length(dij);
+      const Vec3 xc = L > 0 ? xi + (P.radius[store.i[b]] / L) * dij : xi;
+      for (std::size_t k : blades) {
+        // The blade's reference point is its edge's midpoint (walls/wall_geometry3.h).
+        const Vec3 edge = w.walls[k].momentCentre();
+        const Real dist = std::hypot(xc.x - edge.x, xc.y - edge.y);
+        if (dist < d.edgeDistance) d.edgeDistance = dist, d.at = xc;
+      }
+    }
+  });
+}
+
+/// Mean of `y` over the rows of history.csv whose `gate` is at least
+/// `threshold` and the largest |y| with its `x`; NaN where no row counts.
+struct HistoryFigures {
+  Real gatedMean = std::numeric_limits<Real>::quiet_NaN();
+  Real peak = 0, peakX = 0;
+};
+HistoryFigures readHistoryFigures(const fs::path& csv, const std::string& x, const std::string& y,
+                                  const std::string& gate, Real threshold) {
+  HistoryFigures h;
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) return h;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::size_t a = 0;
+    for (std::size_t b; (b = l.find(',', a)) != std::string::npos; a = b + 1)
+      f.push_back(l.substr(a, b - a));
+    f.push_back(l.substr(a));
+    return f;
+  };
+  const std::vector<std::string> head = split(line);
+  auto col = [&](const std::string& name) {
+    return std::size_t(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  const std::size_t cx = col(x), cy = col(y), cg = col(gate);
+  if (cx >= head.size() || cy >= head.size() || cg >= head.size()) return h;
+  Real sum = 0;
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = split(line);
+    if (f.size() != head.size()) continue;
+    const Real vx = std::strtod(f[cx].c_str(), nullptr), vy = std::strtod(f[cy].c_str(), nullptr);
+    if (std::abs(vy) > std::abs(h.peak)) h.peak = vy, h.peakX = vx;
+    if (std::strtod(f[cg].c_str(), nullptr) >= threshold) sum += vy, ++n;
+  }
+  if (n > 0) h.gatedMean = sum / Real(n);
+  return h;
+}
+
 /// A stage picture: the 2D picture, or drawStage3. True when one was written.
-bool drawStage(const World& w, const fs::path& png, const fs::path& svg, const std::string& title) {
+bool drawStage(const World& w, const ScenarioDef&, const fs::path& png, const fs::path& svg,
+               const std::string& title) {
   writeWorldPicture(w, png, svg, title);
   return true;
 }
-bool drawStage(const World3& w, const fs::path& png, const fs::path& svg,
+bool drawStage(const World3& w, const ScenarioDef& def, const fs::path& png, const fs::path& svg,
                const std::string& title) {
-  return drawStage3(w, png, svg, title);
+  return drawStage3(w, def, png, svg, title);
 }
 
 template <class W>
@@ -127,7 +280,8 @@ std::uint64_t countOf(const W& w, int kind, BondStatus s) {
 
 template <class W>
 void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string& scenarioFile,
-                  W& w, const RunStateOf<W>& st, double wall, std::uint32_t failure, bool stopped) {
+                  W& w, const RunStateOf<W>& st, double wall, std::uint32_t failure, bool stopped,
+                  const nlohmann::json& extra = {}) {
   updateStrainEnergy(w);
   nlohmann::json summary = makeSummary(def.name);
   summary["scenario_file"] = scenarioFile;
@@ -153,6 +307,7 @@ void writeSummary(const fs::path& dir, const ScenarioDef& def, const std::string
     if (embedded > 0) r["apparent_ifss_Pa"] = std::abs(st.peakForce) / (embedded * def.thickness);
   }
   if constexpr (kIs2D<W>) r["debonded_length_m"] = debondedLength(w);
+  if (!extra.is_null()) r["microbond"] = extra;
   r["matrix_yielded_at_first_interface_yield"] = st.matrixYieldAtFirstInterfaceYield;
   for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
     for (int s = 0; s < 3; ++s)
@@ -199,12 +354,28 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   const int interfaceKind = kindIndex(w, "interface");
   const int matrixKind = kindIndex(w, "matrix");
   auto stage = [&](const std::string& file, const std::string& title) {
-    if (drawStage(w, dir / (file + ".png"), dir / (file + ".svg"),
+    if (drawStage(w, def, dir / (file + ".png"), dir / (file + ".svg"),
                   fmt::format("{}: {} (d = {})", def.name, title,
                               formatLength(loadingDisplacement(w, load, st.start)))))
       st.pictures.push_back(file + ".png");
   };
-  const char* quantity = load.bladeWall >= 0 ? "cutting force [N]" : "force [N]";
+  const char* quantity =
+      load.bladeWall >= 0 || def.microbond.enabled ? "cutting force [N]" : "force [N]";
+  // The 3D microbond: the whole specimen's peak blade force, every step (a
+  // resumed run starts from the history's), and the first damage.
+  Real mbPeak = 0, mbPeakDisp = 0;
+  FirstDamage3 firstDamage;
+  if constexpr (!kIs2D<W>)
+    if (def.microbond.enabled) {
+      history.flush();
+      const HistoryFigures h = readHistoryFigures(dir / "history.csv", "blade_disp_m",
+                                                  "blade_force_x_N", "debonded_fraction", 2);
+      mbPeak = h.peak, mbPeakDisp = h.peakX;
+      // A resumed run that had damage before its checkpoint does not know the first.
+      std::uint64_t damaged = 0;
+      for (const auto& byState : w.bondCounts.byKind) damaged += byState[1] + byState[2];
+      firstDamage.seen = damaged > 0;
+    }
   const auto startTime = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
@@ -261,12 +432,22 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     }
     const Real force = forceAlong(w, load);
     const Real disp = loadingDisplacement(w, load, st.start);
+    if constexpr (!kIs2D<W>)
+      if (def.microbond.enabled) {
+        const Real f = microbondBladeForce(w, def);
+        if (std::abs(f) > std::abs(mbPeak)) mbPeak = f, mbPeakDisp = disp;
+        if (!firstDamage.seen) {
+          std::uint64_t damaged = 0;
+          for (const auto& byState : w.bondCounts.byKind) damaged += byState[1] + byState[2];
+          if (damaged > 0) findFirstDamage(w, firstDamage);
+        }
+      }
     if (std::abs(force) > std::abs(st.peakForce)) {
       st.peakForce = force;
       st.peakDisp = disp;
     }
     if ((st.step + 1) % st.recordEvery == 0) {
-      history.writeRow(historyRow(w, load, st.start));
+      history.writeRow(runRow(w, def, load, st.start));
       lastRowStep = w.stepCount;
     }
     if (def.output.vtuEvery > 0 && (st.step + 1) % def.output.vtuEvery == 0)
@@ -302,7 +483,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   report(fraction(loadingDisplacement(w, load, st.start)), st.step, forceAlong(w, load),
          loadingDisplacement(w, load, st.start), true);
   // The final state, unless the last step was a record step and wrote it.
-  if (w.stepCount != lastRowStep) history.writeRow(historyRow(w, load, st.start));
+  if (w.stepCount != lastRowStep) history.writeRow(runRow(w, def, load, st.start));
   history.close();
   stage("stage3-end", "end");
   if constexpr (kIs2D<W>) {
@@ -322,7 +503,32 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     pvd.write(dir / "particles.pvd");
   }
   const double wall = st.wallSeconds + elapsed();
-  writeSummary(dir, def, scenarioFile, w, st, wall, failure, stopped);
+  nlohmann::json microbond;
+  if constexpr (!kIs2D<W>)
+    if (def.microbond.enabled) {
+      const MicrobondDef& m = def.microbond;
+      const HistoryFigures h = readHistoryFigures(dir / "history.csv", "blade_disp_m",
+                                                  "blade_force_x_N", "debonded_fraction", 0.99);
+      const Real embedded = kPi * 2 * m.fibreRadius * m.embeddedLength;
+      microbond = {{"symmetry", m.symmetry},
+                   {"force_factor", m.forceFactor()},
+                   {"F_max_N", mbPeak},
+                   {"displacement_at_peak_m", mbPeakDisp},
+                   {"embedded_area_m2", embedded},
+                   {"IFSS_MPa", std::abs(mbPeak) / embedded / 1e6},
+                   {"debonded_fraction_end", debondedFraction(w, interfaceKind)},
+                   {"friction_plateau_N", nullptr}};
+      if (std::isfinite(h.gatedMean)) microbond["friction_plateau_N"] = h.gatedMean;
+      if (firstDamage.seen && !firstDamage.kinds.empty())
+        microbond["first_damage"] = {
+            {"kinds", firstDamage.kinds},
+            {"distance_to_blade_edge_m", firstDamage.edgeDistance},
+            {"at_m", {firstDamage.at.x, firstDamage.at.y, firstDamage.at.z}}};
+      say.out("  microbond ({} model, forces x {}): F_max {:.4g} N at {}   IFSS {:.4g} MPa\n",
+              m.symmetry, m.forceFactor(), mbPeak, formatLength(mbPeakDisp),
+              std::abs(mbPeak) / embedded / 1e6);
+    }
+  writeSummary(dir, def, scenarioFile, w, st, wall, failure, stopped, microbond);
   // The state the run ended in, for `debond export`; the checkpoint goes.
   saveWorld(dir / "final.dbw", w);
   fs::remove(dir / "checkpoint.dbw");
@@ -505,9 +711,9 @@ void startRun(const ScenarioDef& def, const RunRequest& opt, const fs::path& bas
   for (std::size_t p = 0; p < w.particles.size(); ++p)
     st.start[w.particles.tag[p]] = w.particles.pos[p];
 
-  CsvWriter history = CsvWriter::create(dir / "history.csv", historyColumns(w));
-  history.writeRow(historyRow(w, st.loading, st.start));
-  if (drawStage(w, dir / "start.png", dir / "start.svg", def.name + ": start"))
+  CsvWriter history = CsvWriter::create(dir / "history.csv", runColumns(w, def));
+  history.writeRow(runRow(w, def, st.loading, st.start));
+  if (drawStage(w, def, dir / "start.png", dir / "start.svg", def.name + ": start"))
     st.pictures.push_back("start.png");
   if (def.output.vtuEvery > 0) {
     PvdIndex pvd;
@@ -555,7 +761,7 @@ void resumeFrom(const fs::path& dir, const ScenarioDef& def, const std::string& 
       throw std::runtime_error(fmt::format(
           "{} has {} complete rows, the checkpoint saw {}", (dir / "history.csv").string(),
           CsvWriter::countRows(dir / "history.csv"), st.historyRows));
-    history.emplace(CsvWriter::resume(dir / "history.csv", historyColumns(w), st.historyRows));
+    history.emplace(CsvWriter::resume(dir / "history.csv", runColumns(w, def), st.historyRows));
   } catch (const std::exception& e) {
     say.problem(fmt::format("debond: {}: cannot resume: {}", runDir, e.what()));
     outcome.fail(2);

@@ -159,7 +159,7 @@ void writeBond(Writer& w, const BondDef& b) {
                                   std::string_view unit) { w.line(key, value, unit); });
 }
 
-void writeSpecimen(Writer& w, const SpecimenDef& sp, bool threeD) {
+void writeSpecimen(Writer& w, const SpecimenDef& sp, bool threeD, bool microbond) {
   static const char* const kKinds[] = {"random", "hexagonal",    "square", "file", "csv",
                                        "lammps", "simple_cubic", "fcc",    "hcp"};
   w.header("[specimen]");
@@ -192,7 +192,7 @@ void writeSpecimen(Writer& w, const SpecimenDef& sp, bool threeD) {
     w.line("max_overlap", num(sp.maxOverlap), "of the smaller radius");
     return;
   }
-  w.line("region", threeD ? region(sp.region3) : region(sp.region), "m");
+  if (!microbond) w.line("region", threeD ? region(sp.region3) : region(sp.region), "m");
   if (sp.kind == SpecimenDef::Kind::Random) {
     w.line("radius_min", num(sp.radiusMin), "m");
     w.line("radius_max", num(sp.radiusMax), "m");
@@ -263,7 +263,20 @@ std::string formatScenario(const ScenarioDef& s) {
     if (g.region) w.line("region", region(*g.region), "m");
     if (g.region3) w.line("region", region(*g.region3), "m");
   }
-  writeSpecimen(w, s.specimen, threeD);
+  const MicrobondDef& mb = s.microbond;
+  if (mb.enabled) {
+    w.header("[microbond]");
+    w.line("fibre_radius", num(mb.fibreRadius), "m");
+    w.line("embedded_length", num(mb.embeddedLength), "m");
+    w.line("droplet_height", num(mb.dropletHeight), "m");
+    w.line("overhang_loaded", num(mb.overhangLoaded), "m");
+    w.line("overhang_free", num(mb.overhangFree), "m");
+    w.line("held_length", num(mb.heldLength), "m");
+    w.line("fibre_material", quote(mb.fibreMaterial));
+    w.line("matrix_material", quote(mb.matrixMaterial));
+    w.line("symmetry", quote(mb.symmetry));
+  }
+  writeSpecimen(w, s.specimen, threeD, mb.enabled);
 
   if (!fromFile) {
     w.header("[bonds]");
@@ -360,7 +373,7 @@ std::string formatScenario(const ScenarioDef& s) {
   }
 
   const BladeDef& b = s.blade;
-  if (!threeD) {
+  if (!threeD || mb.enabled) {
     w.header("[blade]");
     w.line("enabled", b.enabled ? "true" : "false");
     w.line("style", quote(b.style));

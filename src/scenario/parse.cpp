@@ -306,7 +306,7 @@ bool kindOfThisDimension(TableReader& r, int dimension) {
 
 // [specimen] of a 3D scenario: a sphere packing, a lattice of spheres, or a
 // saved sphere world (whose dimension the world file checks at load).
-void readSpecimen3(TableReader& top, SpecimenDef& sp) {
+void readSpecimen3(TableReader& top, SpecimenDef& sp, bool microbond) {
   const toml::table* t = top.subtable("specimen", Need::Required);
   if (!t) return;
   TableReader r(top.sink(), *t, "specimen");
@@ -335,7 +335,9 @@ void readSpecimen3(TableReader& top, SpecimenDef& sp) {
   for (const auto& [name, k] : kinds)
     if (k == sp.kind) kindName = name;
   const std::string notHere = fmt::format("to specimen kind '{}'", kindName);
-  if (random || lattice)
+  if (microbond)
+    r.notHere("region", "with [microbond] (the microbond makes the specimen's region)");
+  else if (random || lattice)
     readRegion3(r, "region", sp.region3, Need::Required);
   else
     r.notHere("region", notHere + " (the file gives the geometry)");
@@ -543,8 +545,14 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
   s.dimension = readDimension(r, sink);
   // Then the specimen: a saved one (kind "file") brings its own particles,
   // materials, groups, bonds and thickness, and the scenario may not give them.
+  const bool microbond3 = s.dimension == 3 && s.type == "microbond";
+  if (!microbond3 && r.has("microbond"))
+    r.error("microbond",
+            "[microbond] needs type = \"microbond\" and world.dimension = 3 (the 2D "
+            "microbond gives its regions and [blade])"),
+        r.node("microbond");
   if (s.dimension == 3)
-    readSpecimen3(r, s.specimen);
+    readSpecimen3(r, s.specimen, microbond3);
   else
     readSpecimen(r, s.specimen);
   const toml::table* specimen = root.get_as<toml::table>("specimen");
@@ -558,17 +566,28 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
     readBoundaries(r, namesOfTheSpecimenFile(), s);
   } else {
     readMaterials(r, s, materials);
-    readGroups(r, s, materials, groups,
-               kind && (kind->value_exact<std::string>() == "csv" ||
-                        kind->value_exact<std::string>() == "lammps"));
+    if (microbond3) {
+      // The microbond makes its groups: "fibre" and "matrix".
+      r.notHere("group", "with [microbond] (it makes the groups \"fibre\" and \"matrix\")");
+      readMicrobond3(r, materials, s.microbond);
+      groups = {"fibre", "matrix"};
+    } else {
+      readGroups(r, s, materials, groups,
+                 kind && (kind->value_exact<std::string>() == "csv" ||
+                          kind->value_exact<std::string>() == "lammps"));
+    }
     readBonds(r, groups, s);
     readBoundaries(r, groups, s);
   }
   readWalls(r, s);
-  if (s.dimension == 3 && r.node("blade"))
-    r.error("blade", "[blade] is not available in 3D yet (world.dimension = 3); use [[wall]]s");
+  if (s.dimension == 3 && !s.microbond.enabled && r.node("blade"))
+    r.error("blade",
+            "[blade] in 3D (world.dimension = 3) needs type = \"microbond\"; use [[wall]]s");
   else
     readBlade(r, s.blade);
+  if (s.microbond.enabled && !s.blade.enabled)
+    r.error(r.has("blade") ? "blade" : "microbond",
+            "a 3D microbond needs its vise: give [blade] (enabled)");
   readLoading(r, s);
   const bool bladeLoads =
       s.blade.enabled && (s.loading.source.empty() || s.loading.source == "blade");

@@ -230,6 +230,27 @@ struct BladeDef {
   friend bool operator==(const BladeDef&, const BladeDef&) = default;
 };
 
+/// The 3D microbond specimen ([microbond], type = "microbond", world.dimension
+/// = 3; docs/virtual-tests.md section 6): fibre along x, the droplet an
+/// ellipsoid of revolution about it centred at x = 0, the held end at -x.
+struct MicrobondDef {
+  bool enabled = false;
+  Real fibreRadius = 14.17e-6;     ///< r_f (unit: m)
+  Real embeddedLength = 366.7e-6;  ///< L_e, the droplet's length along x (unit: m)
+  Real dropletHeight = 143.3e-6;   ///< b, the droplet's semi-axis from the fibre axis (unit: m)
+  Real overhangLoaded = 150e-6;    ///< fibre beyond the droplet on the held (-x) side (unit: m)
+  Real overhangFree = 50e-6;       ///< fibre beyond the droplet on the free (+x) side (unit: m)
+  std::string fibreMaterial = "glass";
+  std::string matrixMaterial = "epoxy";
+  std::string symmetry = "quarter";  ///< "quarter" (y >= 0, z >= 0) or "full"
+  Real heldLength = 8e-6;            ///< fibre spheres this far from the -x end are held (unit: m)
+  SourcePos at;                      ///< [microbond]
+
+  /// Whole-specimen forces over the modelled part's: 4 (quarter) or 1 (full).
+  Real forceFactor() const { return symmetry == "quarter" ? 4 : 1; }
+  friend bool operator==(const MicrobondDef&, const MicrobondDef&) = default;
+};
+
 /// Which wall or boundary the run measures as its loading ([loading]).
 struct LoadingDef {
   /// "" = the blade if any, else every driven boundary; "blade", "wall:<name>"
@@ -284,6 +305,7 @@ struct ScenarioDef {
   std::vector<WallDef> walls;
   std::vector<Wall3Def> walls3;  ///< 3D
   BladeDef blade;
+  MicrobondDef microbond;  ///< 3D
   LoadingDef loading;
   StopDef stop;
   OutputDef output;

@@ -47,6 +47,9 @@ void readBonds(TableReader& r, const std::vector<std::string>& groups, ScenarioD
 void readBoundaries(TableReader& r, const std::vector<std::string>& groups, ScenarioDef& s);
 void readWalls(TableReader& r, ScenarioDef& s);
 void readBlade(TableReader& r, BladeDef& b);
+/// [microbond] of a 3D scenario with type = "microbond" (also when the table
+/// is absent: every key at its default). `materials`: the names defined.
+void readMicrobond3(TableReader& r, const std::vector<std::string>& materials, MicrobondDef& m);
 /// [loading]: which wall or boundary is measured (after walls, boundaries and blade).
 void readLoading(TableReader& r, ScenarioDef& s);
 

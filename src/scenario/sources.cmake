@@ -6,6 +6,7 @@ add_library(debond_scenario STATIC
   src/scenario/bonds.cpp
   src/scenario/format.cpp
   src/scenario/loading.cpp
+  src/scenario/microbond.cpp
   src/scenario/parse.cpp
   src/scenario/reader.cpp
   src/scenario/regions.cpp

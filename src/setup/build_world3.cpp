@@ -13,6 +13,7 @@
 #include <limits>
 #include <optional>
 
+#include "setup/microbond3.h"
 #include "specimen/lattice3.h"
 #include "world/world_file.h"
 
@@ -124,7 +125,7 @@ void applyRunSettings3(const ScenarioDef& def, World3Settings& s) {
 /// Settings the 2D world has and the sphere world does not: refused by key.
 void refuseTwoDimensional(const ScenarioDef& def, BuildResult3& out) {
   auto fail = [&](const SourcePos& p, std::string_view m) { out.errors.push_back(at(p, m)); };
-  if (def.blade.enabled)
+  if (def.blade.enabled && !def.microbond.enabled)
     fail(def.blade.at, "[blade] is not available with world.dimension = 3 (use a [[wall]])");
   if (!def.walls.empty())
     fail(whole(def),
@@ -353,7 +354,9 @@ void applyLoading3(const ScenarioDef& def, BuildResult3& out) {
   if (!out.errors.empty()) return;
 
   const std::string& source = def.loading.source;
-  if (source == "blade") {
+  if (source == "blade" && def.microbond.enabled) {
+    // The blades are placed after the walls (setup/microbond3.h).
+  } else if (source == "blade") {
     fail(at(whole(def), "[loading] source = \"blade\": a 3D scenario has no blade"));
   } else if (source.rfind("wall:", 0) == 0) {
     const std::string name = source.substr(5);
@@ -474,7 +477,10 @@ std::vector<Real> groupVolumes(const ScenarioDef& def, const Region3& specimen,
 
 }  // namespace
 
-BuildResult3 buildWorld3(const ScenarioDef& def) {
+BuildResult3 buildWorld3(const ScenarioDef& given) {
+  // A microbond's [microbond] stands for its region, groups, held end and
+  // symmetry walls; its blades follow the packing.
+  const ScenarioDef def = given.microbond.enabled ? expandMicrobond3(given) : given;
   BuildResult3 out;
   refuseTwoDimensional(def, out);
   if (!out.errors.empty()) return out;
@@ -612,6 +618,12 @@ BuildResult3 buildWorld3(const ScenarioDef& def) {
 
   out.specimen = encodeWorld(w);
   applyLoading3(def, out);
+  if (def.microbond.enabled && out.errors.empty()) {
+    for (auto& e : addMicrobondBlades3(w, def, out.loading, out.notes))
+      out.errors.push_back(at(def.blade.at, e));
+    if (out.errors.empty())
+      for (auto& e : initialize(w)) out.errors.push_back(at(whole(def), e));
+  }
   return out;
 }
 

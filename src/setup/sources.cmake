@@ -5,6 +5,7 @@ add_library(debond_setup STATIC
   src/setup/build_world.cpp
   src/setup/build_world3.cpp
   src/setup/blade.cpp
+  src/setup/microbond3.cpp
   src/setup/bond_columns.cpp
   src/setup/specimen_export.cpp
 )

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: MIT
+// SPDX-FileCopyrightText: debond authors
+//
+// The 3D microbond test (docs/virtual-tests.md, "The microbond test in 3D"):
+// from a scenario's [microbond] and [blade], the specimen region (fibre
+// cylinder along x and the droplet, an ellipsoid of revolution about it,
+// centred at x = 0), the groups "fibre" and "matrix", the held end of the
+// fibre (-x), the frictionless symmetry walls of the quarter model, and the
+// knife-edge blades (edges parallel to z at y = +-(r_f + g)) that push the
+// droplet along +x.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario/scenario_def.h"
+#include "setup/build_world.h"
+#include "world/world3.h"
+
+namespace debond {
+
+/// The names of the walls the microbond set-up adds.
+inline constexpr const char* kMicrobondBlade = "blade";           ///< at +y
+inline constexpr const char* kMicrobondBladeLower = "blade_low";  ///< at -y (full model)
+inline constexpr const char* kMicrobondSymmetryY = "symmetry_y";  ///< the plane y = 0 (quarter)
+inline constexpr const char* kMicrobondSymmetryZ = "symmetry_z";  ///< the plane z = 0 (quarter)
+inline constexpr const char* kMicrobondHeldEnd = "held_end";      ///< the held fibre spheres
+
+/// The fibre's ends along x (unit: m).
+Real microbondFibreStart(const MicrobondDef& m);
+Real microbondFibreEnd(const MicrobondDef& m);
+
+/// The scenario with what [microbond] makes filled in: the specimen region,
+/// the groups (fibre: the cylinder; matrix: the rest), the boundary
+/// "held_end" (fibre spheres within held_length of the -x end, held in x, y
+/// and z) and, for the quarter model, the frictionless symmetry planes y = 0
+/// and z = 0 with a normal stiffness twice the stiffest pair spring.
+ScenarioDef expandMicrobond3(const ScenarioDef& def);
+
+/// The blades as walls of `w` (after its first initialize): each placed at
+/// -x of the droplet, `clearance` clear of the nearest sphere, moving along
+/// +x; the first becomes the loading wall. Returns the problems (empty when
+/// placed).
+std::vector<std::string> addMicrobondBlades3(World3& w, const ScenarioDef& def, Loading& load,
+                                             std::vector<std::string>& notes);
+
+/// Indices in `w.walls` of the blades (one for the quarter model, two for
+/// the full one), found by name.
+std::vector<std::size_t> microbondBlades(const World3& w);
+
+}  // namespace debond
