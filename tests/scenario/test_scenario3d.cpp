@@ -365,9 +365,9 @@ TEST(Scenario3d, ASpecimenKindOfTheOtherDimensionOrNoneIsRefused) {
       "specimen.porosity", "porosity", "must be in [0.35, 0.7], got 0.3");
 }
 
-TEST(Scenario3d, TheBladeIsNotAvailableInThreeDimensions) {
+TEST(Scenario3d, TheBladeIsNotAvailableInThreeDimensionsOutsideTheMicrobond) {
   expectRefused(kBase3 + "[blade]\nvelocity = 0.1\n", "blade", "[blade]",
-                "[blade] is not available in 3D yet");
+                "[blade] in 3D (world.dimension = 3) needs type = \"microbond\"");
 }
 
 TEST(Scenario3d, ThreeDimensionalFixityIsRefusedInTwoAndTheTwoDimensionalSpinInThree) {
