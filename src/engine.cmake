@@ -13,6 +13,7 @@ add_library(debond_core STATIC
   src/world/spatial_order.cpp
   src/world/install.cpp
   src/world/world_file.cpp
+  src/world/thermal.cpp
 )
 target_link_libraries(debond_core PUBLIC debond_options OpenMP::OpenMP_CXX fmt::fmt)
 

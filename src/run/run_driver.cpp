@@ -26,6 +26,7 @@
 #include "scenario/parse.h"
 #include "setup/build_world.h"
 #include "setup/build_world3.h"
+#include "world/thermal.h"
 #include "world/world_file.h"
 
 #ifndef DEBOND_SOURCE_DIR
@@ -443,6 +444,42 @@ void sayPacking(Say& say, const BuildResult3& built) {
           s.meanCoordination, built.packing.bondCoordination);
 }
 
+/// alpha of each group of the world (unit: 1/K): its material's
+/// thermal_expansion (0 for a group the scenario does not name).
+std::vector<Real> thermalExpansionByGroup(const ScenarioDef& def, const World3& w) {
+  std::vector<Real> alpha(w.groupNames.size(), 0);
+  for (std::size_t g = 0; g < w.groupNames.size(); ++g)
+    for (const GroupDef& gd : def.groups)
+      if (gd.name == w.groupNames[g])
+        for (const MaterialDef& m : def.materials)
+          if (m.name == gd.material) alpha[g] = m.thermalExpansion;
+  return alpha;
+}
+
+/// The [thermal] stage before loading (docs/models.md, "Thermal stage");
+/// false when it failed (said).
+bool thermalStage(const ScenarioDef& def, World3& w, Say& say) {
+  const ThermalDef& t = def.thermal;
+  const ThermalStageResult r = runThermalStage(w,
+                                               {.deltaT = t.deltaT,
+                                                .increments = t.increments,
+                                                .relaxSteps = t.relaxSteps,
+                                                .kineticRatio = t.kineticRatio},
+                                               thermalExpansionByGroup(def, w));
+  if (r.status & kStepFailure) {
+    say.problem(
+        fmt::format("debond: the thermal stage failed at its step {} (increment {} of {}): {}",
+                    r.steps, r.increments, t.increments, describeStatus(w, r.status)));
+    return false;
+  }
+  say.out(
+      "  thermal stage: dT = {} K in {} increments, {} steps; largest radius change {:.3g} %; "
+      "kinetic / strain energy at its end {:.2e}\n",
+      t.deltaT, r.increments, r.steps, 100 * r.largestRadiusChange,
+      r.strain > 0 ? r.kinetic / r.strain : 0.0);
+  return true;
+}
+
 /// A built world into a fresh run folder, stepped to its stop condition.
 template <class W, class Built>
 void startRun(const ScenarioDef& def, const RunRequest& opt, const fs::path& base, Built& built,
@@ -477,6 +514,16 @@ void startRun(const ScenarioDef& def, const RunRequest& opt, const fs::path& bas
   writeFileAtomic(dir / "scenario.toml", formatScenario(def));
   // The specimen (particles, groups, bonds) for reuse: specimen.kind = "file".
   writeFileAtomic(dir / "specimen.dbw", built.specimen);
+  // The thermal stage, before the loading's start positions are taken. A
+  // resume continues from a checkpoint written after it (radii and bond
+  // states saved), so it never runs twice.
+  if constexpr (!kIs2D<W>) {
+    if (def.thermal.enabled && !thermalStage(def, w, say)) {
+      outcome.dir = dir;
+      outcome.fail(1);
+      return;
+    }
+  }
 
   RunStateOf<W> st;
   st.loading = built.loading;

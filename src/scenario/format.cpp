@@ -255,6 +255,7 @@ std::string formatScenario(const ScenarioDef& s) {
     if (m.contactStiffness > 0) w.line("contact_stiffness", num(m.contactStiffness), "N/m");
     w.line("stiffness_ratio", num(m.stiffnessRatio), "Kn / Ks");
     w.line("friction", num(m.friction));
+    if (m.thermalExpansion != 0) w.line("thermal_expansion", num(m.thermalExpansion), "1/K");
   }
   for (const GroupDef& g : s.groups) {
     w.header("[[group]]");
@@ -385,6 +386,15 @@ std::string formatScenario(const ScenarioDef& s) {
   w.line("steps", fmt::format("{}", s.stop.steps), "0 = none");
   w.line("displacement", num(s.stop.displacement), "m; 0 = none");
   w.line("force_drop_fraction", num(s.stop.forceDropFraction), "0 = none");
+
+  if (s.thermal.enabled) {
+    const ThermalDef& t = s.thermal;
+    w.header("[thermal]");
+    w.line("delta_T", num(t.deltaT), "K");
+    w.line("increments", fmt::format("{}", t.increments));
+    w.line("relax_steps", fmt::format("{}", t.relaxSteps), "steps after each increment");
+    w.line("kinetic_ratio", num(t.kineticRatio), "0 = the full relax_steps");
+  }
 
   const OutputDef& o = s.output;
   w.header("[output]");

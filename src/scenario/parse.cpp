@@ -204,6 +204,9 @@ void readMaterials(TableReader& top, ScenarioDef& s, std::vector<std::string>& n
     }
     q.real("stiffness_ratio", m.stiffnessRatio, quantity::kNumber, Bounds::positive());
     q.real("friction", m.friction, quantity::kNumber, Bounds::range(0, 10, false, false));
+    // Per kelvin, a plain number: the [thermal] stage's radius change alpha R dT.
+    q.real("thermal_expansion", m.thermalExpansion, quantity::kNumber,
+           Bounds::range(-1e-3, 1e-3, false, false));
     q.finish();
     s.materials.push_back(std::move(m));
   });
@@ -515,6 +518,39 @@ void applyBladeTravel(TableReader& top, ScenarioDef& s) {
                                       s.stop.displacement, s.blade.travel));
 }
 
+// [thermal]: the residual-stress stage before loading (3D only; the
+// materials' thermal_expansion must be known, so not with a saved specimen).
+void readThermal(TableReader& top, ScenarioDef& s, bool fromFile) {
+  if (!top.has("thermal")) return;
+  const toml::table* t = top.subtable("thermal");
+  if (!t) return;
+  ThermalDef& th = s.thermal;
+  th.enabled = true;
+  th.at = top.position("thermal");
+  TableReader r(top.sink(), *t, "thermal");
+  if (s.dimension != 3) {
+    top.error("thermal",
+              "[thermal] is available in 3D only (world.dimension = 3); a disc world has no "
+              "thermal stage");
+    return;
+  }
+  if (fromFile) {
+    top.error("thermal",
+              "[thermal] needs each group's material (its thermal_expansion), which a saved "
+              "specimen (specimen.kind = \"file\") does not bring");
+    return;
+  }
+  // delta_T in kelvin, a plain number: not zero, at most 1000 K either way.
+  if (r.real("delta_T", th.deltaT, quantity::kNumber, Bounds::range(-1000, 1000, false, false),
+             Need::Required) &&
+      th.deltaT == 0)
+    r.error("delta_T", "delta_T must not be 0 (leave [thermal] out for no thermal stage)");
+  r.integer("increments", th.increments, Bounds::range(1, 1e6, false, false));
+  r.integer("relax_steps", th.relaxSteps, Bounds::range(1, 1e9, false, false));
+  r.real("kinetic_ratio", th.kineticRatio, quantity::kNumber, Bounds::range(0, 1, false, true));
+  r.finish();
+}
+
 void readOutput(TableReader& top, OutputDef& o) {
   const toml::table* t = top.subtable("output");
   if (!t) return;
@@ -574,6 +610,7 @@ void readScenario(const toml::table& root, ScenarioDef& s, DiagnosticSink& sink)
       s.blade.enabled && (s.loading.source.empty() || s.loading.source == "blade");
   readStop(r, s.stop, bladeLoads);
   if (bladeLoads) applyBladeTravel(r, s);
+  readThermal(r, s, fromFile);
   readOutput(r, s.output);
   r.finish();
 }

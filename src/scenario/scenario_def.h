@@ -95,6 +95,9 @@ struct MaterialDef {
   Real contactStiffness = 0;  ///< Kn (unit: N/m)
   Real stiffnessRatio = 1;    ///< Kn / Ks
   Real friction = 0.5;        ///< mu
+  /// Linear thermal expansion coefficient alpha (unit: 1/K): the [thermal]
+  /// stage changes each particle's radius by alpha R dT. 0 = none.
+  Real thermalExpansion = 0;
 
   friend bool operator==(const MaterialDef&, const MaterialDef&) = default;
 };
@@ -248,6 +251,23 @@ struct StopDef {
   friend bool operator==(const StopDef&, const StopDef&) = default;
 };
 
+/// The thermal residual-stress stage before loading ([thermal],
+/// docs/models.md "Thermal stage"): deltaT in `increments` equal steps, each
+/// followed by `relaxSteps` damped steps with walls and prescribed
+/// velocities at rest.
+struct ThermalDef {
+  bool enabled = false;            ///< the section is present
+  Real deltaT = 0;                 ///< temperature change (unit: K); < 0 cools
+  std::int64_t increments = 10;    ///< equal temperature steps
+  std::int64_t relaxSteps = 1000;  ///< damped steps after each increment
+  /// > 0: a relaxation ends early once the kinetic energy is below this
+  /// fraction of the strain energy (checked every 100 steps); 0 = never early.
+  Real kineticRatio = 0;
+  SourcePos at;  ///< [thermal]
+
+  friend bool operator==(const ThermalDef&, const ThermalDef&) = default;
+};
+
 struct OutputDef {
   std::int64_t recordEvery = 0;      ///< history rows every N steps; 0 = ~1000 rows
   std::int64_t vtuEvery = 0;         ///< VTU frames every N steps; 0 = none
@@ -286,6 +306,7 @@ struct ScenarioDef {
   BladeDef blade;
   LoadingDef loading;
   StopDef stop;
+  ThermalDef thermal;
   OutputDef output;
 
   friend bool operator==(const ScenarioDef&, const ScenarioDef&) = default;

@@ -30,3 +30,8 @@ debond_add_test_exe(debond_tests_bonded3 physics/test_bonded_3d.cpp)
 # operator new).
 set(DEBOND_TEST_LIBS debond_core)
 debond_add_test_exe(debond_tests_allocation3 physics/test_no_allocation_3d.cpp)
+
+# The thermal stage of World3 (a bonded pair held and free, the radial
+# pressure measure, the fibre-in-matrix Lame check).
+set(DEBOND_TEST_LIBS debond_core)
+debond_add_test_exe(debond_tests_thermal3 physics/test_thermal_3d.cpp)
