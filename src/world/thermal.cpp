@@ -46,6 +46,7 @@ ThermalStageResult runThermalStage(World3& w, const ThermalStageSettings& s,
   // The prescribed values are kept by tag: a neighbour rebuild may re-sort
   // the spheres during the stage.
   std::vector<Vec3> wallVelocity, fixedVel(P.size()), fixedSpin(P.size());
+  std::vector<Real> radius0(P.size());
   for (Wall3& wall : w.walls) {
     wallVelocity.push_back(wall.velocity);
     wall.velocity = {};
@@ -53,6 +54,7 @@ ThermalStageResult runThermalStage(World3& w, const ThermalStageSettings& s,
   for (std::size_t p = 0; p < P.size(); ++p) {
     fixedVel[P.tag[p]] = P.fixedVel[p];
     fixedSpin[P.tag[p]] = P.fixedSpin[p];
+    radius0[P.tag[p]] = P.radius[p];
     P.fixedVel[p] = {};
     P.fixedSpin[p] = {};
   }
@@ -61,8 +63,7 @@ ThermalStageResult runThermalStage(World3& w, const ThermalStageSettings& s,
   const Real dT = s.deltaT / Real(increments);
   constexpr std::int64_t kCheckEvery = 100;
   for (std::int64_t k = 0; k < increments && !(r.status & kStepFailure); ++k) {
-    r.largestRadiusChange =
-        std::max(r.largestRadiusChange, applyThermalIncrement(w, alphaOfGroup, dT));
+    applyThermalIncrement(w, alphaOfGroup, dT);
     ++r.increments;
     // The increment's strain energy is the ledger's new start (no work term
     // books it), so that the blow-up test compares against it.
@@ -82,6 +83,8 @@ ThermalStageResult runThermalStage(World3& w, const ThermalStageSettings& s,
   for (std::size_t p = 0; p < P.size(); ++p) {
     P.fixedVel[p] = fixedVel[P.tag[p]];
     P.fixedSpin[p] = fixedSpin[P.tag[p]];
+    r.largestRadiusChange =
+        std::max(r.largestRadiusChange, std::abs(P.radius[p] / radius0[P.tag[p]] - 1));
   }
   w.time = startTime;
   resetEnergy(w);

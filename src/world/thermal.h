@@ -37,7 +37,7 @@ struct ThermalStageResult {
   std::int64_t steps = 0;        ///< time steps taken
   std::int64_t increments = 0;   ///< increments applied
   Real kinetic = 0, strain = 0;  ///< energies at the end (unit: J)
-  Real largestRadiusChange = 0;  ///< max |dR| / R over the spheres, all increments
+  Real largestRadiusChange = 0;  ///< max |R_end / R_start - 1| over the spheres
 };
 
 /// One temperature increment dT (unit: K): each sphere's radius grows by

@@ -224,29 +224,43 @@ TEST(RadialInterfacePressure, RingOfBondsOfKnownForceGivesNForceOverTwoPiAL) {
 // ---------------------------------------------------------------------------
 // The Lame check.
 
-TEST(ThermalLame, FibreInMatrixCylinderCooledGivesTheGeneralisedPlaneStrainPressure) {
-  // Simple cubic lattice of spacing 2R along x (the axis), y and z; the
-  // spheres whose centre is within b of the axis, those within a the fibre.
-  // Contact bonds between neighbours: Kn = Ks = kf in the fibre, km in the
-  // matrix, and at the interface the two half-springs in series,
-  // 2 kf km / (kf + km). Each material is then isotropic with E = kn / (2R)
-  // and nu = 0 (the lattice's C11 = kn / 2R, C12 = 0, C44 = ks / 4R =
-  // (C11 - C12) / 2 for ks = kn), and an increment dR = alpha R dT of both
-  // radii lengthens a bond's rest length by the free thermal strain. With
-  // nu_f = nu_m = 0 the generalised plane-strain pressure is the plane-strain
-  // one (the e0 term has the factor nu_m - nu_f):
-  //   p = (alpha_m - alpha_f) (-dT) / [1 / E_f + (b^2 + a^2) / (E_m (b^2 - a^2))]
-  // with a and b the radii of the lattice's cross-sections (area-equivalent:
-  // each sphere stands for a 2R x 2R cell).
+/// The fibre-in-matrix cylinder of the Lame check, cooled: a simple cubic
+/// lattice of spacing 2R along x (the axis), y and z; the spheres whose
+/// centre is within kB cells of the axis, those within kA cells the fibre.
+/// Contact bonds between neighbours: Kn = Ks = kf in the fibre, km in the
+/// matrix, and at the interface the two half-springs in series,
+/// 2 kf km / (kf + km). Each material is then isotropic with E = kn / (2R)
+/// and nu = 0 (the lattice's C11 = kn / 2R, C12 = 0, C44 = ks / 4R =
+/// (C11 - C12) / 2 for ks = kn), and an increment dR = alpha R dT of both
+/// radii lengthens a bond's rest length by the free thermal strain. With
+/// nu_f = nu_m = 0 the generalised plane-strain pressure is the plane-strain
+/// one (the e0 term has the factor nu_m - nu_f):
+///   p = (alpha_m - alpha_f) (-dT) / [1 / E_f + (b^2 + a^2) / (E_m (b^2 - a^2))]
+/// with a and b the radii of the lattice's cross-sections (area-equivalent:
+/// each sphere stands for a 2R x 2R cell). The matrix spheres' density is
+/// scaled by km / kf so that both materials have one wave speed (a static
+/// result does not depend on the masses; the relaxation is faster).
+struct LameCase {
+  int a = 4, b = 10, length = 32;  // fibre and outer radius in cells; length in cells
+  bool heldEnds = false;           // end slices held along x: plane strain throughout
+  std::int64_t steps = 3000;
+};
+struct LameResult {
+  Real p = 0, pMean = 0, meanRadius = 0, pEnd = 0, expected = 0, a = 0, b = 0;
+  std::size_t spheres = 0;
+  double seconds = 0;
+};
+
+LameResult coolFibreInMatrix(const LameCase& c) {
   constexpr Real R = 1e-6;
-  constexpr int kA = 5, kB = 12, kLength = 48;  // fibre and outer radius in cells; length
-  constexpr Real kf = 2e6, km = 1e5;            // N/m
+  constexpr Real kf = 1e6, km = 2e5;  // N/m: E_f / E_m = 5
   constexpr Real alphaF = 5e-6, alphaM = 60e-6, dT = -100;
+  const int kA = c.a, kB = c.b, kLength = c.length;
   World3 w;
   w.group("fibre");
   w.group("matrix");
   w.setContactLawAll(linearLaw(kf));
-  std::vector<int> slot((kLength) * (2 * kB + 1) * (2 * kB + 1), -1);
+  std::vector<int> slot(std::size_t(kLength) * (2 * kB + 1) * (2 * kB + 1), -1);
   auto at = [&](int x, int y, int z) -> int& {
     return slot[(std::size_t(x) * (2 * kB + 1) + std::size_t(y + kB)) * (2 * kB + 1) +
                 std::size_t(z + kB)];
@@ -262,8 +276,10 @@ TEST(ThermalLame, FibreInMatrixCylinderCooledGivesTheGeneralisedPlaneStrainPress
           ++allCells;
           fibreCells += fibre;
         }
-        at(x, y, z) =
-            int(w.particles.add({2 * R * x, 2 * R * y, 2 * R * z}, R, kRho, 1, fibre ? 0 : 1));
+        at(x, y, z) = int(w.particles.add({2 * R * x, 2 * R * y, 2 * R * z}, R,
+                                          fibre ? kRho : kRho * km / kf, 1, fibre ? 0 : 1));
+        if (c.heldEnds && (x == 0 || x == kLength - 1))
+          w.particles.fixity[std::size_t(at(x, y, z))] = kFixVx;
       }
   auto params = [](Real k) {
     ContactBond3::Params p;
@@ -291,37 +307,56 @@ TEST(ThermalLame, FibreInMatrixCylinderCooledGivesTheGeneralisedPlaneStrainPress
         if (z + 1 <= kB) join(at(x, y, z + 1));
       }
   w.settings.localDamping = 0.7;
-  ASSERT_TRUE(initialize(w).empty());
+  LameResult out;
+  EXPECT_TRUE(initialize(w).empty());
   const auto start = std::chrono::steady_clock::now();
   const std::vector<Real> alpha{alphaF, alphaM};
-  const ThermalStageResult r = runThermalStage(
-      w, {.deltaT = dT, .increments = 2, .relaxSteps = 4000, .kineticRatio = 1e-12}, alpha);
-  ASSERT_EQ(r.status & kStepFailure, 0u);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
+  const ThermalStageResult r =
+      runThermalStage(w, {.deltaT = dT, .increments = 2, .relaxSteps = c.steps / 2}, alpha);
+  EXPECT_EQ(r.status & kStepFailure, 0u);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.spheres = w.particles.size();
   const Real cell = 2 * R;
-  const Real a = cell * std::sqrt(fibreCells / kPi), b = cell * std::sqrt(allCells / kPi);
+  out.a = cell * std::sqrt(fibreCells / kPi);
+  out.b = cell * std::sqrt(allCells / kPi);
+  const Real a = out.a, b = out.b;
   const Real ef = kf / (2 * R), em = km / (2 * R);
-  const Real expected =
-      (alphaM - alphaF) * (-dT) / (1 / ef + (b * b + a * a) / (em * (b * b - a * a)));
-  // Mid-length: 9 slices of cells about the middle.
+  out.expected = (alphaM - alphaF) * (-dT) / (1 / ef + (b * b + a * a) / (em * (b * b - a * a)));
+  // Mid-length: the 5 slices of cells about the middle.
   const int mid = kLength / 2;
-  const Real lo = cell * (mid - 4) - R, hi = cell * (mid + 4) + R;
-  const RadialPressure p = radialInterfacePressure(w, 0, 1, {0, 0, 0}, {1, 0, 0}, lo, hi, a);
+  const Real lo = cell * (mid - 2) - R, hi = cell * (mid + 2) + R;
+  out.p = radialInterfacePressure(w, 0, 1, {0, 0, 0}, {1, 0, 0}, lo, hi, a).pressure;
   const RadialPressure pMean = radialInterfacePressure(w, 0, 1, {0, 0, 0}, {1, 0, 0}, lo, hi);
-  const RadialPressure pEnd =
-      radialInterfacePressure(w, 0, 1, {0, 0, 0}, {1, 0, 0}, -R, cell + R, a);
+  out.pMean = pMean.pressure;
+  out.meanRadius = pMean.meanContactRadius;
+  out.pEnd = radialInterfacePressure(w, 0, 1, {0, 0, 0}, {1, 0, 0}, -R, R, a).pressure;
   std::printf(
-      "[ thermal lame ] %zu spheres, a = %.3f um, b = %.3f um: p = %.5e Pa (a area-equivalent), "
-      "%.5e Pa (a = mean contact radius %.3f um), closed form %.5e Pa: %+.2f %%; at the ends "
-      "%.4e Pa; %lld steps, %.1f s\n",
-      w.particles.size(), a * 1e6, b * 1e6, p.pressure, pMean.pressure,
-      pMean.meanContactRadius * 1e6, expected, 100 * (p.pressure / expected - 1), pEnd.pressure,
-      static_cast<long long>(r.steps), seconds);
-  EXPECT_NEAR(p.pressure, expected, 0.10 * expected);
-  // The pressure falls towards the free ends.
-  EXPECT_LT(pEnd.pressure, p.pressure);
+      "[ thermal lame ] %s, %zu spheres, a = %.3f um, b = %.3f um, L = %.0f um: p = %.5e Pa "
+      "(a area-equivalent), %.5e Pa (a = mean contact radius %.3f um), closed form %.5e Pa: "
+      "%+.2f %%; end slice %.4e Pa; %lld steps, %.1f s\n",
+      c.heldEnds ? "ends held axially" : "free ends", out.spheres, a * 1e6, b * 1e6,
+      kLength * cell * 1e6, out.p, out.pMean, out.meanRadius * 1e6, out.expected,
+      100 * (out.p / out.expected - 1), out.pEnd, static_cast<long long>(r.steps), out.seconds);
+  return out;
+}
+
+TEST(ThermalLame, FibreInMatrixHeldAxiallyGivesThePlaneStrainPressure) {
+  // Ends held along x (free in y, z): every cross-section is in plane strain,
+  // so a short cylinder suffices. (Measured: -6.8 %, the same after 3000 and
+  // 12000 steps: the error of a fibre 4 cells in radius, its interface a
+  // staircase.)
+  const LameResult r = coolFibreInMatrix({.a = 4, .b = 10, .length = 6, .heldEnds = true});
+  EXPECT_NEAR(r.p, r.expected, 0.10 * r.expected);
+  // The same in the end slice: plane strain throughout.
+  EXPECT_NEAR(r.pEnd, r.p, 1e-3 * r.p);
+}
+
+TEST(ThermalLame, FibreInMatrixWithFreeEndsGivesTheGeneralisedPlaneStrainPressureAtMidLength) {
+  // Free ends: the generalised plane-strain state at mid-length (length 3.2 b),
+  // and the pressure falling towards the free ends.
+  const LameResult r = coolFibreInMatrix({.a = 4, .b = 10, .length = 32, .heldEnds = false});
+  EXPECT_NEAR(r.p, r.expected, 0.10 * r.expected);
+  EXPECT_LT(r.pEnd, r.p);
 }
 
 }  // namespace

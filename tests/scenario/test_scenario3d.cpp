@@ -427,5 +427,49 @@ TEST(Scenario3d, TheLoadingSourceNamesAThreeDimensionalWall) {
                 "unknown wall 'bottom' (defined: top)");
 }
 
+TEST(Scenario3d, TheThermalStageAndTheMaterialsExpansionAreRead) {
+  const std::string text =
+      edited(kBase3,
+             {{"contact_modulus = 1e9\n", "contact_modulus = 1e9\nthermal_expansion = 6e-5\n"}}) +
+      "[thermal]\ndelta_T = -100\nincrements = 5\nrelax_steps = 200\nkinetic_ratio = 1e-6\n";
+  ScratchFile f(text);
+  const ParseResult r = parseScenario(f.path(), {});
+  ASSERT_TRUE(r.errors.empty()) << allErrors(r);
+  const ScenarioDef& s = *r.scenario;
+  EXPECT_EQ(s.materials[0].thermalExpansion, 6e-5);
+  EXPECT_TRUE(s.thermal.enabled);
+  EXPECT_EQ(s.thermal.deltaT, -100);
+  EXPECT_EQ(s.thermal.increments, 5);
+  EXPECT_EQ(s.thermal.relaxSteps, 200);
+  EXPECT_EQ(s.thermal.kineticRatio, 1e-6);
+  expectRoundTrip(s);
+  // Without the section: no stage, and the defaults.
+  ScratchFile plain(kBase3);
+  const ParseResult none = parseScenario(plain.path(), {});
+  ASSERT_TRUE(none.scenario.has_value()) << allErrors(none);
+  EXPECT_FALSE(none.scenario->thermal.enabled);
+  EXPECT_EQ(none.scenario->materials[0].thermalExpansion, 0);
+}
+
+TEST(Scenario3d, ThermalMistakesAreRefusedAtTheirKey) {
+  expectRefused(kBase3 + "[thermal]\nincrements = 5\n", "thermal.delta_T", "[thermal]",
+                "missing required key 'delta_T'");
+  expectRefused(kBase3 + "[thermal]\ndelta_T = 0\n", "thermal.delta_T", "delta_T",
+                "delta_T must not be 0");
+  expectRefused(kBase3 + "[thermal]\ndelta_T = -5000\n", "thermal.delta_T", "delta_T",
+                "must be in [-1000, 1000]");
+  expectRefused(kBase3 + "[thermal]\ndelta_T = -100\nincrements = 0\n", "thermal.increments",
+                "increments", "must be in [1, ");
+  expectRefused(kBase3 + "[thermal]\ndelta_T = -100\nrelax_step = 10\n", "thermal.relax_step",
+                "relax_step", "did you mean 'relax_steps'?");
+  expectRefused(kBase3 + "[thermal]\ndelta_T = -100\nkinetic_ratio = 1\n", "thermal.kinetic_ratio",
+                "kinetic_ratio", "must be in [0, 1)");
+  expectRefused(edited(kBase3, {{"contact_modulus = 1e9\n",
+                                 "contact_modulus = 1e9\nthermal_expansion = 0.01\n"}}),
+                "material[0].thermal_expansion", "thermal_expansion", "must be in [-0.001, 0.001]");
+  expectRefused(kBase2 + "[thermal]\ndelta_T = -100\n", "thermal", "[thermal]",
+                "[thermal] is available in 3D only");
+}
+
 }  // namespace
 }  // namespace debond
