@@ -42,11 +42,11 @@ ThermalStageResult runThermalStage(World3& w, const ThermalStageSettings& s,
                                    std::span<const Real> alphaOfGroup) {
   ThermalStageResult r;
   ParticleStore3& P = w.particles;
-  // Walls and prescribed velocities at rest for the stage.
-  // The prescribed values are kept by tag: a neighbour rebuild may re-sort
-  // the spheres during the stage.
-  std::vector<Vec3> wallVelocity, fixedVel(P.size()), fixedSpin(P.size());
-  std::vector<Real> radius0(P.size());
+  // Walls and prescribed velocities at rest for the stage, the prescribed
+  // values kept by tag (a neighbour rebuild may re-sort the spheres).
+  const std::size_t tags = P.tagToIndex.size();
+  std::vector<Vec3> wallVelocity, fixedVel(tags), fixedSpin(tags);
+  std::vector<Real> radius0(tags);
   for (Wall3& wall : w.walls) {
     wallVelocity.push_back(wall.velocity);
     wall.velocity = {};
