@@ -174,6 +174,20 @@ TEST(ThermalStage, WallsAndPrescribedVelocitiesRestAndAreRestored) {
   EXPECT_EQ(w.particles.fixedVel[w.particles.indexOf(0)].x, 0.01);
 }
 
+TEST(ThermalStage, KineticRatioEndsEachRelaxationEarlyOnAHundredStepMark) {
+  World3 w = bondedPair<ContactBond3>();
+  ASSERT_TRUE(initialize(w).empty());
+  const std::vector<Real> alpha{kAlpha1, kAlpha2};
+  const ThermalStageResult r = runThermalStage(
+      w, {.deltaT = kHeat, .increments = 3, .relaxSteps = 20000, .kineticRatio = 1e-3}, alpha);
+  ASSERT_EQ(r.status & kStepFailure, 0u);
+  EXPECT_EQ(r.increments, 3);
+  EXPECT_LT(r.steps, 3 * 20000);
+  EXPECT_EQ(r.steps % 100, 0);
+  // Ended where the kinetic energy had fallen below 1e-3 x the strain energy.
+  EXPECT_LE(r.kinetic, 1e-3 * r.strain);
+}
+
 // ---------------------------------------------------------------------------
 // The radial pressure measure on a ring of bonds of known force.
 
