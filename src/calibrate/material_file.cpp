@@ -159,15 +159,18 @@ std::string materialFileText(const CalibrationTargets& t, const CalibrationOutco
   s += fmt::format("name = \"{}\"\n", t.name);
   // The calibration's specimen had discs of this density: the file says so,
   // and what the assembly then weighs.
+  const char* particles = sp.dimension == 3 ? "spheres'" : "discs'";
   s += fmt::format(
-      "# the discs' density; packed at porosity {:.3f} (the calibration specimen) it gives "
+      "# the {} density; packed at porosity {:.3f} (the calibration specimen) it gives "
       "a bulk density of {:.5g} kg/m^3.\n# For an assembly of {:g} kg/m^3 write "
-      "bulk_density = {} instead (the discs' density then follows from the packing).\n",
-      r.porosity, t.density * (1 - r.porosity), t.density, quantity(t.density, 1, "kg/m^3"));
+      "bulk_density = {} instead (the {} density then follows from the packing).\n",
+      particles, r.porosity, t.density * (1 - r.porosity), t.density,
+      quantity(t.density, 1, "kg/m^3"), particles);
   s += fmt::format("density = {}\n", quantity(t.density, 1, "kg/m^3"));
   s += fmt::format("contact_modulus = {}\n", quantity(p.contactRatio * p.bondModulus, 1e9, "GPa"));
   s += fmt::format("stiffness_ratio = {:.7g}\n", p.stiffnessRatio);
   s += fmt::format("friction = {:g}\n", t.friction);
+  if (t.thermalExpansion != 0) s += fmt::format("thermal_expansion = {:g}\n", t.thermalExpansion);
   s += "\n[[bonds.rule]]\n";
   s += fmt::format("groups = [\"{}\", \"{}\"]\n", t.group, t.group);
   s += fmt::format("kind = \"{}\"\n", t.kind);

@@ -38,6 +38,8 @@ void readMaterial(TableReader& top, CalibrationTargets& t) {
   r.text("kind", t.kind);
   r.real("density", t.density, quantity::kDensity, Bounds::positive(), Need::Required);
   r.real("friction", t.friction, quantity::kNumber, Bounds::range(0, 10, false, false));
+  r.real("thermal_expansion", t.thermalExpansion, quantity::kNumber,
+         Bounds::range(-1e-3, 1e-3, true, true));
   r.finish();
 }
 
@@ -241,6 +243,7 @@ MaterialDef materialDef(const CalibrationTargets& t, const MicroParams& p) {
   m.contactModulus = p.contactRatio * p.bondModulus;
   m.stiffnessRatio = p.stiffnessRatio;
   m.friction = t.friction;
+  m.thermalExpansion = t.thermalExpansion;
   return m;
 }
 

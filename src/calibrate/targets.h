@@ -63,12 +63,13 @@ struct MicroParams {
 struct CalibrationTargets {
   std::string file;  ///< path of the targets file
   // [material]
-  std::string name;     ///< material name written ("glass")
-  std::string model;    ///< "parallel_bond" or "softening_bond"
-  std::string group;    ///< bond rule groups [group, group]
-  std::string kind;     ///< bond rule kind label
-  Real density = 2500;  ///< (unit: kg/m^3)
-  Real friction = 0.5;  ///< mu of the linear contact
+  std::string name;           ///< material name written ("glass")
+  std::string model;          ///< "parallel_bond" or "softening_bond"
+  std::string group;          ///< bond rule groups [group, group]
+  std::string kind;           ///< bond rule kind label
+  Real density = 2500;        ///< (unit: kg/m^3)
+  Real friction = 0.5;        ///< mu of the linear contact
+  Real thermalExpansion = 0;  ///< alpha, written with the material (unit: 1/K); not calibrated
   // [targets] and [tolerance]
   Real modulus = 0;               ///< E (unit: Pa), > 0
   Real poisson = 0;               ///< nu (no unit)

@@ -57,6 +57,13 @@ TEST(Calibration3, SimpleCubicBarReachesItsTargetModulus) {
   const std::string text = materialFileText(t, out, "debond calibrate lattice-targets.toml");
   EXPECT_NE(text.find("y-z cross-section"), std::string::npos);
   EXPECT_NE(text.find("simple_cubic lattice"), std::string::npos);
+  EXPECT_NE(text.find("the spheres' density"), std::string::npos);
+  EXPECT_EQ(text.find("thermal_expansion"), std::string::npos);  // none given, none written
+  // The expansion coefficient is not calibrated: it goes into the material as given.
+  CalibrationTargets hot = t;
+  hot.thermalExpansion = 5e-6;
+  const std::string withAlpha = materialFileText(hot, out, "debond calibrate lattice-targets.toml");
+  EXPECT_NE(withAlpha.find("\nthermal_expansion = 5e-06\n"), std::string::npos) << withAlpha;
 }
 
 TEST(Calibration3, APoissonRatioBeyondTheLatticeIsReportedOutOfReach) {
