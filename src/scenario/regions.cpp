@@ -88,6 +88,38 @@ std::vector<std::string_view> keysOf(RegionDef::Shape s) {
   return {};
 }
 
+/// The `parts` of a union, difference or intersection: at least two region
+/// tables, each read by `readPart` one level deeper (2D or 3D alike).
+template <class Def, class ReadPart>
+bool readParts(DiagnosticSink& sink, TableReader& q, const std::string& shapeName, int depth,
+               std::vector<Def>& out, ReadPart readPart) {
+  const toml::array* parts = q.array("parts", Need::Required);
+  if (!parts) return false;
+  bool ok = true;
+  if (parts->size() < 2) {
+    q.error("parts", fmt::format("a {} needs at least 2 parts, got {}", shapeName, parts->size()));
+    ok = false;
+  }
+  if (depth >= kMaxRegionDepth) {
+    q.error("parts", fmt::format("regions nest deeper than {} levels", kMaxRegionDepth));
+    return false;
+  }
+  for (std::size_t i = 0; i < parts->size(); ++i) {
+    const toml::node& p = *parts->get(i);
+    const std::string partPath = indexPath(q.keyPath("parts"), i);
+    if (const auto* pt = p.as_table()) {
+      Def part;
+      ok &= readPart(sink, *pt, partPath, part, depth + 1);
+      out.push_back(std::move(part));
+    } else {
+      sink.add(p.source(), partPath,
+               fmt::format("expected a region table {{ shape = ... }}, got {}", typeName(p)));
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 bool readRegionTable(DiagnosticSink& sink, const toml::table& t, const std::string& path,
                      RegionDef& out, int depth) {
   TableReader q(sink, t, path);
@@ -140,34 +172,7 @@ bool readRegionTable(DiagnosticSink& sink, const toml::table& t, const std::stri
     }
     case RegionDef::Shape::Union:
     case RegionDef::Shape::Difference: {
-      const toml::array* parts = q.array("parts", Need::Required);
-      if (!parts) {
-        ok = false;
-        break;
-      }
-      if (parts->size() < 2) {
-        q.error("parts",
-                fmt::format("a {} needs at least 2 parts, got {}", shapeName, parts->size()));
-        ok = false;
-      }
-      if (depth >= kMaxRegionDepth) {
-        q.error("parts", fmt::format("regions nest deeper than {} levels", kMaxRegionDepth));
-        ok = false;
-        break;
-      }
-      for (std::size_t i = 0; i < parts->size(); ++i) {
-        const toml::node& p = *parts->get(i);
-        const std::string partPath = indexPath(q.keyPath("parts"), i);
-        if (const auto* pt = p.as_table()) {
-          RegionDef part;
-          ok &= readRegionTable(sink, *pt, partPath, part, depth + 1);
-          d.parts.push_back(std::move(part));
-        } else {
-          sink.add(p.source(), partPath,
-                   fmt::format("expected a region table {{ shape = ... }}, got {}", typeName(p)));
-          ok = false;
-        }
-      }
+      ok &= readParts(sink, q, shapeName, depth, d.parts, readRegionTable);
       break;
     }
   }
@@ -290,34 +295,7 @@ bool readRegion3Table(DiagnosticSink& sink, const toml::table& t, const std::str
     case Region3Def::Shape::Intersection:
     case Region3Def::Shape::Union:
     case Region3Def::Shape::Difference: {
-      const toml::array* parts = q.array("parts", Need::Required);
-      if (!parts) {
-        ok = false;
-        break;
-      }
-      if (parts->size() < 2) {
-        q.error("parts",
-                fmt::format("a {} needs at least 2 parts, got {}", shapeName, parts->size()));
-        ok = false;
-      }
-      if (depth >= kMaxRegionDepth) {
-        q.error("parts", fmt::format("regions nest deeper than {} levels", kMaxRegionDepth));
-        ok = false;
-        break;
-      }
-      for (std::size_t i = 0; i < parts->size(); ++i) {
-        const toml::node& p = *parts->get(i);
-        const std::string partPath = indexPath(q.keyPath("parts"), i);
-        if (const auto* pt = p.as_table()) {
-          Region3Def part;
-          ok &= readRegion3Table(sink, *pt, partPath, part, depth + 1);
-          d.parts.push_back(std::move(part));
-        } else {
-          sink.add(p.source(), partPath,
-                   fmt::format("expected a region table {{ shape = ... }}, got {}", typeName(p)));
-          ok = false;
-        }
-      }
+      ok &= readParts(sink, q, shapeName, depth, d.parts, readRegion3Table);
       break;
     }
   }
