@@ -8,8 +8,9 @@
 // cell grid's private arrays are not counted; "used": their size instead)
 // and the peak RSS per particle, the interactions per particle, the process
 // CPU time per particle-step (less sensitive than the wall time to other
-// work on a shared machine; on two threads it includes the waits), and can
-// append CSV rows.
+// work on a shared machine; on two threads it includes the waits), the
+// contact candidates per particle and the neighbour rebuilds of the timed
+// steps, and can append CSV rows.
 //   B1-3D: bonded tension. Equal spheres (R = 1.25 um, 2540 kg/m^3) on a
 //          simple cubic lattice, a bar about ten times as long (z) as it is
 //          wide; every touching pair parallel-bonded (E = 60 GPa, kratio
@@ -203,6 +204,7 @@ std::size_t worldBytes(const World3& w, bool used) {
 /// bonds; and all the records a step evaluates.
 struct Interactions {
   double touching = 0, bonds = 0, records = 0;
+  double candidates = 0;  // sphere-sphere contact candidates per particle
 };
 
 Interactions interactionsOf(const World3& w) {
@@ -223,7 +225,8 @@ Interactions interactionsOf(const World3& w) {
   std::size_t bonds = 0;
   forEachStore(w.bonds, [&](const auto& s) { bonds += s.size(); });
   const double n = double(P.size());
-  return {double(touching) / n, double(bonds) / n, double(w.records.size()) / n};
+  return {double(touching) / n, double(bonds) / n, double(w.records.size()) / n,
+          double(w.contacts.size()) / n};
 }
 
 double peakRssBytes() {
@@ -290,6 +293,7 @@ struct Timing {
   double cpuSeconds = 0;  // CPU time of the process over the timed steps
   double bytesPerParticle = 0, usedBytesPerParticle = 0;
   Interactions inter;
+  std::int64_t rebuilds = 0;  // neighbour-list rebuilds over the timed steps
   double nsPerParticleStep() const { return seconds * 1e9 / (double(particles) * double(steps)); }
   double cpuNsPerParticleStep() const {
     return cpuSeconds * 1e9 / (double(particles) * double(steps));
@@ -317,6 +321,7 @@ Timing timeCase(const std::string& name, std::size_t n, std::int64_t steps, std:
     std::exit(1);
   }
   failOn(w, run(w, warmup));
+  const std::int64_t rebuilds0 = w.rebuildCount;
   const double c0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   const std::uint32_t s = run(w, steps);
@@ -330,7 +335,8 @@ Timing timeCase(const std::string& name, std::size_t n, std::int64_t steps, std:
           c1 - c0,
           double(worldBytes(w, false)) / count,
           double(worldBytes(w, true)) / count,
-          interactionsOf(w)};
+          interactionsOf(w),
+          w.rebuildCount - rebuilds0};
 }
 
 }  // namespace
@@ -359,9 +365,10 @@ int main(int argc, char** argv) {
   omp_set_num_threads(threads);
 
   fmt::print(
-      "{:<5} {:>9} {:>7} {:>6} {:>9} {:>13} {:>7} {:>7} {:>11} {:>8} {:>8} {:>8} {:>9} {:>9}\n",
+      "{:<5} {:>9} {:>7} {:>6} {:>9} {:>13} {:>7} {:>7} {:>11} {:>8} {:>8} {:>8} {:>9} {:>9} {:>7} "
+      "{:>8}\n",
       "case", "spheres", "threads", "steps", "seconds", "ns/p-step med", "min", "max", "world B/p",
-      "RSS B/p", "touch/p", "bonds/p", "cpu ns", "used B/p");
+      "RSS B/p", "touch/p", "bonds/p", "cpu ns", "used B/p", "cand/p", "rebuilds");
   for (const auto& name : cases) {
     std::vector<Timing> runs;
     for (int r = 0; r < repeat; ++r) runs.push_back(timeCase(name, n, steps, warmup));
@@ -375,10 +382,11 @@ int main(int argc, char** argv) {
     const double cpuMed = cpu[cpu.size() / 2];
     fmt::print(
         "{:<5} {:>9} {:>7} {:>6} {:>9.3f} {:>13.2f} {:>7.2f} {:>7.2f} {:>11.0f} {:>8.0f} "
-        "{:>8.2f} {:>8.2f} {:>9.2f} {:>9.0f}\n",
+        "{:>8.2f} {:>8.2f} {:>9.2f} {:>9.0f} {:>7.2f} {:>8}\n",
         name, med.particles, threads, med.steps, med.seconds, med.nsPerParticleStep(),
         runs.front().nsPerParticleStep(), runs.back().nsPerParticleStep(), med.bytesPerParticle,
-        rss, med.inter.touching, med.inter.bonds, cpuMed, med.usedBytesPerParticle);
+        rss, med.inter.touching, med.inter.bonds, cpuMed, med.usedBytesPerParticle,
+        med.inter.candidates, med.rebuilds);
     if (!csv.empty()) {
       std::ofstream out(csv, std::ios::app);
       out << fmt::format(

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -371,6 +372,12 @@ inline Vec3 selectLane(bool b, Vec3 yes, Vec3 no) {
   return {b ? yes.x : no.x, b ? yes.y : no.y, b ? yes.z : no.z};
 }
 
+/// All three components +0 (bit for bit: a -0 is not clear).
+inline bool allZeroBits(Vec3 v) {
+  return (std::bit_cast<std::uint64_t>(v.x) | std::bit_cast<std::uint64_t>(v.y) |
+          std::bit_cast<std::uint64_t>(v.z)) == 0;
+}
+
 /// The common case of sphereFrameAt for one lane: the same operations in
 /// the same order as the scalar function for a small spin (tanHalfStep by
 /// its series, 1 / (1 + t^2) by its series) and a tilt under a quarter turn
@@ -602,8 +609,13 @@ Real evaluateContacts3(World3& w, const Target3& target) {
         const Vec3 d = t.pos[j] - t.pos[i];
         const Real d2 = lengthSq(d);
         if (d2 >= reach * reach) {
-          shear[c] = {};
-          normal[c] = {};
+          // Most candidates stay apart from step to step: their history is
+          // already clear, and not writing it again keeps those cache lines
+          // clean (the same values either way).
+          if (!allZeroBits(shear[c]) | !allZeroBits(normal[c])) {
+            shear[c] = {};
+            normal[c] = {};
+          }
           t.clear(c);
           continue;
         }
