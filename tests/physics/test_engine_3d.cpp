@@ -4,10 +4,11 @@
 // The sphere engine (World3) against closed forms: contact duration of a
 // linear spring, conservation in a head-on collision, the spin an oblique
 // sliding impact gives, a sphere rolling down an incline (a = 5/7 g sin) and
-// sliding on a steep one, the energy ledger of a damped compression, the
-// cell grid against the brute-force search, and bitwise thread-count
-// independence (one thread adds the forces straight onto the particles,
-// several gather them from per-interaction records), with and without bonds.
+// sliding on a steep one, the history of a pair that separates, the energy
+// ledger of a damped compression, the cell grid against the brute-force
+// search, and bitwise thread-count independence (one thread adds the forces
+// straight onto the particles, several gather them from per-interaction
+// records), with and without bonds.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -75,6 +76,38 @@ TEST(Engine3Collision, ContactLastsHalfAPeriodAndConservesMomentumAndEnergy) {
   // The leapfrog's phase error over the ~230 steps of the contact.
   EXPECT_NEAR(e1 / e0, 1, 1e-4);
   EXPECT_NEAR(w.particles.vel[0].x, -0.1, 1e-5);
+}
+
+// A candidate pair that separates keeps no history: once apart its shear
+// force and last normal are exactly +0 (bit for bit) for as long as it stays
+// listed, so a later contact starts fresh.
+TEST(Engine3Collision, PairThatSeparatesKeepsNoHistoryWhileListed) {
+  const Real r = 1e-3, kn = 1e5;
+  World3 w = collision(r, 0.1, -0.1, kn, 0.5, {0, 0.05, 0});
+  ASSERT_TRUE(initialize(w).empty());
+  ASSERT_EQ(w.contacts.size(), 1u);
+  auto clearBits = [](Vec3 v) {
+    return std::signbit(v.x) == false && std::signbit(v.y) == false && std::signbit(v.z) == false &&
+           v == Vec3{};
+  };
+  bool touched = false, sheared = false;
+  int apartSteps = 0;
+  for (int s = 0; s < 200000 && apartSteps < 100; ++s) {
+    ASSERT_EQ(step(w) & kStepFailure, 0u);
+    ASSERT_EQ(w.contacts.size(), 1u);  // no rebuild drops the pair meanwhile
+    const Real gap = length(w.particles.pos[1] - w.particles.pos[0]) - 2 * r;
+    if (gap < 0) {
+      touched = true;
+      sheared = sheared || length(w.contacts.shear[0]) > 0;
+    } else if (touched && ++apartSteps > 1) {
+      // (The first step apart evaluated the contact at the positions before
+      // it, still touching.)
+      ASSERT_TRUE(clearBits(w.contacts.shear[0])) << "step " << s;
+      ASSERT_TRUE(clearBits(w.contacts.normal[0])) << "step " << s;
+    }
+  }
+  EXPECT_TRUE(sheared);
+  EXPECT_EQ(apartSteps, 100);
 }
 
 TEST(Engine3Collision, ObliqueSlidingImpactOnAWallSpinsAsTheImpulseSays) {
