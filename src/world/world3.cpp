@@ -616,9 +616,6 @@ Real evaluateContacts3(World3& w, const Target3& target) {
         const Vec3 d = t.pos[j] - t.pos[i];
         const Real d2 = lengthSq(d);
         const unsigned touch = d2 < reach * reach ? 1u : 0u;
-        // What the gather below reads of j (i's lines are at hand).
-        __builtin_prefetch(&t.vel[j]);
-        __builtin_prefetch(&t.spin[j]);
         const unsigned history = !allZeroBits(shear[c]) | !allZeroBits(normal[c]);
         if ((history & ~touch) != 0) {
           shear[c] = {};
