@@ -600,14 +600,7 @@ Real evaluateContacts3(World3& w, const Target3& target) {
     ContactLanes3 L;
     std::size_t next = begin;
     while (next < end) {
-      // The next kLanes touching candidates, without a branch on touching
-      // (close to a coin toss from one candidate to the next): every
-      // candidate's offset goes to the next free lane, which only a touching
-      // one keeps. A candidate apart has its history cleared; most stay
-      // apart from step to step, their history is already clear, and not
-      // writing it again keeps those cache lines clean (the same values
-      // either way). Every record is cleared here; a touching one's is
-      // written again at its delivery.
+      // Gather up to kLanes touching candidates.
       std::size_t count = 0;
       for (; next < end && count < kLanes; ++next) {
         const std::size_t c = next;
@@ -615,45 +608,28 @@ Real evaluateContacts3(World3& w, const Target3& target) {
         const Real reach = t.radius[i] + t.radius[j];
         const Vec3 d = t.pos[j] - t.pos[i];
         const Real d2 = lengthSq(d);
-        const unsigned touch = d2 < reach * reach ? 1u : 0u;
-        const unsigned history = !allZeroBits(shear[c]) | !allZeroBits(normal[c]);
-        if ((history & ~touch) != 0) {
-          shear[c] = {};
-          normal[c] = {};
+        if (d2 >= reach * reach) {
+          // Most candidates stay apart from step to step: their history is
+          // already clear, and not writing it again keeps those cache lines
+          // clean (the same values either way).
+          if (!allZeroBits(shear[c]) | !allZeroBits(normal[c])) {
+            shear[c] = {};
+            normal[c] = {};
+          }
+          t.clear(c);
+          continue;
         }
-        t.clear(c);
         touching[count] = static_cast<std::uint32_t>(c);
-        L.dx[count] = d.x;
-        L.dy[count] = d.y;
-        L.dz[count] = d.z;
-        L.dist[count] = d2;
-        count += touch;
-      }
-      for (std::size_t k = 0; k < count; ++k) {
-        const std::size_t c = touching[k];
-        const auto [i, j] = pair[c];
         const Vec3 dv = t.vel[j] - t.vel[i];
         const Vec3 wi = t.spin[i], wj = t.spin[j], o = normal[c], sh = shear[c];
-        L.ri[k] = t.radius[i];
-        L.rj[k] = t.radius[j];
-        L.vx[k] = dv.x;
-        L.vy[k] = dv.y;
-        L.vz[k] = dv.z;
-        L.wix[k] = wi.x;
-        L.wiy[k] = wi.y;
-        L.wiz[k] = wi.z;
-        L.wjx[k] = wj.x;
-        L.wjy[k] = wj.y;
-        L.wjz[k] = wj.z;
-        L.ox[k] = o.x;
-        L.oy[k] = o.y;
-        L.oz[k] = o.z;
-        L.sx[k] = sh.x;
-        L.sy[k] = sh.y;
-        L.sz[k] = sh.z;
-        L.kn[k] = kn[c];
-        L.ks[k] = ks[c];
-        L.mu[k] = mu[c];
+        gatherFrameInputs(L, count, d, d2, t.radius[i], t.radius[j], dv, wi, wj, o);
+        L.sx[count] = sh.x;
+        L.sy[count] = sh.y;
+        L.sz[count] = sh.z;
+        L.kn[count] = kn[c];
+        L.ks[count] = ks[c];
+        L.mu[count] = mu[c];
+        ++count;
       }
 #pragma omp simd
       for (std::size_t k = 0; k < count; ++k) {
