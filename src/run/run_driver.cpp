@@ -18,6 +18,7 @@
 #include "io/csv_writer.h"
 #include "io/json_summary.h"
 #include "io/progress.h"
+#include "report/interface3.h"
 #include "report/picture3.h"
 #include "report/world_report.h"
 #include "report/world_report3.h"
@@ -108,12 +109,6 @@ bool drawStage3(const World3& w, const ScenarioDef& def, const fs::path& pngPath
   return true;
 }
 
-int kindIndexOf(const World3& w, const std::string& name) {
-  for (std::size_t k = 0; k < w.bondKindNames.size(); ++k)
-    if (w.bondKindNames[k] == name) return int(k);
-  return -1;
-}
-
 /// The caller's callback for the world's dimension.
 const auto& callbackOf(const RunHooks& hooks, const World&) { return hooks.callback; }
 const auto& callbackOf(const RunHooks& hooks, const World3&) { return hooks.callback3; }
@@ -139,22 +134,61 @@ Real microbondHeldReaction(const World3& w, const ScenarioDef& def, const Loadin
   return def.microbond.forceFactor() * f;
 }
 
-/// Broken interface bonds over all interface bonds, each weighted by its
-/// area pi ((R_i + R_j) / 2)^2; 0 without interface bonds.
-Real debondedFraction(const World3& w, int interfaceKind) {
-  if (interfaceKind < 0) return 0;
-  Real broken = 0, all = 0;
-  const ParticleStore3& P = w.particles;
-  forEachStore(w.bonds, [&](const auto& store) {
-    for (std::size_t b = 0; b < store.size(); ++b) {
-      if (store.kind[b] != BondKindId(interfaceKind)) continue;
-      const Real rm = 0.5 * (P.radius[store.i[b]] + P.radius[store.j[b]]);
-      const Real area = kPi * rm * rm;
-      all += area;
-      if (store.state[b].status == BondStatus::Broken) broken += area;
-    }
-  });
-  return all > 0 ? broken / all : 0;
+/// The interface's debonded area fraction (report/interface3.h: the bonds
+/// between the groups "fibre" and "matrix", each weighted by its own area).
+Real microbondDebonded(const World3& w) { return debondedFraction(interfaceBonds(w)); }
+
+/// The shear profile's bins for a microbond: the embedded length from the
+/// loaded entry x = -L_e / 2, over the model's angle (pi / 2 in the quarter model).
+ShearProfileOptions microbondProfileOptions(const ScenarioDef& def) {
+  const MicrobondDef& m = def.microbond;
+  ShearProfileOptions o;
+  o.xEntry = -0.5 * m.embeddedLength;
+  o.embeddedLength = m.embeddedLength;
+  o.bins = 20;
+  o.fibreRadius = m.fibreRadius;
+  o.angularCoverage = m.symmetry == "quarter" ? 0.5 * kPi : 2 * kPi;
+  return o;
+}
+
+/// Beside a stage picture of a microbond: the unrolled interface
+/// (`<file>-interface.png/.svg`) and the shear profile (`<file>-shear.csv`).
+void writeMicrobondInterface(const World3& w, const ScenarioDef& def, const fs::path& dir,
+                             const std::string& file, const std::string& title) {
+  const std::vector<InterfaceBond> bonds = interfaceBonds(w);
+  InterfacePictureOptions o;
+  if (def.microbond.symmetry == "quarter") o.thetaMinDeg = 0, o.thetaMaxDeg = 90;
+  writeInterfacePicture(bonds, dir / (file + "-interface.png"), dir / (file + "-interface.svg"),
+                        title, o);
+  writeShearProfileCsv(dir / (file + "-shear.csv"),
+                       shearProfile(bonds, microbondProfileOptions(def)));
+}
+
+/// The radial interface pressure of the thermal stage, kept in the run
+/// folder (a resume reads it back).
+constexpr const char* kThermalPressureFile = "thermal-pressure.json";
+
+/// After the thermal stage of a microbond: the radial pressure on the fibre
+/// over the middle `pressure_sample_fraction` of the embedded length,
+/// scaled from the model's angle to the whole circumference.
+void saveThermalPressure(const World3& w, const ScenarioDef& def, const fs::path& dir) {
+  const MicrobondDef& m = def.microbond;
+  std::int32_t fibre = -1, matrix = -1;
+  for (std::int32_t g = 0; g < w.groupCount(); ++g) {
+    if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
+    if (w.groupNames[std::size_t(g)] == "matrix") matrix = g;
+  }
+  if (fibre < 0 || matrix < 0) return;
+  const Real half = 0.5 * m.pressureSampleFraction * m.embeddedLength;
+  const RadialPressure rp =
+      radialInterfacePressure(w, fibre, matrix, {0, 0, 0}, {1, 0, 0}, -half, half, m.fibreRadius);
+  // radialInterfacePressure divides by the whole circumference 2 pi a.
+  const Real coverage = m.symmetry == "quarter" ? 0.25 : 1;
+  writeJsonFile(dir / kThermalPressureFile, {{"p_residual_Pa", rp.pressure / coverage},
+                                             {"bonds", rp.bonds},
+                                             {"contacts", rp.contacts},
+                                             {"sample_from_m", -half},
+                                             {"sample_to_m", half}});
 }
 
 /// The history's columns and a row of them, with the microbond's columns in 3D.
@@ -177,7 +211,7 @@ std::vector<double> runRow(World3& w, const ScenarioDef& def, const Loading& loa
     row.push_back(loadingDisplacement(w, load, start));
     row.push_back(microbondBladeForce(w, def));
     row.push_back(microbondHeldReaction(w, def, load));
-    row.push_back(debondedFraction(w, kindIndexOf(w, "interface")));
+    row.push_back(microbondDebonded(w));
   }
   return row;
 }
@@ -253,6 +287,63 @@ HistoryFigures readHistoryFigures(const fs::path& csv, const std::string& x, con
   }
   if (n > 0) h.gatedMean = sum / Real(n);
   return h;
+}
+
+/// mu_i: the friction of the contact that replaces a broken interface bond,
+/// the fibre and matrix materials' contact (the smaller `friction`).
+Real microbondInterfaceFriction(const ScenarioDef& def) {
+  const MaterialDef *f = nullptr, *m = nullptr;
+  for (const MaterialDef& mat : def.materials) {
+    if (mat.name == def.microbond.fibreMaterial) f = &mat;
+    if (mat.name == def.microbond.matrixMaterial) m = &mat;
+  }
+  return f && m ? combineMaterials(*f, *m).friction : 0;
+}
+
+/// The shear-lag comparison (report/interface3.h) of the profile at the
+/// history row on the rising branch (before the peak) whose blade force is
+/// nearest 40 % of F_max; that profile is written to
+/// shear-profile-elastic.csv. Null when no row of this run lies on the
+/// rising branch between 30 % and 50 % of F_max.
+template <class P>
+nlohmann::json shearLagFigures(const ScenarioDef& def, const fs::path& dir, Real peak,
+                               Real peakDisp, const std::vector<P>& rows) {
+  const MicrobondDef& m = def.microbond;
+  const P* best = nullptr;
+  for (const P& r : rows) {
+    if (r.disp > peakDisp) break;
+    const Real q = r.force / peak;
+    if (q < 0.3 || q > 0.5) continue;
+    if (!best || std::abs(q - 0.4) < std::abs(best->force / peak - 0.4)) best = &r;
+  }
+  if (!best || !(peak > 0)) return nullptr;
+  ShearLagModel model;
+  model.fibreModulus = m.fibreModulus;
+  model.fibreRadius = m.fibreRadius;
+  model.matrixModulus = m.matrixModulus;
+  model.matrixShearModulus = m.matrixModulus / (2 * (1 + m.matrixPoisson));
+  const EquivalentCylinder cyl = ellipsoidEquivalentCylinder(m.dropletHeight, m.fibreRadius);
+  model.matrixRadius = cyl.radius;
+  model.matrixArea = cyl.area;
+  model.embeddedLength = m.embeddedLength;
+  const Real beta = shearLagBeta(model);
+  writeShearProfileCsv(dir / "shear-profile-elastic.csv", best->bins);
+  nlohmann::json out = {{"force_N", best->force},
+                        {"fraction_of_F_max", best->force / peak},
+                        {"blade_disp_m", best->disp},
+                        {"beta_per_m", beta},
+                        {"beta_L_e", beta * m.embeddedLength},
+                        {"profile_csv", "shear-profile-elastic.csv"},
+                        {"max_relative_deviation", nullptr}};
+  try {
+    const ShapeComparison c = compareWithShearLag(best->bins, beta, m.embeddedLength);
+    out["max_relative_deviation"] = c.maxRelativeDeviation;
+    out["at_x_m"] = c.atX;
+    out["bins_compared"] = c.binsCompared;
+  } catch (const std::invalid_argument& e) {
+    out["not_compared"] = e.what();
+  }
+  return out;
 }
 
 /// A stage picture: the 2D picture, or drawStage3. True when one was written.
@@ -359,6 +450,11 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                   fmt::format("{}: {} (d = {})", def.name, title,
                               formatLength(loadingDisplacement(w, load, st.start)))))
       st.pictures.push_back(file + ".png");
+    if constexpr (!kIs2D<W>)
+      if (def.microbond.enabled)
+        writeMicrobondInterface(w, def, dir, file,
+                                fmt::format("{}: interface, {} (d = {})", def.name, title,
+                                            formatLength(loadingDisplacement(w, load, st.start))));
   };
   const char* quantity =
       load.bladeWall >= 0 || def.microbond.enabled ? "cutting force [N]" : "force [N]";
@@ -366,6 +462,13 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
   // resumed run starts from the history's), and the first damage.
   Real mbPeak = 0, mbPeakDisp = 0;
   FirstDamage3 firstDamage;
+  // The shear profile at each history row of this run, for the shear-lag
+  // comparison at an elastic-stage load (chosen at the end).
+  struct RowProfile {
+    Real force = 0, disp = 0;
+    std::vector<ShearProfileBin> bins;
+  };
+  std::vector<RowProfile> rowProfiles;
   if constexpr (!kIs2D<W>)
     if (def.microbond.enabled) {
       history.flush();
@@ -450,6 +553,10 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     if ((st.step + 1) % st.recordEvery == 0) {
       history.writeRow(runRow(w, def, load, st.start));
       lastRowStep = w.stepCount;
+      if constexpr (!kIs2D<W>)
+        if (def.microbond.enabled)
+          rowProfiles.push_back({microbondBladeForce(w, def), disp,
+                                 shearProfile(interfaceBonds(w), microbondProfileOptions(def))});
     }
     if (def.output.vtuEvery > 0 && (st.step + 1) % def.output.vtuEvery == 0)
       writeWorldVtu(w, dir, st.vtuFrame++, pvd);
@@ -517,7 +624,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                    {"displacement_at_peak_m", mbPeakDisp},
                    {"embedded_area_m2", embedded},
                    {"IFSS_MPa", std::abs(mbPeak) / embedded / 1e6},
-                   {"debonded_fraction_end", debondedFraction(w, interfaceKind)},
+                   {"debonded_fraction_end", microbondDebonded(w)},
                    {"friction_plateau_N", nullptr}};
       if (std::isfinite(h.gatedMean)) microbond["friction_plateau_N"] = h.gatedMean;
       if (firstDamage.seen && !firstDamage.kinds.empty())
@@ -525,6 +632,17 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
             {"kinds", firstDamage.kinds},
             {"distance_to_blade_edge_m", firstDamage.edgeDistance},
             {"at_m", {firstDamage.at.x, firstDamage.at.y, firstDamage.at.z}}};
+      microbond["shear_lag"] = shearLagFigures(def, dir, mbPeak, mbPeakDisp, rowProfiles);
+      microbond["p_residual_MPa"] = nullptr;
+      if (fs::exists(dir / kThermalPressureFile)) {
+        const nlohmann::json t = nlohmann::json::parse(std::ifstream(dir / kThermalPressureFile));
+        const Real p = t.at("p_residual_Pa").get<Real>();
+        const Real mu = microbondInterfaceFriction(def);
+        microbond["p_residual_MPa"] = p / 1e6;
+        microbond["p_residual_sample"] = t;
+        microbond["interface_friction"] = mu;
+        microbond["friction_estimate_N"] = mu * p * embedded;
+      }
       say.out("  microbond ({} model, forces x {}): F_max {:.4g} N at {}   IFSS {:.4g} MPa\n",
               m.symmetry, m.forceFactor(), mbPeak, formatLength(mbPeakDisp),
               std::abs(mbPeak) / embedded / 1e6);
@@ -729,6 +847,7 @@ void startRun(const ScenarioDef& def, const RunRequest& opt, const fs::path& bas
       outcome.fail(1);
       return;
     }
+    if (def.thermal.enabled && def.microbond.enabled) saveThermalPressure(w, def, dir);
   }
 
   RunStateOf<W> st;

@@ -276,6 +276,16 @@ std::string formatScenario(const ScenarioDef& s) {
     w.line("fibre_material", quote(mb.fibreMaterial));
     w.line("matrix_material", quote(mb.matrixMaterial));
     w.line("symmetry", quote(mb.symmetry));
+    if (mb.fibreSphereRadiusMin > 0) {
+      w.line("fibre_sphere_radius_min", num(mb.fibreSphereRadiusMin), "m");
+      w.line("fibre_sphere_radius_max", num(mb.fibreSphereRadiusMax), "m");
+    }
+    if (mb.interfaceGapTolerance > 0)
+      w.line("interface_gap_tolerance", num(mb.interfaceGapTolerance), "m");
+    w.line("pressure_sample_fraction", num(mb.pressureSampleFraction));
+    w.line("fibre_modulus", num(mb.fibreModulus), "Pa");
+    w.line("matrix_modulus", num(mb.matrixModulus), "Pa");
+    w.line("matrix_poisson", num(mb.matrixPoisson));
   }
   writeSpecimen(w, s.specimen, threeD, mb.enabled);
 

@@ -45,6 +45,30 @@ void readMicrobond3(TableReader& top, const std::vector<std::string>& materials,
     q.text(key, name);
     checkNames(q, key, {name}, materials, "material", false);
   }
+  const bool fibreMin =
+      q.real("fibre_sphere_radius_min", m.fibreSphereRadiusMin, quantity::kLength, positive);
+  const bool fibreMax =
+      q.real("fibre_sphere_radius_max", m.fibreSphereRadiusMax, quantity::kLength, positive);
+  if (fibreMin != fibreMax)
+    q.error(fibreMin ? "fibre_sphere_radius_min" : "fibre_sphere_radius_max",
+            "fibre_sphere_radius_min and fibre_sphere_radius_max go together: give both or "
+            "neither");
+  else if (fibreMin && m.fibreSphereRadiusMax < m.fibreSphereRadiusMin)
+    q.error("fibre_sphere_radius_max",
+            fmt::format("fibre_sphere_radius_max ({} m) must be >= fibre_sphere_radius_min ({} m)",
+                        m.fibreSphereRadiusMax, m.fibreSphereRadiusMin));
+  else if (fibreMin && 2 * m.fibreSphereRadiusMax > m.fibreRadius)
+    q.error("fibre_sphere_radius_max",
+            fmt::format("fibre_sphere_radius_max ({} m) must be at most half fibre_radius ({} m): "
+                        "the fibre is at least one sphere across its radius",
+                        m.fibreSphereRadiusMax, m.fibreRadius));
+  q.real("interface_gap_tolerance", m.interfaceGapTolerance, quantity::kLength,
+         Bounds::nonNegative());
+  q.real("pressure_sample_fraction", m.pressureSampleFraction, quantity::kNumber,
+         Bounds::range(0, 1, true, false));
+  q.real("fibre_modulus", m.fibreModulus, quantity::kPressure, positive);
+  q.real("matrix_modulus", m.matrixModulus, quantity::kPressure, positive);
+  q.real("matrix_poisson", m.matrixPoisson, quantity::kNumber, Bounds::range(-1, 0.5, true, true));
   q.choice("symmetry", m.symmetry, {{"quarter", "quarter"}, {"full", "full"}});
   if (m.dropletHeight <= m.fibreRadius)
     q.error(q.has("droplet_height") ? "droplet_height" : "fibre_radius",

@@ -247,7 +247,16 @@ struct MicrobondDef {
   std::string matrixMaterial = "epoxy";
   std::string symmetry = "quarter";  ///< "quarter" (y >= 0, z >= 0) or "full"
   Real heldLength = 8e-6;            ///< fibre spheres this far from the -x end are held (unit: m)
-  SourcePos at;                      ///< [microbond]
+  /// The fibre's own sphere radii (unit: m): > 0, the fibre cylinder is
+  /// packed on its own with radii uniform in [min, max] and the droplet
+  /// around it with the specimen's; 0, one packing of the specimen's radii.
+  Real fibreSphereRadiusMin = 0, fibreSphereRadiusMax = 0;
+  /// Fibre-matrix pairs closer than this get their bond (unit: m); 0 = bonds.gap_tolerance.
+  Real interfaceGapTolerance = 0;
+  Real pressureSampleFraction = 0.5;  ///< middle fraction of L_e where p_residual is measured
+  /// The bulk elastic constants of the shear-lag reference curve (unit: Pa).
+  Real fibreModulus = 60e9, matrixModulus = 2.8e9, matrixPoisson = 0.35;
+  SourcePos at;  ///< [microbond]
 
   /// Whole-specimen forces over the modelled part's: 4 (quarter) or 1 (full).
   Real forceFactor() const { return symmetry == "quarter" ? 4 : 1; }

@@ -216,10 +216,22 @@ void installByGap3(const ScenarioDef& def, const std::vector<BondRule3>& rules, 
   const ParticleStore3& P = w.particles;
   std::vector<IndexPair> pairs;
   CellGrid3 grid;
-  grid.findPairs(P.pos, P.radius, def.bondGapTolerance, {}, pairs);
+  // A microbond's fibre-matrix pairs may bond across a wider gap: the seam
+  // where the fibre and the droplet were packed apart (setup/microbond3.h).
+  const Real interfaceGap = def.microbond.enabled ? def.microbond.interfaceGapTolerance : 0;
+  std::int32_t fibre = -1, matrix = -1;
+  for (std::int32_t g = 0; g < w.groupCount(); ++g) {
+    if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
+    if (w.groupNames[std::size_t(g)] == "matrix") matrix = g;
+  }
+  grid.findPairs(P.pos, P.radius, std::max(def.bondGapTolerance, interfaceGap), {}, pairs);
   std::vector<std::size_t> perRule(rules.size(), 0);
   std::size_t unmatched = 0;
   for (const IndexPair p : pairs) {
+    if (interfaceGap > def.bondGapTolerance &&
+        length(P.pos[p.j] - P.pos[p.i]) - P.radius[p.i] - P.radius[p.j] > def.bondGapTolerance &&
+        std::minmax(P.group[p.i], P.group[p.j]) != std::minmax(fibre, matrix))
+      continue;
     // The contact point of the pair (docs/models.md section 1): x_i + R_i n
     // for touching spheres, on the line of centres.
     const Vec3 d = P.pos[p.j] - P.pos[p.i];
@@ -528,10 +540,14 @@ BuildResult3 buildWorld3(const ScenarioDef& given) {
       pp.seed = sp.seed;
       for (auto& e : pp.validate()) out.errors.push_back(at(sp.at, e));
       if (!out.errors.empty()) return out;
-      SpherePack pack = packSpheres(region, pp);
+      SpherePack pack = def.microbond.enabled ? packMicrobond3(def, pp) : packSpheres(region, pp);
       pos = std::move(pack.centre);
       radius = std::move(pack.radius);
       out.packing.stats = pack.stats;
+    } else if (def.microbond.fibreSphereRadiusMin > 0) {
+      out.errors.push_back(at(
+          def.microbond.at, "microbond.fibre_sphere_radius_min needs specimen.kind = \"random\""));
+      return out;
     } else {
       Lattice3Params lp;
       lp.kind = sp.kind == K::SimpleCubic ? Lattice3Kind::SimpleCubic

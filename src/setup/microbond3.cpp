@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 
+#include "setup/build_world3.h"
 #include "walls/wall_geometry3.h"
 
 namespace debond {
@@ -134,6 +135,32 @@ ScenarioDef expandMicrobond3(const ScenarioDef& given) {
     def.walls3.push_back(symmetryPlane(kMicrobondSymmetryZ, {0, 0, 1}, m.at));
   }
   return def;
+}
+
+SpherePack packMicrobond3(const ScenarioDef& def, const SpherePackParams& droplet) {
+  const MicrobondDef& m = def.microbond;
+  const Region3 whole = toRegion3(def.specimen.region3);
+  if (!(m.fibreSphereRadiusMin > 0)) return packSpheres(whole, droplet);
+  Region3 fibre = toRegion3(fibreDef(m));
+  if (m.symmetry == "quarter") {
+    const Real far = 2 * m.fibreRadius;
+    fibre = fibre & toRegion3(boxDef({microbondFibreStart(m) - far, 0, 0},
+                                     {microbondFibreEnd(m) + far, far, far}));
+  }
+  SpherePackParams fp = droplet;
+  fp.sizes = SizeDistribution::uniform(m.fibreSphereRadiusMin, m.fibreSphereRadiusMax);
+  fp.seed = droplet.seed + 1;
+  SpherePack pack = packSpheres(fibre, fp);
+  SpherePack rest = packSpheres(whole - fibre, droplet);
+  pack.centre.insert(pack.centre.end(), rest.centre.begin(), rest.centre.end());
+  pack.radius.insert(pack.radius.end(), rest.radius.begin(), rest.radius.end());
+  const SpherePackStats fibreStats = pack.stats;
+  pack.stats = measureSpherePack(whole, droplet, pack.centre, pack.radius);
+  pack.stats.iterations = fibreStats.iterations + rest.stats.iterations;
+  pack.stats.stages = fibreStats.stages + rest.stats.stages;
+  pack.stats.removed = fibreStats.removed + rest.stats.removed;
+  pack.stats.converged = fibreStats.converged && rest.stats.converged;
+  return pack;
 }
 
 std::vector<std::size_t> microbondBlades(const World3& w) {

@@ -15,6 +15,7 @@
 
 #include "scenario/scenario_def.h"
 #include "setup/build_world.h"
+#include "specimen/packing3.h"
 #include "world/world3.h"
 
 namespace debond {
@@ -36,6 +37,17 @@ Real microbondFibreEnd(const MicrobondDef& m);
 /// and z) and, for the quarter model, the frictionless symmetry planes y = 0
 /// and z = 0 with a normal stiffness twice the stiffest pair spring.
 ScenarioDef expandMicrobond3(const ScenarioDef& def);
+
+/// The spheres of an expanded microbond scenario (expandMicrobond3) packed
+/// with `droplet` (the [specimen] radii, porosity and seed): without
+/// fibre_sphere_radius_min one packing of the whole specimen region; with
+/// it, first the fibre cylinder (its quarter in the quarter model) with
+/// radii uniform in [fibre_sphere_radius_min, fibre_sphere_radius_max], then
+/// the rest of the region (the droplet less the cylinder) with the
+/// specimen's, both at the same porosity, and the two concatenated (fibre
+/// spheres first). The stats are those of the whole packing, measured over
+/// the specimen region against the droplet's radii. Throws as packSpheres.
+SpherePack packMicrobond3(const ScenarioDef& expanded, const SpherePackParams& droplet);
 
 /// The blades as walls of `w` (after its first initialize): each placed at
 /// -x of the droplet, `clearance` clear of the nearest sphere, moving along
