@@ -784,12 +784,14 @@ std::vector<Real> thermalExpansionByGroup(const ScenarioDef& def, const World3& 
 /// false when it failed (said).
 bool thermalStage(const ScenarioDef& def, World3& w, Say& say) {
   const ThermalDef& t = def.thermal;
+  // A microbond's groups ("fibre", "matrix") come from its [microbond].
+  const ScenarioDef groupsDef = def.microbond.enabled ? expandMicrobond3(def) : def;
   const ThermalStageResult r = runThermalStage(w,
                                                {.deltaT = t.deltaT,
                                                 .increments = t.increments,
                                                 .relaxSteps = t.relaxSteps,
                                                 .kineticRatio = t.kineticRatio},
-                                               thermalExpansionByGroup(def, w));
+                                               thermalExpansionByGroup(groupsDef, w));
   if (r.status & kStepFailure) {
     say.problem(
         fmt::format("debond: the thermal stage failed at its step {} (increment {} of {}): {}",

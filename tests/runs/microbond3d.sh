@@ -25,6 +25,35 @@ python3 "$root/tests/runs/microbond3d_check.py" "$tmp/r" || fail "3D microbond p
 for f in shear-profile-elastic.csv stage3-end-interface.png stage3-end-shear.csv; do
   [ -f "$tmp/r/$f" ] || fail "the 3D microbond run wrote no $f"
 done
+# With [thermal] (cooling from cure, the epoxy shrinking onto the glass) the
+# run measures the radial pressure on the fibre before loading, compressive,
+# and writes mu_i p pi d_f L_e beside it (mu_i the glass/epoxy contact's
+# friction, the smaller of the two materials' 0.5).
+cat > "$tmp/thermal.toml" <<EOF
+include = ["$scen"]
+[thermal]
+delta_T = -100
+increments = 5
+relax_steps = 500
+[blade]
+travel = "0.3 um"
+EOF
+"$debond" --threads 1 run "$tmp/thermal.toml" -o "$tmp/t" > "$tmp/t.log" 2>&1 ||
+  { cat "$tmp/t.log"; fail "the thermal 3D microbond run"; }
+python3 - "$tmp/t/summary.json" "$tmp/r/summary.json" <<'PY' || fail "the thermal microbond's residual pressure"
+import json, math, sys
+m = json.load(open(sys.argv[1]))["results"]["microbond"]
+p = m["p_residual_MPa"] * 1e6
+# Compressive and at least 3 % of the Lame thick-cylinder estimate (6.7 MPa
+# for r_f 14.17 um in R_m 25.4 um, E_m 2.8 GPa, nu_m 0.35, d(alpha) dT 5.5e-3):
+# the coarse interface carries the pressure through a few dozen bonds.
+assert p > 0.2e6, m
+assert m["interface_friction"] == 0.5, m
+est = 0.5 * p * math.pi * 2 * 14.17e-6 * 80e-6
+assert abs(m["friction_estimate_N"] / est - 1) < 1e-9, (m["friction_estimate_N"], est)
+assert json.load(open(sys.argv[2]))["results"]["microbond"]["p_residual_MPa"] is None
+print(f"p_residual {p / 1e6:.4g} MPa, mu p pi d L_e {est:.4g} N")
+PY
 # Bad input: a [microbond] key out of range, at its line, exit 2, nothing written.
 "$debond" run "$scen" --set microbond.droplet_height="10 um" -o "$tmp/bad" > "$tmp/bad.log" 2>&1
 [ $? -eq 2 ] || fail "droplet_height below fibre_radius: exit $?"
