@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "scenario/parse.h"
 #include "setup/build_world3.h"
 #include "world3_defs.h"
 
@@ -293,6 +294,53 @@ TEST(BuildWorld3, RandomPackingIsThePackersAndItsPorosityIsTheSpheres) {
   EXPECT_NEAR(b.groups[0].solidFraction, solid / (14 * 14 * 14 * R * R * R), 1e-12);
   // The same seed gives the same specimen, bit for bit.
   EXPECT_EQ(buildWorld3(def).specimen, b.specimen);
+}
+
+// The 3D microbond with the fibre's own sphere radii: the fibre cylinder is
+// packed with them, the droplet around it with the specimen's, and the
+// interface bonds bridge the seam between the two packings.
+TEST(BuildWorld3, MicrobondFibrePackedOnItsOwnAndTheSeamBonded) {
+  const std::string file = std::string(DEBOND_RUNS_TEST_DIR) + "/microbond3d-coarse.toml";
+  auto build = [&](const std::vector<std::string>& overrides) {
+    const ParseResult parsed = parseScenario(file, overrides);
+    if (!parsed.scenario) {
+      BuildResult3 failed;
+      failed.errors.push_back(file + ": does not parse");
+      return failed;
+    }
+    return buildWorld3(*parsed.scenario);
+  };
+  const BuildResult3 b = build({});
+  ASSERT_TRUE(b.errors.empty()) << allErrors(b);
+  const World3& w = b.world;
+  const ParticleStore3& P = w.particles;
+  const Real rf = 14.17e-6;
+  std::size_t fibre = 0, matrix = 0;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const Real rho = std::hypot(P.pos[p].y, P.pos[p].z);
+    if (w.groupNames[std::size_t(P.group[p])] == "fibre") {
+      ++fibre;
+      EXPECT_TRUE(P.radius[p] >= 1.5e-6 && P.radius[p] <= 2e-6) << P.radius[p];
+      EXPECT_LE(rho, rf);
+    } else {
+      ++matrix;
+      EXPECT_TRUE(P.radius[p] >= 2.5e-6 && P.radius[p] <= 3.5e-6) << P.radius[p];
+      // Outside the cylinder to the packer's crossing tolerance.
+      EXPECT_GE(rho - P.radius[p], rf - 1e-8);
+    }
+    EXPECT_GE(P.pos[p].y, 0);
+    EXPECT_GE(P.pos[p].z, 0);
+  }
+  // About seven fibre spheres across the diameter: far more fibre than matrix spheres.
+  EXPECT_GT(fibre, 2 * matrix);
+  EXPECT_GT(matrix, 50u);
+  // Without the interface's own gap the seam leaves few interface bonds.
+  const BuildResult3 narrow = build({"microbond.interface_gap_tolerance=0"});
+  ASSERT_TRUE(narrow.errors.empty()) << allErrors(narrow);
+  EXPECT_GT(bondsOfKind(w, "interface"), 3 * bondsOfKind(narrow.world, "interface"));
+  // The matrix and fibre bonds are the same: only fibre-matrix pairs take the wider gap.
+  EXPECT_EQ(bondsOfKind(w, "matrix"), bondsOfKind(narrow.world, "matrix"));
+  EXPECT_EQ(bondsOfKind(w, "fibre"), bondsOfKind(narrow.world, "fibre"));
 }
 
 }  // namespace
