@@ -120,21 +120,7 @@ TensionSample3 measureTension3(World3& w, const TensionGeometry3& g) {
   const ParticleStore3& P = w.particles;
   s.time = w.time;
   s.step = w.stepCount;
-  Real xl = 0, xr = 0, x0l = 0, x0r = 0;
-  for (std::uint32_t tag : g.leftGrip) {
-    const std::uint32_t p = P.indexOf(tag);
-    s.forceLeft += P.force[p].x;  // the bar pulls the left grip towards +x
-    xl += P.pos[p].x;
-    x0l += g.start[tag].x;
-  }
-  for (std::uint32_t tag : g.rightGrip) {
-    const std::uint32_t p = P.indexOf(tag);
-    s.forceRight -= P.force[p].x;
-    xr += P.pos[p].x;
-    x0r += g.start[tag].x;
-  }
-  const Real nl = Real(g.leftGrip.size()), nr = Real(g.rightGrip.size());
-  s.strain = ((xr - x0r) / nr - (xl - x0l) / nl) / g.gaugeLength;
+  s.strain = tension_detail::readGrips(P, g.leftGrip, g.rightGrip, g.start, s) / g.gaugeLength;
   s.stress = 0.5 * (s.forceLeft + s.forceRight) / g.area;
 
   // Affine fit of the middle third's displacements: u = u0 + G (x0 - mean x0),

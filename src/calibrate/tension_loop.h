@@ -30,6 +30,31 @@ struct PullRecord {
   std::vector<std::string> errors;
 };
 
+/// The grips' part of a sample: the tension on each grip (the specimen pulls
+/// the left grip towards +x and the right one towards -x) into `forceLeft`
+/// and `forceRight`, and the change of the separation of the grips' mean x
+/// since `start` (by tag), which it returns (unit: m).
+template <class Store, class Vec, class Sample>
+Real readGrips(const Store& P, const std::vector<std::uint32_t>& leftGrip,
+               const std::vector<std::uint32_t>& rightGrip, const std::vector<Vec>& start,
+               Sample& s) {
+  Real xl = 0, xr = 0, x0l = 0, x0r = 0;
+  for (std::uint32_t tag : leftGrip) {
+    const std::uint32_t p = P.indexOf(tag);
+    s.forceLeft += P.force[p].x;
+    xl += P.pos[p].x;
+    x0l += start[tag].x;
+  }
+  for (std::uint32_t tag : rightGrip) {
+    const std::uint32_t p = P.indexOf(tag);
+    s.forceRight -= P.force[p].x;
+    xr += P.pos[p].x;
+    x0r += start[tag].x;
+  }
+  const Real nl = Real(leftGrip.size()), nr = Real(rightGrip.size());
+  return (xr - x0r) / nr - (xl - x0l) / nl;
+}
+
 /// Pull the grips (tags `grips`, their prescribed vx as set up) of `w` apart.
 /// `measure(w)` gives a sample, `describe(w, bits)` puts a step failure in
 /// words.
