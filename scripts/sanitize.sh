@@ -21,4 +21,7 @@ cmake --build "$build" -j "$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:exitcode=86:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=87
 export LSAN_OPTIONS=suppressions=$root/tests/lsan-suppressions.txt:print_suppressions=0
-cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900
+# Run.check_shipped builds every shipped specimen (minutes of packing, six
+# times slower instrumented) and tests no code that the packing and scenario
+# tests do not already run here; the Release suite runs it.
+cd "$build" && ctest --output-on-failure -j "$jobs" --timeout 900 -E '^Run\.check_shipped$'

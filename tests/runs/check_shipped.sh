@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# Every scenario shipped in the project passes `debond check` (which builds
-# each specimen, as `run` does). The checks run side by side, one per core.
+# Every scenario shipped in the project, 2D and 3D, passes `debond check`
+# (which builds each specimen, as `run` does); calibration target files are
+# not scenarios and are read by their own tests. The checks run side by side,
+# one per core.
 set -u
 debond=$1; root=$2
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 files=()
-for f in "$root"/scenarios/*.toml "$root"/scenarios/paper/*.toml "$root"/scenarios/calibration/*.toml; do
+for f in "$root"/scenarios/*.toml "$root"/scenarios/paper/*.toml "$root"/scenarios/3d/*.toml \
+         "$root"/scenarios/calibration/*.toml; do
   [ -f "$f" ] || continue
-  case "$f" in */calibration/*-targets.toml) continue ;; esac
+  case "$f" in *-targets.toml) continue ;; esac
   files+=("$f")
 done
 [ ${#files[@]} -gt 0 ] || { echo "no shipped scenario found"; exit 1; }
