@@ -26,6 +26,7 @@
 #include "walls/wall_stage.h"
 #include "world/broken_pairs.h"
 #include "world/invariants.h"
+#include "world/world_shared.h"
 #include "world/world_tables.h"
 
 namespace debond {
@@ -45,153 +46,27 @@ Real skinOf(const World& w) {
 
 ContactLawTable lawTableOf(const World& w) { return {w.contactLaw, std::size_t(w.groupCount())}; }
 
-/// Exclusion list of pairs whose intact bond replaces the linear contact.
-ExclusionList replacingBondPairs(const World& w) {
-  ExclusionList ex;
-  const std::size_t n = w.particles.size();
-  std::vector<IndexPair> pairs;
-  forEachStore(w.bonds, [&](const auto& store) {
-    using M = typename std::decay_t<decltype(store)>::Model;
-    if constexpr (M::kReplacesContact) {
-      for (std::size_t b = 0; b < store.size(); ++b) {
-        if (store.state[b].status == BondStatus::Broken) continue;
-        pairs.push_back({std::min(store.i[b], store.j[b]), std::max(store.i[b], store.j[b])});
-      }
-    }
-  });
-  if (pairs.empty()) return ex;
-  ex.start.assign(n + 1, 0);
-  for (auto p : pairs) ++ex.start[p.i + 1];
-  for (std::size_t k = 0; k < n; ++k) ex.start[k + 1] += ex.start[k];
-  ex.partner.resize(pairs.size());
-  std::vector<std::uint32_t> cursor(ex.start.begin(), ex.start.end() - 1);
-  for (auto p : pairs) ex.partner[cursor[p.i]++] = p.j;
-  return ex;
-}
+using shared::estimateTimeStepInto;
+using shared::layoutOf;
+using shared::rebuildIncidence;
+using shared::reestimateTimeStep;
+using shared::replacingBondPairs;
+using shared::reserveForHandBack;
+using shared::stiffestRootMassOverStiffness;
 
-/// Total interaction count and the record offset of each group of interactions.
-struct RecordLayout {
-  std::size_t contacts = 0;
-  std::array<std::size_t, std::tuple_size_v<BondStores>> bondOffset{};
-  std::size_t walls = 0;
-  std::size_t total = 0;
-};
-
-RecordLayout layoutOf(const World& w) {
-  RecordLayout L;
-  std::size_t off = w.contacts.size();
-  std::size_t m = 0;
-  forEachStore(w.bonds, [&](const auto& store) {
-    L.bondOffset[m++] = off;
-    off += store.size();
-  });
-  L.walls = off;
-  L.total = off + w.wallContacts.size();
-  return L;
-}
-
-/// CSR of the records touching each particle, in record order (which fixes the
-/// order of the force sums).
-void rebuildIncidence(World& w) {
-  const RecordLayout L = layoutOf(w);
-  const std::size_t n = w.particles.size();
-  std::vector<std::uint32_t>& start = w.incidenceStart;
-  start.assign(n + 1, 0);
-  auto forEachEnd = [&](auto&& visit) {
-    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
-      visit(w.contacts.pair[c].i, c, false);
-      visit(w.contacts.pair[c].j, c, true);
-    }
-    std::size_t m = 0;
-    forEachStore(w.bonds, [&](const auto& store) {
-      const std::size_t off = L.bondOffset[m++];
-      for (std::size_t b = 0; b < store.size(); ++b) {
-        visit(store.i[b], off + b, false);
-        visit(store.j[b], off + b, true);
-      }
-    });
-    for (std::size_t c = 0; c < w.wallContacts.size(); ++c)
-      visit(w.wallContacts.particle[c], L.walls + c, true);
-  };
-  forEachEnd([&](std::uint32_t p, std::size_t, bool) { ++start[p + 1]; });
-  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
-  w.incidence.resize(start[n]);
-  std::vector<std::uint32_t>& cursor = w.cursorScratch;
-  cursor.assign(start.begin(), start.end() - 1);
-  forEachEnd([&](std::uint32_t p, std::size_t r, bool isJ) {
-    w.incidence[cursor[p]++] = static_cast<std::uint32_t>((r << 1) | (isJ ? 1u : 0u));
-  });
-  w.records.assign(L.total, ForceRecord{});
-}
-
-Real estimateTimeStepInto(const World& w, std::vector<Real>& k, std::vector<Real>& kRot);
-
-void reestimateTimeStep(World& w) {
-  w.dtEstimate = estimateTimeStepInto(w, w.stiffnessScratch, w.rotStiffnessScratch);
-  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
-                                      : w.settings.timeStepSafety * w.dtEstimate;
-}
-
-/// Room for every pair that a breaking bond can hand back before the next
-/// rebuild, so that handing back allocates nothing.
-void reserveForHandBack(World& w) {
-  const std::size_t extra = intactReplacingBonds(w);
-  if (extra == 0) return;
-  ContactStore& C = w.contacts;
-  for (auto* v : {&C.shear, &C.kn, &C.ks, &C.mu}) v->reserve(C.size() + extra);
-  C.pair.reserve(C.size() + extra);
-  w.handBack.reserve(extra);
-  std::size_t records = C.size() + extra + w.wallContacts.size();
-  forEachStore(w.bonds, [&](const auto& store) { records += store.size(); });
-  w.records.reserve(records);
-  w.incidence.reserve(2 * records);
-}
-
-/// The serial pass after a bond broke: the pairs of contact-replacing bonds
-/// that broke become ordinary contacts now (fresh, as the next rebuild would
-/// have made them, DESIGN.md "The step"), and the time step follows the
-/// changed stiffnesses. No neighbour rebuild.
+/// The pairs of broken contact-replacing bonds back to the contact list
+/// (world/world_shared.h), each a fresh disc contact of its groups' law.
 void handBackBrokenPairs(World& w) {
-  pairsToHandBack(w, skinOf(w), w.handBack);
-  if (!w.handBack.empty()) {
-    ContactStore& C = w.contacts;
-    const std::size_t old = C.size(), total = old + w.handBack.size();
-    C.pair.resize(total);
-    for (auto* v : {&C.shear, &C.kn, &C.ks, &C.mu}) v->resize(total);
-    const ParticleStore& P = w.particles;
-    const ContactLawTable lawFor = lawTableOf(w);
-    mergeSortedFromBack(
-        old, w.handBack, [&](std::size_t c) { return C.pair[c]; },
-        [&](std::size_t from, std::size_t to) {
-          C.pair[to] = C.pair[from];
-          C.shear[to] = C.shear[from];
-          C.kn[to] = C.kn[from];
-          C.ks[to] = C.ks[from];
-          C.mu[to] = C.mu[from];
-        },
-        [&](std::size_t to, IndexPair p) {
-          const LinearContactParams& law = lawFor(P.group[p.i], P.group[p.j]);
-          C.pair[to] = p;
-          C.shear[to] = 0;
-          C.kn[to] =
-              contactNormalStiffness(law, P.radius[p.i], P.radius[p.j], w.settings.thickness);
-          C.ks[to] = C.kn[to] / law.stiffnessRatio;
-          C.mu[to] = law.friction;
-        });
-    // Spring energy of a pair that comes back overlapping (as the rebuild
-    // books it), in list order.
-    for (const IndexPair p : w.handBack) {
-      const std::size_t c = std::size_t(
-          std::lower_bound(C.pair.begin(), C.pair.end(), p,
-                           [](IndexPair a, IndexPair b) { return pairKey(a) < pairKey(b); }) -
-          C.pair.begin());
-      const auto [i, j] = p;
-      const Real overlap = P.radius[i] + P.radius[j] - length(P.pos[j] - P.pos[i]);
-      if (overlap > 0) w.energy.contactFormation += 0.5 * C.kn[c] * overlap * overlap;
-    }
-    rebuildIncidence(w);
-  }
-  reestimateTimeStep(w);
+  const ParticleStore& P = w.particles;
+  const ContactLawTable lawFor = lawTableOf(w);
+  ContactStore& C = w.contacts;
+  shared::handBackBrokenPairs(w, skinOf(w), [&](std::size_t to, IndexPair p) {
+    const LinearContactParams& law = lawFor(P.group[p.i], P.group[p.j]);
+    C.shear[to] = 0;
+    C.kn[to] = contactNormalStiffness(law, P.radius[p.i], P.radius[p.j], w.settings.thickness);
+    C.ks[to] = C.kn[to] / law.stiffnessRatio;
+    C.mu[to] = law.friction;
+  });
 }
 
 void rebuild(World& w) {
@@ -257,62 +132,6 @@ void World::setContactLawAll(const LinearContactParams& p) {
 }
 
 BondKindId World::bondKind(const std::string& name) { return findOrAddBondKind(*this, name); }
-
-namespace {
-
-/// min sqrt(m/k) (and sqrt(I/k_rot)) over the particles for the current
-/// interactions; infinite when nothing interacts.
-Real stiffestRootMassOverStiffness(const World& w, std::vector<Real>& k, std::vector<Real>& kRot) {
-  const ParticleStore& P = w.particles;
-  const std::size_t n = P.size();
-  k.assign(n, 0);
-  kRot.assign(n, 0);
-  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
-    const auto [i, j] = w.contacts.pair[c];
-    const Real kc = w.contacts.kn[c] + w.contacts.ks[c];
-    k[i] += kc;
-    k[j] += kc;
-    kRot[i] += w.contacts.ks[c] * P.radius[i] * P.radius[i];
-    kRot[j] += w.contacts.ks[c] * P.radius[j] * P.radius[j];
-  }
-  forEachStore(w.bonds, [&](const auto& store) {
-    using M = typename std::decay_t<decltype(store)>::Model;
-    for (std::size_t b = 0; b < store.size(); ++b) {
-      if (store.state[b].status == BondStatus::Broken) continue;
-      const Real kb = M::stiffness(store.coeffs[b]);
-      const Real kr = M::rotStiffness(store.coeffs[b]);
-      const std::uint32_t i = store.i[b], j = store.j[b];
-      k[i] += kb;
-      k[j] += kb;
-      // The shear spring acts at the contact point, about R from each centre.
-      kRot[i] += kr + kb * P.radius[i] * P.radius[i];
-      kRot[j] += kr + kb * P.radius[j] * P.radius[j];
-    }
-  });
-  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
-    const std::uint32_t p = w.wallContacts.particle[c];
-    k[p] += w.wallContacts.kn[c] + w.wallContacts.ks[c];
-    kRot[p] += w.wallContacts.ks[c] * P.radius[p] * P.radius[p];
-  }
-  Real dt = std::numeric_limits<Real>::infinity();
-  for (std::size_t p = 0; p < n; ++p) {
-    if (k[p] > 0) dt = std::min(dt, std::sqrt(P.mass[p] / k[p]));
-    if (kRot[p] > 0) dt = std::min(dt, std::sqrt(P.inertia[p] / kRot[p]));
-  }
-  return dt;
-}
-
-Real estimateTimeStepInto(const World& w, std::vector<Real>& k, std::vector<Real>& kRot) {
-  Real dt = stiffestRootMassOverStiffness(w, k, kRot);
-  if (!std::isfinite(dt)) {
-    // No interaction yet: a free flight. Bound the step by the time to cross
-    // a tenth of the smallest radius under gravity from rest for 1 s.
-    dt = w.dt > 0 ? w.dt : 1e-6;
-  }
-  return dt;
-}
-
-}  // namespace
 
 Real criticalTimeStep(const World& w) {
   std::vector<Real> k, kRot;
@@ -429,7 +248,7 @@ std::uint32_t step(World& w) {
     if (w.settings.fixedTimeStep > 2 * w.dtEstimate) status |= kStepDtUnstable;
   }
 
-  const RecordLayout L = layoutOf(w);
+  const auto L = layoutOf(w);
   const bool scatter = omp_get_max_threads() == 1;
   if (scatter) {
     std::fill(w.particles.force.begin(), w.particles.force.end(), Vec2{});

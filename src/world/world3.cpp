@@ -25,6 +25,7 @@
 #include "laws/parallel_bond3.h"
 #include "particles/integrate.h"
 #include "world/broken_pairs.h"
+#include "world/world_shared.h"
 #include "world/world_tables.h"
 
 namespace debond {
@@ -44,77 +45,12 @@ const LinearContactParams& lawOf(const World3& w, std::int32_t a, std::int32_t b
   return w.contactLaw[std::size_t(a) * std::size_t(w.groupCount()) + std::size_t(b)];
 }
 
-/// Pairs whose intact bond replaces the linear contact (contact and
-/// softening bonds), as an exclusion list.
-ExclusionList replacingBondPairs(const World3& w) {
-  ExclusionList ex;
-  std::vector<IndexPair> pairs;
-  forEachStore(w.bonds, [&](const auto& store) {
-    using M = typename std::decay_t<decltype(store)>::Model;
-    if constexpr (M::kReplacesContact)
-      for (std::size_t b = 0; b < store.size(); ++b)
-        if (store.state[b].status != BondStatus::Broken)
-          pairs.push_back({std::min(store.i[b], store.j[b]), std::max(store.i[b], store.j[b])});
-  });
-  if (pairs.empty()) return ex;
-  const std::size_t n = w.particles.size();
-  ex.start.assign(n + 1, 0);
-  for (auto p : pairs) ++ex.start[p.i + 1];
-  for (std::size_t k = 0; k < n; ++k) ex.start[k + 1] += ex.start[k];
-  ex.partner.resize(pairs.size());
-  std::vector<std::uint32_t> cursor(ex.start.begin(), ex.start.end() - 1);
-  for (auto p : pairs) ex.partner[cursor[p.i]++] = p.j;
-  return ex;
-}
-
-struct Layout3 {
-  std::array<std::size_t, std::tuple_size_v<BondStores3>> bondOffset{};
-  std::size_t walls = 0, total = 0;
-};
-
-Layout3 layoutOf(const World3& w) {
-  Layout3 L;
-  std::size_t off = w.contacts.size(), m = 0;
-  forEachStore(w.bonds, [&](const auto& store) {
-    L.bondOffset[m++] = off;
-    off += store.size();
-  });
-  L.walls = off;
-  L.total = off + w.wallContacts.size();
-  return L;
-}
-
-void rebuildIncidence(World3& w) {
-  const Layout3 L = layoutOf(w);
-  const std::size_t n = w.particles.size();
-  auto& start = w.incidenceStart;
-  start.assign(n + 1, 0);
-  auto forEachEnd = [&](auto&& visit) {
-    for (std::size_t c = 0; c < w.contacts.size(); ++c) {
-      visit(w.contacts.pair[c].i, c, false);
-      visit(w.contacts.pair[c].j, c, true);
-    }
-    std::size_t m = 0;
-    forEachStore(w.bonds, [&](const auto& store) {
-      const std::size_t off = L.bondOffset[m++];
-      for (std::size_t b = 0; b < store.size(); ++b) {
-        visit(store.i[b], off + b, false);
-        visit(store.j[b], off + b, true);
-      }
-    });
-    for (std::size_t c = 0; c < w.wallContacts.size(); ++c)
-      visit(w.wallContacts.candidate[c].sphere, L.walls + c, true);
-  };
-  forEachEnd([&](std::uint32_t p, std::size_t, bool) { ++start[p + 1]; });
-  for (std::size_t k = 0; k < n; ++k) start[k + 1] += start[k];
-  w.incidence.resize(start[n]);
-  std::vector<std::uint32_t>& cursor = w.cursorScratch;
-  cursor.assign(start.begin(), start.end() - 1);
-  forEachEnd([&](std::uint32_t p, std::size_t r, bool isJ) {
-    w.incidence[cursor[p]++] = static_cast<std::uint32_t>((r << 1) | (isJ ? 1u : 0u));
-  });
-  w.records.assign(L.total, ForceRecord3{});
-}
+using shared::estimateTimeStepInto;
+using shared::layoutOf;
+using shared::rebuildIncidence;
+using shared::reestimateTimeStep;
+using shared::replacingBondPairs;
+using shared::reserveForHandBack;
 
 void rebuildContacts3(World3& w, Real skin) {
   const ParticleStore3& P = w.particles;
@@ -184,78 +120,19 @@ void rebuildWallContacts3(World3& w, Real skin) {
   std::swap(w.wallContacts, next);
 }
 
-Real estimateTimeStepInto(const World3& w, std::vector<Real>& k, std::vector<Real>& kRot);
-
-void reestimateTimeStep(World3& w) {
-  w.dtEstimate = estimateTimeStepInto(w, w.stiffnessScratch, w.rotStiffnessScratch);
-  w.dt = w.settings.fixedTimeStep > 0 ? w.settings.fixedTimeStep
-                                      : w.settings.timeStepSafety * w.dtEstimate;
-}
-
-/// Room for every pair that a breaking bond can hand back before the next
-/// rebuild, so that handing back allocates nothing.
-void reserveForHandBack(World3& w) {
-  const std::size_t extra = intactReplacingBonds(w);
-  if (extra == 0) return;
-  ContactStore3& C = w.contacts;
-  const std::size_t cap = C.size() + extra;
-  C.pair.reserve(cap);
-  C.shear.reserve(cap);
-  C.normal.reserve(cap);
-  for (auto* v : {&C.kn, &C.ks, &C.mu}) v->reserve(cap);
-  w.handBack.reserve(extra);
-  std::size_t records = cap + w.wallContacts.size();
-  forEachStore(w.bonds, [&](const auto& store) { records += store.size(); });
-  w.records.reserve(records);
-  w.incidence.reserve(2 * records);
-}
-
-/// The serial pass after a bond broke: the pairs of contact-replacing bonds
-/// that broke become ordinary contacts now (fresh, as the next rebuild would
-/// have made them), and the time step follows the changed stiffnesses. No
-/// neighbour rebuild.
+/// The pairs of broken contact-replacing bonds back to the contact list
+/// (world/world_shared.h), each a fresh sphere contact of its groups' law.
 void handBackBrokenPairs(World3& w) {
-  pairsToHandBack(w, skinOf(w), w.handBack);
-  if (!w.handBack.empty()) {
-    ContactStore3& C = w.contacts;
-    const std::size_t old = C.size(), total = old + w.handBack.size();
-    C.pair.resize(total);
-    C.shear.resize(total);
-    C.normal.resize(total);
-    for (auto* v : {&C.kn, &C.ks, &C.mu}) v->resize(total);
-    const ParticleStore3& P = w.particles;
-    mergeSortedFromBack(
-        old, w.handBack, [&](std::size_t c) { return C.pair[c]; },
-        [&](std::size_t from, std::size_t to) {
-          C.pair[to] = C.pair[from];
-          C.shear[to] = C.shear[from];
-          C.normal[to] = C.normal[from];
-          C.kn[to] = C.kn[from];
-          C.ks[to] = C.ks[from];
-          C.mu[to] = C.mu[from];
-        },
-        [&](std::size_t to, IndexPair p) {
-          const LinearContactParams& law = lawOf(w, P.group[p.i], P.group[p.j]);
-          C.pair[to] = p;
-          C.shear[to] = {};
-          C.normal[to] = {};
-          C.kn[to] = contactNormalStiffness3(law, P.radius[p.i], P.radius[p.j]);
-          C.ks[to] = C.kn[to] / law.stiffnessRatio;
-          C.mu[to] = law.friction;
-        });
-    // Spring energy of a pair that comes back overlapping (as the rebuild
-    // books it), in list order.
-    for (const IndexPair p : w.handBack) {
-      const std::size_t c = std::size_t(
-          std::lower_bound(C.pair.begin(), C.pair.end(), p,
-                           [](IndexPair a, IndexPair b) { return pairKey(a) < pairKey(b); }) -
-          C.pair.begin());
-      const Real overlap = P.radius[p.i] + P.radius[p.j] - length(P.pos[p.j] - P.pos[p.i]);
-      if (overlap > 0) w.energy.contactFormation += 0.5 * C.kn[c] * overlap * overlap;
-    }
-    rebuildIncidence(w);
-  }
-  reestimateTimeStep(w);
+  const ParticleStore3& P = w.particles;
+  ContactStore3& C = w.contacts;
+  shared::handBackBrokenPairs(w, skinOf(w), [&](std::size_t to, IndexPair p) {
+    const LinearContactParams& law = lawOf(w, P.group[p.i], P.group[p.j]);
+    C.shear[to] = {};
+    C.normal[to] = {};
+    C.kn[to] = contactNormalStiffness3(law, P.radius[p.i], P.radius[p.j]);
+    C.ks[to] = C.kn[to] / law.stiffnessRatio;
+    C.mu[to] = law.friction;
+  });
 }
 
 void rebuild(World3& w) {
@@ -862,53 +739,6 @@ void World3::setContactLawAll(const LinearContactParams& p) {
 
 BondKindId World3::bondKind(const std::string& name) { return findOrAddBondKind(*this, name); }
 
-namespace {
-
-/// estimateTimeStep with the per-particle stiffness sums in `k` and `kRot`
-/// (scratch: no allocation once they have grown).
-Real estimateTimeStepInto(const World3& w, std::vector<Real>& k, std::vector<Real>& kRot) {
-  const ParticleStore3& P = w.particles;
-  const std::size_t n = P.size();
-  k.assign(n, 0);
-  kRot.assign(n, 0);
-  for (std::size_t c = 0; c < w.contacts.size(); ++c) {
-    const auto [i, j] = w.contacts.pair[c];
-    const Real kc = w.contacts.kn[c] + w.contacts.ks[c];
-    k[i] += kc;
-    k[j] += kc;
-    kRot[i] += w.contacts.ks[c] * P.radius[i] * P.radius[i];
-    kRot[j] += w.contacts.ks[c] * P.radius[j] * P.radius[j];
-  }
-  forEachStore(w.bonds, [&](const auto& store) {
-    using M = typename std::decay_t<decltype(store)>::Model;
-    for (std::size_t b = 0; b < store.size(); ++b) {
-      if (store.state[b].status == BondStatus::Broken) continue;
-      const Real kb = M::stiffness(store.coeffs[b]);
-      const Real kr = M::rotStiffness(store.coeffs[b]);
-      const std::uint32_t i = store.i[b], j = store.j[b];
-      k[i] += kb;
-      k[j] += kb;
-      // The shear spring acts at the contact point, about R from each centre.
-      kRot[i] += kr + kb * P.radius[i] * P.radius[i];
-      kRot[j] += kr + kb * P.radius[j] * P.radius[j];
-    }
-  });
-  for (std::size_t c = 0; c < w.wallContacts.size(); ++c) {
-    const std::uint32_t p = w.wallContacts.candidate[c].sphere;
-    k[p] += w.wallContacts.kn[c] + w.wallContacts.ks[c];
-    kRot[p] += w.wallContacts.ks[c] * P.radius[p] * P.radius[p];
-  }
-  Real dt = std::numeric_limits<Real>::infinity();
-  for (std::size_t p = 0; p < n; ++p) {
-    if (k[p] > 0) dt = std::min(dt, std::sqrt(P.mass[p] / k[p]));
-    if (kRot[p] > 0) dt = std::min(dt, std::sqrt(P.inertia[p] / kRot[p]));
-  }
-  if (!std::isfinite(dt)) dt = w.dt > 0 ? w.dt : 1e-6;
-  return dt;
-}
-
-}  // namespace
-
 Real estimateTimeStep(const World3& w) {
   std::vector<Real> k, kRot;
   return estimateTimeStepInto(w, k, kRot);
@@ -964,7 +794,7 @@ std::uint32_t step(World3& w) {
     status |= kStepDtAboveEstimate;
     if (w.settings.fixedTimeStep > 2 * w.dtEstimate) status |= kStepDtUnstable;
   }
-  const Layout3 L = layoutOf(w);
+  const auto L = layoutOf(w);
   const bool scatter = omp_get_max_threads() == 1;
   if (scatter) {
     std::fill(w.particles.force.begin(), w.particles.force.end(), Vec3{});
