@@ -456,8 +456,12 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                                 fmt::format("{}: interface, {} (d = {})", def.name, title,
                                             formatLength(loadingDisplacement(w, load, st.start))));
   };
-  const char* quantity =
-      load.bladeWall >= 0 || def.microbond.enabled ? "cutting force [N]" : "force [N]";
+  // The 3D microbond's progress shows the whole specimen's blade force (the
+  // modelled quarter's x the force factor), as its history and summary do.
+  const Real progressFactor = def.microbond.enabled ? def.microbond.forceFactor() : 1;
+  const char* quantity = def.microbond.enabled ? "blade force, whole specimen [N]"
+                         : load.bladeWall >= 0 ? "cutting force [N]"
+                                               : "force [N]";
   // The 3D microbond: the whole specimen's peak blade force, every step (a
   // resumed run starts from the history's), and the first damage.
   Real mbPeak = 0, mbPeakDisp = 0;
@@ -485,7 +489,8 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - startTime).count();
   };
   auto report = [&](double fraction, std::int64_t steps, Real force, Real disp, bool last) {
-    if (hooks.progress) hooks.progress({fraction, steps, force, disp, last, quantity});
+    if (hooks.progress)
+      hooks.progress({fraction, steps, progressFactor * force, disp, last, quantity});
   };
   auto checkpoint = [&] {
     history.flush();
@@ -622,8 +627,13 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                    {"force_factor", m.forceFactor()},
                    {"F_max_N", mbPeak},
                    {"displacement_at_peak_m", mbPeakDisp},
+                   {"fibre_radius_m", m.fibreRadius},
+                   {"embedded_length_m", m.embeddedLength},
                    {"embedded_area_m2", embedded},
                    {"IFSS_MPa", std::abs(mbPeak) / embedded / 1e6},
+                   {"fibre_stress_at_F_max_MPa",
+                    std::abs(mbPeak) / (kPi * m.fibreRadius * m.fibreRadius) / 1e6},
+                   {"fibre_breaks", m.fibreBreaks},
                    {"debonded_fraction_end", microbondDebonded(w)},
                    {"friction_plateau_N", nullptr}};
       if (std::isfinite(h.gatedMean)) microbond["friction_plateau_N"] = h.gatedMean;
@@ -676,9 +686,12 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       }
     }
   }
-  say.out("  steps: {}   wall time: {} (stepping {})   peak force: {:.4g} N at {}\n", st.step,
-          Progress::formatSeconds(wall), Progress::formatSeconds(st.steppingSeconds), st.peakForce,
-          formatLength(st.peakDisp));
+  // A symmetry model's loading wall carries the modelled part's force only;
+  // the whole specimen's is the microbond line above.
+  const bool partial = def.microbond.enabled && def.microbond.forceFactor() != 1;
+  say.out("  steps: {}   wall time: {} (stepping {})   peak force{}: {:.4g} N at {}\n", st.step,
+          Progress::formatSeconds(wall), Progress::formatSeconds(st.steppingSeconds),
+          partial ? " (the modelled part's)" : "", st.peakForce, formatLength(st.peakDisp));
   updateStrainEnergy(w);
   say.out("  quasi-static check: kinetic / strain energy at the end = {:.3g}\n",
           w.energy.strain > 0 ? w.energy.kinetic / w.energy.strain : 0.0);

@@ -276,6 +276,8 @@ std::string formatScenario(const ScenarioDef& s) {
     w.line("fibre_material", quote(mb.fibreMaterial));
     w.line("matrix_material", quote(mb.matrixMaterial));
     w.line("symmetry", quote(mb.symmetry));
+    w.line("symmetry_plane", quote(mb.symmetryPlane));
+    w.line("fibre_breaks", mb.fibreBreaks ? "true" : "false");
     if (mb.fibreSphereRadiusMin > 0) {
       w.line("fibre_sphere_radius_min", num(mb.fibreSphereRadiusMin), "m");
       w.line("fibre_sphere_radius_max", num(mb.fibreSphereRadiusMax), "m");

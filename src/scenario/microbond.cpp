@@ -69,7 +69,9 @@ void readMicrobond3(TableReader& top, const std::vector<std::string>& materials,
   q.real("fibre_modulus", m.fibreModulus, quantity::kPressure, positive);
   q.real("matrix_modulus", m.matrixModulus, quantity::kPressure, positive);
   q.real("matrix_poisson", m.matrixPoisson, quantity::kNumber, Bounds::range(-1, 0.5, true, true));
+  q.boolean("fibre_breaks", m.fibreBreaks);
   q.choice("symmetry", m.symmetry, {{"quarter", "quarter"}, {"full", "full"}});
+  q.choice("symmetry_plane", m.symmetryPlane, {{"roller", "roller"}, {"contact", "contact"}});
   if (m.dropletHeight <= m.fibreRadius)
     q.error(q.has("droplet_height") ? "droplet_height" : "fibre_radius",
             fmt::format("droplet_height ({} m) must exceed fibre_radius ({} m): the droplet "

@@ -256,6 +256,14 @@ struct MicrobondDef {
   Real pressureSampleFraction = 0.5;  ///< middle fraction of L_e where p_residual is measured
   /// The bulk elastic constants of the shear-lag reference curve (unit: Pa).
   Real fibreModulus = 60e9, matrixModulus = 2.8e9, matrixPoisson = 0.35;
+  /// false: the fibre-fibre bonds keep their stiffness but never break (the
+  /// test measures the interface; the fibre's stress at F_max is reported).
+  bool fibreBreaks = false;
+  /// Quarter model: "roller" holds the spheres that touch a symmetry plane
+  /// normal to it (their normal velocity and in-plane spins fixed at zero),
+  /// so that the plane carries tension as the mirrored part would;
+  /// "contact" leaves the frictionless walls alone (compression only).
+  std::string symmetryPlane = "roller";
   SourcePos at;  ///< [microbond]
 
   /// Whole-specimen forces over the modelled part's: 4 (quarter) or 1 (full).

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <variant>
 
 #include "setup/build_world3.h"
 #include "walls/wall_geometry3.h"
@@ -130,6 +131,21 @@ ScenarioDef expandMicrobond3(const ScenarioDef& given) {
   held.at = m.at;
   def.boundaries.insert(def.boundaries.begin(), held);
 
+  // An unbreakable fibre: its bonds' strengths become infinite (their
+  // stiffness stays). The packed fibre breaks at a fraction of a real glass
+  // fibre's strength (docs/virtual-tests.md), and a broken fibre ends the test.
+  if (!m.fibreBreaks)
+    for (BondDef& rule : def.bonds)
+      if (rule.groupA == fibre.name && rule.groupB == fibre.name)
+        std::visit(
+            [](auto& p) {
+              constexpr Real inf = std::numeric_limits<Real>::infinity();
+              if constexpr (requires { p.tensileStrength; }) p.tensileStrength = inf;
+              if constexpr (requires { p.shearStrength; }) p.shearStrength = inf;
+              if constexpr (requires { p.cohesion; }) p.cohesion = 0;
+            },
+            rule.params);
+
   if (quarter) {
     def.walls3.push_back(symmetryPlane(kMicrobondSymmetryY, {0, 1, 0}, m.at));
     def.walls3.push_back(symmetryPlane(kMicrobondSymmetryZ, {0, 0, 1}, m.at));
@@ -161,6 +177,32 @@ SpherePack packMicrobond3(const ScenarioDef& def, const SpherePackParams& drople
   pack.stats.removed = fibreStats.removed + rest.stats.removed;
   pack.stats.converged = fibreStats.converged && rest.stats.converged;
   return pack;
+}
+
+std::array<std::size_t, 2> holdSymmetryLayers(World3& w, const MicrobondDef& m) {
+  std::array<std::size_t, 2> held{0, 0};
+  if (m.symmetry != "quarter" || m.symmetryPlane != "roller") return held;
+  // A packed sphere that touches a plane sits within 0.2 % of its radius
+  // of it; the next layer is more than a radius farther.
+  constexpr Real kTouch = 1.05;
+  ParticleStore3& P = w.particles;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    if (P.pos[p].y < kTouch * P.radius[p]) {
+      P.fixity[p] |= kFixVy | kFixWx | kFixWz;
+      P.fixedVel[p].y = P.vel[p].y = 0;
+      P.fixedSpin[p].x = P.spin[p].x = 0;
+      P.fixedSpin[p].z = P.spin[p].z = 0;
+      ++held[0];
+    }
+    if (P.pos[p].z < kTouch * P.radius[p]) {
+      P.fixity[p] |= kFixVz | kFixWx | kFixWy;
+      P.fixedVel[p].z = P.vel[p].z = 0;
+      P.fixedSpin[p].x = P.spin[p].x = 0;
+      P.fixedSpin[p].y = P.spin[p].y = 0;
+      ++held[1];
+    }
+  }
+  return held;
 }
 
 std::vector<std::size_t> microbondBlades(const World3& w) {
@@ -246,6 +288,10 @@ std::vector<std::string> addMicrobondBlades3(World3& w, const ScenarioDef& def, 
   if (!problems.empty()) return problems;
   const std::vector<std::size_t> blades = microbondBlades(w);
   load.wall = static_cast<int>(blades.front());
+  if (const auto held = holdSymmetryLayers(w, m); held[0] + held[1] > 0)
+    notes.push_back(fmt::format(
+        "microbond: symmetry planes as rollers: {} spheres held normal to y = 0, {} to z = 0",
+        held[0], held[1]));
   load.speed = bd.velocity;
   notes.push_back(fmt::format(
       "microbond: {} model, {} vise, face angle {:.1f} deg, blade edge at x = {:.2f} um, "

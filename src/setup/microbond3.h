@@ -10,6 +10,7 @@
 // droplet along +x.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,15 @@ SpherePack packMicrobond3(const ScenarioDef& expanded, const SpherePackParams& d
 /// placed).
 std::vector<std::string> addMicrobondBlades3(World3& w, const ScenarioDef& def, Loading& load,
                                              std::vector<std::string>& notes);
+
+/// The quarter model's roller planes (microbond.symmetry_plane = "roller"):
+/// every sphere that touches the plane y = 0 (centre y < 1.05 x its radius) gets
+/// vy and the spins about x and z fixed at zero, every one that touches
+/// z = 0 vz and the spins about x and y: what mirror symmetry imposes on a
+/// sphere centred on the plane, so that the plane holds the normal motion
+/// both ways. Returns how many spheres each plane holds (y, z); nothing
+/// for the full model or "contact".
+std::array<std::size_t, 2> holdSymmetryLayers(World3& w, const MicrobondDef& m);
 
 /// Indices in `w.walls` of the blades (one for the quarter model, two for
 /// the full one), found by name.

@@ -32,6 +32,11 @@ def main():
     ifss = fmax / (math.pi * 2 * rf * le) / 1e6
     assert math.isfinite(m["IFSS_MPa"]) and m["IFSS_MPa"] > 0, m
     assert abs(m["IFSS_MPa"] / ifss - 1) < 1e-9, (m["IFSS_MPa"], ifss)
+    # The fibre's stress at F_max, F_max / (pi r_f^2); its bonds do not break
+    # (microbond.fibre_breaks defaults to false).
+    assert abs(m["fibre_stress_at_F_max_MPa"] / (fmax / (math.pi * rf * rf) / 1e6) - 1) < 1e-9, m
+    assert m["fibre_breaks"] is False, m
+    assert all(int(r["fibre_broken"]) == 0 for r in rows), "a fibre bond broke"
     # The first damage: an interface bond, or a matrix bond within 3 of the
     # droplet's largest sphere diameters (7 um) of a blade's edge.
     fd = m.get("first_damage")

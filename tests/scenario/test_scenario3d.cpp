@@ -226,6 +226,26 @@ TEST(Scenario3d, FormattedThreeDimensionalScenarioParsesToTheSameDef) {
   expectRoundTrip(parseGood("microbond3d.toml"));
 }
 
+// The 3D microbond's keys survive the resolved scenario a run writes (and
+// resumes from), the non-default choices included.
+TEST(Scenario3d, MicrobondKeysSurviveTheRoundTrip) {
+  const std::string file =
+      std::string(DEBOND_SCENARIO_TEST_DIR) + "/../runs/microbond3d-coarse.toml";
+  for (const std::vector<std::string>& sets :
+       {std::vector<std::string>{},
+        std::vector<std::string>{"microbond.fibre_breaks=true",
+                                 "microbond.symmetry_plane=\"contact\""}}) {
+    const ParseResult r = parseScenario(file, sets);
+    ASSERT_TRUE(r.errors.empty()) << allErrors(r);
+    EXPECT_EQ(r.scenario->microbond.fibreBreaks, !sets.empty());
+    EXPECT_EQ(r.scenario->microbond.symmetryPlane, sets.empty() ? "roller" : "contact");
+    expectRoundTrip(*r.scenario);
+  }
+  const ParseResult bad = parseScenario(file, {"microbond.symmetry_plane=\"mirror\""});
+  ASSERT_EQ(bad.errors.size(), 1u) << allErrors(bad);
+  EXPECT_EQ(bad.errors[0].key, "microbond.symmetry_plane");
+}
+
 TEST(Scenario3d, TiltedNormalsAndOtherKindsSurviveTheRoundTrip) {
   ScenarioDef s = parseGood("microbond3d.toml");
   // A normal normalised on reading is written as such and read back unchanged.

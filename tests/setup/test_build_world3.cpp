@@ -7,11 +7,13 @@
 // name the file, line and key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "scenario/parse.h"
 #include "setup/build_world3.h"
+#include "setup/microbond3.h"
 #include "world3_defs.h"
 
 namespace debond {
@@ -331,6 +333,28 @@ TEST(BuildWorld3, MicrobondFibrePackedOnItsOwnAndTheSeamBonded) {
     EXPECT_GE(P.pos[p].y, 0);
     EXPECT_GE(P.pos[p].z, 0);
   }
+  // Roller symmetry planes: a sphere that touches y = 0 (to the packer's
+  // tolerance: its centre within 1.05 radii) has vy and the spins
+  // about x and z fixed at zero, one that touches z = 0 vz and the spins
+  // about x and y; the others only what the held end fixes (vx, vy, vz).
+  std::size_t onY = 0, onZ = 0;
+  const std::uint8_t heldBits = kFixVx | kFixVy | kFixVz;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const bool y = P.pos[p].y < 1.05 * P.radius[p], z = P.pos[p].z < 1.05 * P.radius[p];
+    const bool held = (P.fixity[p] & kFixVx) != 0;
+    std::uint8_t want = (held ? heldBits : 0) | (y ? kFixVy | kFixWx | kFixWz : 0) |
+                        (z ? kFixVz | kFixWx | kFixWy : 0);
+    EXPECT_EQ(P.fixity[p], want) << p;
+    if (y) {
+      EXPECT_EQ(P.fixedVel[p].y, 0);
+    }
+    if (z) {
+      EXPECT_EQ(P.fixedSpin[p].x, 0);
+    }
+    onY += y, onZ += z;
+  }
+  EXPECT_GT(onY, 20u);
+  EXPECT_GT(onZ, 20u);
   // About seven fibre spheres across the diameter: far more fibre than matrix spheres.
   EXPECT_GT(fibre, 2 * matrix);
   EXPECT_GT(matrix, 50u);
@@ -338,9 +362,47 @@ TEST(BuildWorld3, MicrobondFibrePackedOnItsOwnAndTheSeamBonded) {
   const BuildResult3 narrow = build({"microbond.interface_gap_tolerance=0"});
   ASSERT_TRUE(narrow.errors.empty()) << allErrors(narrow);
   EXPECT_GT(bondsOfKind(w, "interface"), 3 * bondsOfKind(narrow.world, "interface"));
+  // With frictionless contact planes only the held end is fixed.
+  const BuildResult3 contact = build({"microbond.symmetry_plane=\"contact\""});
+  ASSERT_TRUE(contact.errors.empty()) << allErrors(contact);
+  for (std::size_t p = 0; p < contact.world.particles.size(); ++p) {
+    const std::uint8_t f = contact.world.particles.fixity[p];
+    EXPECT_TRUE(f == 0 || f == heldBits) << p << " " << int(f);
+  }
   // The matrix and fibre bonds are the same: only fibre-matrix pairs take the wider gap.
   EXPECT_EQ(bondsOfKind(w, "matrix"), bondsOfKind(narrow.world, "matrix"));
   EXPECT_EQ(bondsOfKind(w, "fibre"), bondsOfKind(narrow.world, "fibre"));
+}
+
+// The fibre's bonds are unbreakable unless the scenario says
+// microbond.fibre_breaks = true: the fibre-fibre rule's strengths become
+// infinite and its stiffness is untouched; the other rules keep theirs.
+TEST(BuildWorld3, MicrobondFibreBondsUnbreakableUnlessAsked) {
+  const std::string file = std::string(DEBOND_RUNS_TEST_DIR) + "/microbond3d-coarse.toml";
+  auto ruleOf = [&](const std::vector<std::string>& overrides, const std::string& groups) {
+    const ParseResult parsed = parseScenario(file, overrides);
+    EXPECT_TRUE(parsed.scenario.has_value());
+    const ScenarioDef def = expandMicrobond3(*parsed.scenario);
+    for (const BondDef& rule : def.bonds)
+      if (rule.groupA + "-" + rule.groupB == groups) return rule;
+    ADD_FAILURE() << "no " << groups << " rule";
+    return BondDef{};
+  };
+  const BondDef givenRule = ruleOf({"microbond.fibre_breaks=true"}, "fibre-fibre");
+  const BondDef heldRule = ruleOf({}, "fibre-fibre");
+  ASSERT_TRUE(std::holds_alternative<ParallelBond::Params>(givenRule.params));
+  ASSERT_TRUE(std::holds_alternative<ParallelBond::Params>(heldRule.params));
+  const auto& given = std::get<ParallelBond::Params>(givenRule.params);
+  const auto& held = std::get<ParallelBond::Params>(heldRule.params);
+  EXPECT_DOUBLE_EQ(given.tensileStrength, 2e9);
+  EXPECT_DOUBLE_EQ(given.shearStrength, 2e9);
+  EXPECT_TRUE(std::isinf(held.tensileStrength) && held.tensileStrength > 0);
+  EXPECT_TRUE(std::isinf(held.shearStrength) && held.shearStrength > 0);
+  EXPECT_EQ(held.modulus, given.modulus);
+  EXPECT_EQ(held.stiffnessRatio, given.stiffnessRatio);
+  // The matrix and interface rules are the same either way.
+  for (const char* other : {"matrix-matrix", "fibre-matrix"})
+    EXPECT_TRUE(ruleOf({}, other) == ruleOf({"microbond.fibre_breaks=true"}, other)) << other;
 }
 
 }  // namespace
