@@ -9,14 +9,18 @@
 #                      (its slope is the IFSS a constant strength would give);
 #   ifss_vs_length.png apparent IFSS = F_max / (pi d_f L_e) against L_e;
 #   force_curves.png   the force-displacement curves of all runs on one plot;
-# and prints one table line per run. The summary keys and history columns are
-# options (defaults: the names the debond runs write); a key is looked up in
-# the summary's "results" object, then at its top level. Meant to be re-run
-# and edited by hand. Run it with /usr/bin/python3: the python3 on PATH may
-# be a pyenv without matplotlib.
+# and prints one table line per run. The defaults read what a debond 3D
+# microbond run writes (summary.json "results" -> "microbond": F_max_N,
+# IFSS_MPa, embedded_length_m, fibre_radius_m; history.csv: blade_disp_m,
+# blade_force_x_N, already whole-specimen forces); the keys and columns are
+# options, and a key is looked up in "results" -> "microbond", "results",
+# then the top level. Meant to be re-run and edited by hand. Run it with
+# /usr/bin/python3: the python3 on PATH may be a pyenv without matplotlib.
 #
-# Example:
+# Examples:
 #   microbond3d_plots.py runs/le-60 runs/le-120 runs/le-180 --out-dir plots
+#   microbond3d_plots.py runs/study runs/study/le-60 ...  (as a study's `post`
+#       script: the first folder, a study's, holds summary.csv and gets the plots)
 #
 # Exit 0: plots written; 2: a run folder, file, key or column is missing or
 # unreadable (the message names the file and the key).
@@ -39,10 +43,13 @@ def fail(message):
 
 
 def lookup(summary, keys):
-    """The first of `keys` found in summary["results"] or the summary itself, with its key."""
+    """The first of `keys` found in summary["results"]["microbond"], summary["results"] or the
+    summary itself, with its key."""
     results = summary.get("results", {})
+    results = results if isinstance(results, dict) else {}
+    microbond = results.get("microbond", {})
     for key in keys:
-        for where in (results, summary):
+        for where in (microbond, results, summary):
             if isinstance(where, dict) and key in where and where[key] is not None:
                 return float(where[key]), key
     return None, None
@@ -64,7 +71,12 @@ def read_summary(run, args):
     if length is None:
         fail(f"{path}: no key '{args.length_key}'")
     length_m = length * args.length_unit
-    area = math.pi * args.fibre_diameter_um * 1e-6 * length_m
+    diameter_m = args.fibre_diameter_um * 1e-6
+    if args.fibre_radius_key:
+        radius, _ = lookup(summary, [args.fibre_radius_key])
+        if radius is not None and radius > 0:
+            diameter_m = 2 * radius
+    area = math.pi * diameter_m * length_m
     ifss, key = lookup(summary, [args.ifss_key])
     if ifss is None:  # from its definition
         ifss = abs(force) / area * 1e-6
@@ -101,22 +113,29 @@ def read_curve(run, args):
 
 def parse_args(argv):
     p = argparse.ArgumentParser(description="Plots of the 3D microbond embedded-length study.")
-    p.add_argument("runs", nargs="+", help="run folders (summary.json, history.csv)")
-    p.add_argument("--out-dir", default=".", help="folder for the three PNG files")
+    p.add_argument("runs", nargs="+",
+                   help="run folders (summary.json, history.csv); a first folder that is a "
+                        "study's (summary.csv, no summary.json) is where the plots go")
+    p.add_argument("--out-dir", default=None,
+                   help="folder for the three PNG files (default: the study folder, else .)")
     p.add_argument("--force-key", default="F_max_N", help="summary key of the peak force (N)")
     p.add_argument("--force-fallback", action="append", default=["peak_force_N"],
                    help="keys tried when --force-key is missing")
-    p.add_argument("--ifss-key", default="ifss_MPa",
+    p.add_argument("--ifss-key", default="IFSS_MPa",
                    help="summary key of the apparent IFSS; missing: F_max / (pi d_f L_e)")
     p.add_argument("--ifss-unit", type=float, default=1e6,
                    help="Pa per unit of --ifss-key (1e6 for MPa, 1 for Pa)")
-    p.add_argument("--length-key", default="embedded_length_um",
+    p.add_argument("--length-key", default="embedded_length_m",
                    help="summary key of the embedded length L_e")
-    p.add_argument("--length-unit", type=float, default=1e-6,
-                   help="metres per unit of --length-key (1e-6 for um, 1 for m)")
-    p.add_argument("--fibre-diameter-um", type=float, default=28.34, help="d_f (um)")
-    p.add_argument("--x-column", default="disp_m", help="history column of the displacement")
-    p.add_argument("--y-column", default="force_N", help="history column of the force")
+    p.add_argument("--length-unit", type=float, default=1,
+                   help="metres per unit of --length-key (1 for m, 1e-6 for um)")
+    p.add_argument("--fibre-radius-key", default="fibre_radius_m",
+                   help="summary key of r_f in metres (missing: --fibre-diameter-um)")
+    p.add_argument("--fibre-diameter-um", type=float, default=28.34,
+                   help="d_f (um) where the summary has no fibre radius")
+    p.add_argument("--x-column", default="blade_disp_m",
+                   help="history column of the displacement")
+    p.add_argument("--y-column", default="blade_force_x_N", help="history column of the force")
     p.add_argument("--x-scale", type=float, default=1e6, help="factor on x (1e6: m to um)")
     p.add_argument("--y-scale", type=float, default=1, help="factor on the force column")
     p.add_argument("--force-factor", type=float, default=1,
@@ -129,6 +148,16 @@ def parse_args(argv):
 
 def main(argv):
     args = parse_args(argv)
+    first = args.runs[0]
+    if (os.path.isfile(os.path.join(first, "summary.csv"))
+            and not os.path.exists(os.path.join(first, "summary.json"))):
+        args.runs = args.runs[1:]
+        if args.out_dir is None:
+            args.out_dir = first
+        if not args.runs:
+            fail(f"{first}: a study folder, but no run folders follow it")
+    if args.out_dir is None:
+        args.out_dir = "."
     for run in args.runs:
         if not os.path.isdir(run):
             fail(f"{run}: not a run folder")

@@ -25,6 +25,20 @@ python3 "$root/tests/runs/microbond3d_check.py" "$tmp/r" || fail "3D microbond p
 for f in shear-profile-elastic.csv stage3-end-interface.png stage3-end-shear.csv; do
   [ -f "$tmp/r/$f" ] || fail "the 3D microbond run wrote no $f"
 done
+# The study plots read the run as it is written: one table line whose IFSS is
+# F_max / (pi d_f L_e) from the run's own summary.
+if /usr/bin/python3 -c 'import matplotlib' 2> /dev/null; then
+  /usr/bin/python3 "$root/scripts/microbond3d_plots.py" "$tmp/r" --out-dir "$tmp/plots" \
+    > "$tmp/plots.out" 2>&1 || { cat "$tmp/plots.out"; fail "microbond3d_plots.py on the run"; }
+  /usr/bin/python3 - "$tmp/r/summary.json" "$tmp/plots.out" <<'PY' || fail "microbond3d_plots.py table"
+import json, math, sys
+m = json.load(open(sys.argv[1]))["results"]["microbond"]
+row = open(sys.argv[2]).read().split("\n")[1].split(",")
+ifss = abs(m["F_max_N"]) / (math.pi * 2 * m["fibre_radius_m"] * m["embedded_length_m"]) / 1e6
+assert abs(float(row[1]) - 80) < 1e-9, row
+assert abs(float(row[4]) - ifss) < 1e-5 * ifss and abs(ifss - m["IFSS_MPa"]) < 1e-9 * ifss, row
+PY
+fi
 # With [thermal] (cooling from cure, the epoxy shrinking onto the glass) the
 # run measures the radial pressure on the fibre before loading, compressive,
 # and writes mu_i p pi d_f L_e beside it (mu_i the glass/epoxy contact's
