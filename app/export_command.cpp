@@ -69,6 +69,15 @@ int exportCommand(const ExportOptions& opt) {
   }
   World w;
   if (const std::string err = loadWorld(source, w); !err.empty()) {
+    World3 sphereWorld;
+    if (loadWorld(source, sphereWorld).empty()) {
+      fmt::print(stderr,
+                 "debond: {} is a 3D (sphere) run: export writes disc worlds only; a 3D run's "
+                 "spheres and bonds are in its VTU files (output.vtu_every, docs/virtual-tests.md "
+                 "section 7)\n",
+                 source.string());
+      return 2;
+    }
     fmt::print(stderr, "debond: {}\n", err);
     return 2;
   }

@@ -19,7 +19,8 @@
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"debond: discrete element fracture of fibre composites (2D)"};
+  CLI::App app{
+      "debond: discrete element fracture of fibre composites, discs (2D) and spheres (3D)"};
   app.require_subcommand(1);
   int threads = 0;
   app.add_option("--threads", threads, "OpenMP threads (default: 1, or OMP_NUM_THREADS)");

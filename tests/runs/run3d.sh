@@ -30,6 +30,12 @@ tail -1 "$tmp/c/history.csv" | awk -F, '{ if ($3 < 2e-8 || $3 > 2.01e-8 || $7 > 
 "$debond" info "$tmp/c/final.dbw" > "$tmp/info.json" || fail "debond info final.dbw"
 grep -q '"dimension": 3' "$tmp/info.json" || fail "info: not dimension 3"
 grep -q '"particles": ' "$tmp/info.json" || fail "info: no particle count"
+# export names what it cannot do with a sphere world (exit 2, nothing written).
+"$debond" export "$tmp/c" --format csv -o "$tmp/ex" > /dev/null 2> "$tmp/ex.err"; rc=$?
+[ $rc -eq 2 ] || fail "export of a 3D run: exit $rc"
+grep -q "is a 3D (sphere) run: export writes disc worlds only" "$tmp/ex.err" ||
+  fail "export of a 3D run: $(cat "$tmp/ex.err")"
+[ ! -e "$tmp/ex" ] || fail "export of a 3D run wrote $(ls "$tmp/ex")"
 
 # Kill and resume, against a straight run.
 set_t=(--set stop.displacement=6e-7 --set output.checkpoint_every=2000 --set output.record_every=10)
