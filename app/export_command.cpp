@@ -4,7 +4,8 @@
 // `debond export RUN_DIR --format csv|lammps [-o OUT_DIR]`: the run's latest
 // state (checkpoint.dbw while a run is stopped part way, final.dbw once it has
 // finished, else specimen.dbw, the specimen before loading) as particles.csv
-// and bonds.csv, or as the LAMMPS data file specimen.data (docs/exchange.md). An existing file is
+// and bonds.csv (a sphere world's with z and the vector velocity and spin),
+// or as the LAMMPS data file specimen.data (discs only; docs/exchange.md). An existing file is
 // never overwritten: each file is written whole under a temporary name and then linked to its name,
 // which fails if the name exists.
 #include <fmt/format.h>
@@ -54,6 +55,57 @@ bool writeNew(const fs::path& path, const std::string& content) {
       fmt::format("cannot create '{}': {}", path.string(), std::strerror(err)));
 }
 
+bool unsafeNames(const std::string& source, const std::vector<std::string>& groups,
+                 const std::vector<std::string>& kinds) {
+  for (const auto* names : {&groups, &kinds})
+    for (const std::string& n : *names)
+      if (unsafeName(n)) {
+        fmt::print(stderr,
+                   "debond: {}: the name '{}' cannot be written to a CSV field (a comma, quote, "
+                   "line break, leading '#' or surrounding blanks)\n",
+                   source, n);
+        return true;
+      }
+  return false;
+}
+
+/// particles.csv and bonds.csv of a sphere world (docs/exchange.md, "3D runs").
+int exportSpheres(const ExportOptions& opt, const fs::path& dir, const fs::path& source,
+                  const World3& w, Real densityScale) {
+  if (opt.format != "csv") {
+    fmt::print(stderr,
+               "debond: {} is a 3D (sphere) run: export writes it as CSV only (--format csv); "
+               "a LAMMPS data file is written for disc worlds\n",
+               source.string());
+    return 2;
+  }
+  if (unsafeNames(source.string(), w.groupNames, w.bondKindNames)) return 2;
+  const SpecimenRows3 rows = specimenRows(w, densityScale);
+  const fs::path out = opt.outDir.empty() ? dir : fs::path(opt.outDir);
+  const fs::path particles = out / "particles.csv", bonds = out / "bonds.csv";
+  for (const fs::path& p : {particles, bonds})
+    if (taken(p)) {
+      fmt::print(stderr,
+                 "debond: {} exists; export never overwrites a file: remove it or name another "
+                 "folder with -o\n",
+                 p.string());
+      return 2;
+    }
+  fs::create_directories(out);
+  if (!writeNew(particles, formatParticlesCsv3(rows.particles)) ||
+      !writeNew(bonds, formatBondsCsv(rows.bonds))) {
+    fmt::print(stderr,
+               "debond: a file appeared in {} while exporting; export never overwrites a "
+               "file\n",
+               out.string());
+    return 2;
+  }
+  fmt::print("exported {} spheres and {} bonds from {} (step {}, t = {:g} s) to {} and {}\n",
+             rows.particles.size(), rows.bonds.size(), source.string(), w.stepCount, w.time,
+             particles.string(), bonds.string());
+  return 0;
+}
+
 }  // namespace
 
 int exportCommand(const ExportOptions& opt) {
@@ -68,18 +120,14 @@ int exportCommand(const ExportOptions& opt) {
     return 2;
   }
   World w;
+  World3 sphereWorld;
+  bool threeD = false;
   if (const std::string err = loadWorld(source, w); !err.empty()) {
-    World3 sphereWorld;
-    if (loadWorld(source, sphereWorld).empty()) {
-      fmt::print(stderr,
-                 "debond: {} is a 3D (sphere) run: export writes disc worlds only; a 3D run's "
-                 "spheres and bonds are in its VTU files (output.vtu_every, docs/virtual-tests.md "
-                 "section 7)\n",
-                 source.string());
+    if (!loadWorld(source, sphereWorld).empty()) {
+      fmt::print(stderr, "debond: {}\n", err);
       return 2;
     }
-    fmt::print(stderr, "debond: {}\n", err);
-    return 2;
+    threeD = true;
   }
   // The masses of a run carry its density scaling; the exported densities
   // are the materials' (the run's resolved scenario says the scale).
@@ -94,16 +142,9 @@ int exportCommand(const ExportOptions& opt) {
                  "include any density scaling of the run\n",
                  (dir / "scenario.toml").string());
   }
+  if (threeD) return exportSpheres(opt, dir, source, sphereWorld, densityScale);
   const SpecimenRows rows = specimenRows(w, densityScale);
-  for (const auto* names : {&w.groupNames, &w.bondKindNames})
-    for (const std::string& n : *names)
-      if (unsafeName(n)) {
-        fmt::print(stderr,
-                   "debond: {}: the name '{}' cannot be written to a CSV field (a comma, quote, "
-                   "line break, leading '#' or surrounding blanks)\n",
-                   source.string(), n);
-        return 2;
-      }
+  if (unsafeNames(source.string(), w.groupNames, w.bondKindNames)) return 2;
   for (const auto* names : {&w.groupNames, &w.bondKindNames})
     for (const std::string& n : *names)
       if (opt.format == "lammps" && (n.find_first_of(" \t") != std::string::npos ||

@@ -10,24 +10,13 @@
 
 namespace debond {
 
-SpecimenRows specimenRows(const World& w, Real densityScale) {
-  SpecimenRows out;
-  const ParticleStore& P = w.particles;
-  out.particles.reserve(P.size());
-  for (std::uint32_t t = 0; t < P.tagToIndex.size(); ++t) {
-    const std::uint32_t p = P.indexOf(t);
-    CsvParticle row;
-    row.pos = P.pos[p];
-    row.radius = P.radius[p];
-    row.group = w.groupNames.at(std::size_t(P.group[p]));
-    row.tag = t;
-    row.vel = P.vel[p];
-    row.spin = P.spin[p];
-    // The disc's density from its mass: rho = m / (pi r^2 t), unscaled.
-    row.density =
-        P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness) / densityScale;
-    out.particles.push_back(std::move(row));
-  }
+namespace {
+
+/// Every bond of `w`: its particles' tags, kind label, model, state and (2D)
+/// coefficients.
+template <class W>
+std::vector<CsvBond> bondRows(const W& w) {
+  std::vector<CsvBond> out;
   forEachStore(w.bonds, [&](const auto& store) {
     using M = typename std::decay_t<decltype(store)>::Model;
     for (std::size_t b = 0; b < store.size(); ++b) {
@@ -48,9 +37,54 @@ SpecimenRows specimenRows(const World& w, Real densityScale) {
           row.state = "broken";
           break;
       }
-      out.bonds.push_back(std::move(row));
+      out.push_back(std::move(row));
     }
   });
+  return out;
+}
+
+}  // namespace
+
+SpecimenRows specimenRows(const World& w, Real densityScale) {
+  SpecimenRows out;
+  const ParticleStore& P = w.particles;
+  out.particles.reserve(P.size());
+  for (std::uint32_t t = 0; t < P.tagToIndex.size(); ++t) {
+    const std::uint32_t p = P.indexOf(t);
+    CsvParticle row;
+    row.pos = P.pos[p];
+    row.radius = P.radius[p];
+    row.group = w.groupNames.at(std::size_t(P.group[p]));
+    row.tag = t;
+    row.vel = P.vel[p];
+    row.spin = P.spin[p];
+    // The disc's density from its mass: rho = m / (pi r^2 t), unscaled.
+    row.density =
+        P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness) / densityScale;
+    out.particles.push_back(std::move(row));
+  }
+  out.bonds = bondRows(w);
+  return out;
+}
+
+SpecimenRows3 specimenRows(const World3& w, Real densityScale) {
+  SpecimenRows3 out;
+  const ParticleStore3& P = w.particles;
+  out.particles.reserve(P.size());
+  for (std::uint32_t t = 0; t < P.tagToIndex.size(); ++t) {
+    const std::uint32_t p = P.indexOf(t);
+    CsvParticle3 row;
+    row.pos = P.pos[p];
+    row.radius = P.radius[p];
+    row.group = w.groupNames.at(std::size_t(P.group[p]));
+    row.tag = t;
+    row.vel = P.vel[p];
+    row.spin = P.spin[p];
+    const Real r = P.radius[p];
+    row.density = P.mass[p] / (4 * kPi / 3 * r * r * r) / densityScale;
+    out.particles.push_back(std::move(row));
+  }
+  out.bonds = bondRows(w);
   return out;
 }
 

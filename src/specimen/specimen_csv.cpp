@@ -505,6 +505,17 @@ std::string formatParticlesCsv(std::span<const CsvParticle> rows) {
   return out;
 }
 
+std::string formatParticlesCsv3(std::span<const CsvParticle3> rows) {
+  std::string out = "x,y,z,radius,group,tag,vx,vy,vz,wx,wy,wz,density\n";
+  for (const CsvParticle3& p : rows)
+    out += fmt::format(
+        "{:.17g},{:.17g},{:.17g},{:.17g},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+        "{:.17g}\n",
+        p.pos.x, p.pos.y, p.pos.z, p.radius, p.group, p.tag, p.vel.x, p.vel.y, p.vel.z, p.spin.x,
+        p.spin.y, p.spin.z, p.density);
+  return out;
+}
+
 std::string formatBondsCsv(std::span<const CsvBond> rows) {
   std::string out = "tag_i,tag_j,kind,model,state";
   for (const char* name : kBondColumnNames) out += fmt::format(",{}", name);

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/vec2.h"
+#include "core/vec3.h"
 
 namespace debond {
 
@@ -44,6 +45,18 @@ struct CsvParticle {
   /// The disc density a file gives (unit: kg/m^3; LAMMPS data files), 0 = none.
   Real density = 0;
   int line = 0;  ///< line of the file it came from (1 = the header)
+};
+
+/// One sphere row of a 3D export (SI units: m, m/s, rad/s): what
+/// `debond export` writes for a sphere world (docs/exchange.md, "3D runs").
+struct CsvParticle3 {
+  Vec3 pos;
+  Real radius = 0;
+  std::string group;
+  std::uint32_t tag = 0;
+  Vec3 vel;
+  Vec3 spin;
+  Real density = 0;  ///< the sphere's density (unit: kg/m^3), without density scaling
 };
 
 /// The optional per-bond coefficients of a bond list, in force units
@@ -168,5 +181,7 @@ CsvBonds readBondsCsv(const std::filesystem::path& path, const CsvParticles& par
 /// every real with 17 significant digits (read back exactly).
 std::string formatParticlesCsv(std::span<const CsvParticle> rows);
 std::string formatBondsCsv(std::span<const CsvBond> rows);
+/// The sphere list of a 3D export: x,y,z,radius,group,tag,vx,vy,vz,wx,wy,wz,density.
+std::string formatParticlesCsv3(std::span<const CsvParticle3> rows);
 
 }  // namespace debond

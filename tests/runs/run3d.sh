@@ -30,12 +30,28 @@ tail -1 "$tmp/c/history.csv" | awk -F, '{ if ($3 < 2e-8 || $3 > 2.01e-8 || $7 > 
 "$debond" info "$tmp/c/final.dbw" > "$tmp/info.json" || fail "debond info final.dbw"
 grep -q '"dimension": 3' "$tmp/info.json" || fail "info: not dimension 3"
 grep -q '"particles": ' "$tmp/info.json" || fail "info: no particle count"
-# export names what it cannot do with a sphere world (exit 2, nothing written).
-"$debond" export "$tmp/c" --format csv -o "$tmp/ex" > /dev/null 2> "$tmp/ex.err"; rc=$?
-[ $rc -eq 2 ] || fail "export of a 3D run: exit $rc"
-grep -q "is a 3D (sphere) run: export writes disc worlds only" "$tmp/ex.err" ||
-  fail "export of a 3D run: $(cat "$tmp/ex.err")"
-[ ! -e "$tmp/ex" ] || fail "export of a 3D run wrote $(ls "$tmp/ex")"
+# export writes a sphere world as CSV: one row per sphere with z and the
+# vector velocity and spin, the resolved scenario's density (no scaling);
+# a LAMMPS data file is refused (exit 2, nothing written).
+"$debond" export "$tmp/c" --format lammps -o "$tmp/exl" > /dev/null 2> "$tmp/ex.err"; rc=$?
+[ $rc -eq 2 ] || fail "LAMMPS export of a 3D run: exit $rc"
+grep -q "is a 3D (sphere) run: export writes it as CSV only" "$tmp/ex.err" ||
+  fail "LAMMPS export of a 3D run: $(cat "$tmp/ex.err")"
+[ ! -e "$tmp/exl" ] || fail "LAMMPS export of a 3D run wrote $(ls "$tmp/exl")"
+"$debond" export "$tmp/c" --format csv -o "$tmp/ex" > "$tmp/ex.out" 2>&1 || { cat "$tmp/ex.out"; fail "CSV export of a 3D run"; }
+[ "$(head -1 "$tmp/ex/particles.csv")" = "x,y,z,radius,group,tag,vx,vy,vz,wx,wy,wz,density" ] ||
+  fail "3D particles.csv header: $(head -1 "$tmp/ex/particles.csv")"
+n=$(grep -o '"particles": [0-9]*' "$tmp/info.json" | head -1 | grep -o '[0-9]*$')
+[ "$(($(wc -l < "$tmp/ex/particles.csv") - 1))" = "$n" ] || fail "3D particles.csv rows against $n spheres"
+python3 - "$tmp/ex/particles.csv" "$tmp/c/scenario.toml" <<'PY' || fail "3D particles.csv density"
+import sys, re
+rows = [l.split(",") for l in open(sys.argv[1]).read().split("\n")[1:] if l]
+dens = set(round(float(r[12]), 6) for r in rows)
+text = open(sys.argv[2]).read()
+want = set(round(float(v), 6) for v in re.findall(r"^density = ([0-9.e+-]+)", text, re.M))
+assert dens <= want and dens, (dens, want)
+PY
+"$debond" export "$tmp/c" --format csv -o "$tmp/ex" > /dev/null 2>&1 && fail "a second 3D export overwrote the files"
 
 # Kill and resume, against a straight run.
 set_t=(--set stop.displacement=6e-7 --set output.checkpoint_every=2000 --set output.record_every=10)
