@@ -117,7 +117,8 @@ const auto& callbackOf(const RunHooks& hooks, const World3&) { return hooks.call
 
 /// The extra history columns of a 3D microbond (none otherwise).
 const std::vector<std::string> kMicrobondColumns = {"blade_disp_m", "blade_force_x_N",
-                                                    "held_reaction_x_N", "debonded_fraction"};
+                                                    "held_reaction_x_N", "debonded_fraction",
+                                                    "interface_pressure_MPa"};
 
 /// The whole specimen's x-force of the blades on it (unit: N): the modelled
 /// part's times the symmetry factor.
@@ -162,6 +163,23 @@ void writeMicrobondInterface(const World3& w, const ScenarioDef& def, const fs::
                         title, o);
   writeShearProfileCsv(dir / (file + "-shear.csv"),
                        shearProfile(bonds, microbondProfileOptions(def)));
+}
+
+/// The radial pressure of the droplet on the fibre (unit: Pa, > 0
+/// compressive) over the x-range [-L_e f / 2, L_e f / 2], scaled from the
+/// model's angle to the whole circumference; 0 without the two groups.
+Real microbondInterfacePressure(const World3& w, const MicrobondDef& m, Real fraction) {
+  std::int32_t fibre = -1, matrix = -1;
+  for (std::int32_t g = 0; g < w.groupCount(); ++g) {
+    if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
+    if (w.groupNames[std::size_t(g)] == "matrix") matrix = g;
+  }
+  if (fibre < 0 || matrix < 0) return 0;
+  const Real half = 0.5 * fraction * m.embeddedLength;
+  const RadialPressure rp =
+      radialInterfacePressure(w, fibre, matrix, {0, 0, 0}, {1, 0, 0}, -half, half, m.fibreRadius);
+  // radialInterfacePressure divides by the whole circumference 2 pi a.
+  return rp.pressure / (m.symmetry == "quarter" ? 0.25 : 1);
 }
 
 /// The radial interface pressure of the thermal stage, kept in the run
@@ -212,6 +230,7 @@ std::vector<double> runRow(World3& w, const ScenarioDef& def, const Loading& loa
     row.push_back(microbondBladeForce(w, def));
     row.push_back(microbondHeldReaction(w, def, load));
     row.push_back(microbondDebonded(w));
+    row.push_back(microbondInterfacePressure(w, def.microbond, 1) / 1e6);
   }
   return row;
 }
@@ -635,6 +654,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                     std::abs(mbPeak) / (kPi * m.fibreRadius * m.fibreRadius) / 1e6},
                    {"fibre_breaks", m.fibreBreaks},
                    {"debonded_fraction_end", microbondDebonded(w)},
+                   {"interface_pressure_end_MPa", microbondInterfacePressure(w, m, 1) / 1e6},
                    {"friction_plateau_N", nullptr}};
       if (std::isfinite(h.gatedMean)) microbond["friction_plateau_N"] = h.gatedMean;
       if (firstDamage.seen && !firstDamage.kinds.empty())

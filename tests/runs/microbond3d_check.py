@@ -37,6 +37,11 @@ def main():
     assert abs(m["fibre_stress_at_F_max_MPa"] / (fmax / (math.pi * rf * rf) / 1e6) - 1) < 1e-9, m
     assert m["fibre_breaks"] is False, m
     assert all(int(r["fibre_broken"]) == 0 for r in rows), "a fibre bond broke"
+    # The radial interface pressure column: finite in every row, and the
+    # summary's end value is the last row's.
+    pr = [float(r["interface_pressure_MPa"]) for r in rows]
+    assert all(math.isfinite(x) for x in pr), "interface_pressure_MPa not finite"
+    assert abs(m["interface_pressure_end_MPa"] - pr[-1]) <= 1e-9 * max(1.0, abs(pr[-1])), (m, pr[-1])
     # The first damage: an interface bond, or a matrix bond within 3 of the
     # droplet's largest sphere diameters (7 um) of a blade's edge.
     fd = m.get("first_damage")
