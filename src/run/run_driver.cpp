@@ -653,6 +653,9 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                    {"fibre_stress_at_F_max_MPa",
                     std::abs(mbPeak) / (kPi * m.fibreRadius * m.fibreRadius) / 1e6},
                    {"fibre_breaks", m.fibreBreaks},
+                   {"interface_area", m.interfaceArea},
+                   {"interface_bonds", interfaceCoverage(w, m).bonds},
+                   {"interface_bond_area_fraction", interfaceCoverage(w, m).fraction},
                    {"debonded_fraction_end", microbondDebonded(w)},
                    {"interface_pressure_end_MPa", microbondInterfacePressure(w, m, 1) / 1e6},
                    {"friction_plateau_N", nullptr}};

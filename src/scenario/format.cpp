@@ -277,6 +277,7 @@ std::string formatScenario(const ScenarioDef& s) {
     w.line("matrix_material", quote(mb.matrixMaterial));
     w.line("symmetry", quote(mb.symmetry));
     w.line("symmetry_plane", quote(mb.symmetryPlane));
+    w.line("interface_area", quote(mb.interfaceArea));
     w.line("fibre_breaks", mb.fibreBreaks ? "true" : "false");
     if (mb.fibreSphereRadiusMin > 0) {
       w.line("fibre_sphere_radius_min", num(mb.fibreSphereRadiusMin), "m");

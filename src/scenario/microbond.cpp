@@ -72,6 +72,7 @@ void readMicrobond3(TableReader& top, const std::vector<std::string>& materials,
   q.boolean("fibre_breaks", m.fibreBreaks);
   q.choice("symmetry", m.symmetry, {{"quarter", "quarter"}, {"full", "full"}});
   q.choice("symmetry_plane", m.symmetryPlane, {{"roller", "roller"}, {"contact", "contact"}});
+  q.choice("interface_area", m.interfaceArea, {{"bonds", "bonds"}, {"matched", "matched"}});
   if (m.dropletHeight <= m.fibreRadius)
     q.error(q.has("droplet_height") ? "droplet_height" : "fibre_radius",
             fmt::format("droplet_height ({} m) must exceed fibre_radius ({} m): the droplet "

@@ -264,6 +264,12 @@ struct MicrobondDef {
   /// so that the plane carries tension as the mirrored part would;
   /// "contact" leaves the frictionless walls alone (compression only).
   std::string symmetryPlane = "roller";
+  /// "bonds": each interface bond has the area its law derives (pi R_m^2 of
+  /// a softening bond), so the bonds cover only part of the interface;
+  /// "matched": the interface bonds' stiffnesses, strengths and areas are
+  /// scaled by one factor so that their areas add up to the interface's,
+  /// pi d_f L_e (a quarter of it in the quarter model).
+  std::string interfaceArea = "bonds";
   SourcePos at;  ///< [microbond]
 
   /// Whole-specimen forces over the modelled part's: 4 (quarter) or 1 (full).

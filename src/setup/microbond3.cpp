@@ -205,6 +205,64 @@ std::array<std::size_t, 2> holdSymmetryLayers(World3& w, const MicrobondDef& m) 
   return held;
 }
 
+namespace {
+
+/// Visits the fibre-matrix bonds' coefficients of every store.
+template <class W, class F>
+void forEachInterfaceBond(W& w, F&& f) {
+  std::int32_t fibre = -1;
+  for (std::int32_t g = 0; g < w.groupCount(); ++g)
+    if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
+  const auto& P = w.particles;
+  forEachStore(w.bonds, [&](auto& store) {
+    for (std::size_t b = 0; b < store.size(); ++b)
+      if ((P.group[store.i[b]] == fibre) != (P.group[store.j[b]] == fibre)) f(store.coeffs[b]);
+  });
+}
+
+Real interfaceArea(const MicrobondDef& m) {
+  return (m.symmetry == "quarter" ? 0.25 : 1) * kPi * 2 * m.fibreRadius * m.embeddedLength;
+}
+
+}  // namespace
+
+InterfaceCoverage interfaceCoverage(const World3& w, const MicrobondDef& m) {
+  InterfaceCoverage c;
+  Real area = 0;
+  forEachInterfaceBond(w, [&](const auto& k) {
+    ++c.bonds;
+    if constexpr (requires { k.area; }) area += k.area;
+  });
+  c.fraction = area / interfaceArea(m);
+  return c;
+}
+
+InterfaceCoverage matchInterfaceArea(World3& w, const MicrobondDef& m, std::string& error) {
+  const InterfaceCoverage before = interfaceCoverage(w, m);
+  if (before.bonds == 0) return before;
+  if (!(before.fraction > 0)) {
+    error =
+        "microbond.interface_area = \"matched\" needs an interface bond law with an area "
+        "(softening_bond)";
+    return before;
+  }
+  const Real s = 1 / before.fraction;
+  forEachInterfaceBond(w, [&](auto& k) {
+    if constexpr (requires {
+                    k.area;
+                    k.fnc;
+                    k.fsc;
+                  }) {
+      k.kn *= s;
+      k.ks *= s;
+      k.fnc *= s;
+      k.fsc *= s;
+      k.area *= s;
+    }
+  });
+  return before;
+}
+
 std::vector<std::size_t> microbondBlades(const World3& w) {
   std::vector<std::size_t> out;
   for (const char* name : {kMicrobondBlade, kMicrobondBladeLower})
@@ -288,6 +346,19 @@ std::vector<std::string> addMicrobondBlades3(World3& w, const ScenarioDef& def, 
   if (!problems.empty()) return problems;
   const std::vector<std::size_t> blades = microbondBlades(w);
   load.wall = static_cast<int>(blades.front());
+  if (m.interfaceArea == "matched") {
+    std::string error;
+    const InterfaceCoverage c = matchInterfaceArea(w, m, error);
+    if (!error.empty()) return {error};
+    notes.push_back(
+        fmt::format("microbond: {} interface bonds covered {:.3f} of the interface's area; their "
+                    "stiffnesses, strengths and areas x {:.4g} (interface_area = \"matched\")",
+                    c.bonds, c.fraction, 1 / c.fraction));
+  } else {
+    const InterfaceCoverage c = interfaceCoverage(w, m);
+    notes.push_back(fmt::format(
+        "microbond: {} interface bonds cover {:.3f} of the interface's area", c.bonds, c.fraction));
+  }
   if (const auto held = holdSymmetryLayers(w, m); held[0] + held[1] > 0)
     notes.push_back(fmt::format(
         "microbond: symmetry planes as rollers: {} spheres held normal to y = 0, {} to z = 0",

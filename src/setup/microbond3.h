@@ -66,6 +66,22 @@ std::vector<std::string> addMicrobondBlades3(World3& w, const ScenarioDef& def, 
 /// for the full model or "contact".
 std::array<std::size_t, 2> holdSymmetryLayers(World3& w, const MicrobondDef& m);
 
+/// The fibre-matrix bonds' areas against the interface's, pi d_f L_e (a
+/// quarter of it in the quarter model): `fraction` = sum of the bonds' areas
+/// / the interface's (0 when their law has no area), over `bonds` bonds.
+struct InterfaceCoverage {
+  std::size_t bonds = 0;
+  Real fraction = 0;
+};
+InterfaceCoverage interfaceCoverage(const World3& w, const MicrobondDef& m);
+
+/// microbond.interface_area = "matched": every fibre-matrix bond's
+/// stiffnesses, strengths and area multiplied by 1 / fraction (so that the
+/// areas cover the interface once; a softening bond's fracture energy per
+/// area and its Up_max stay). Returns the coverage before; an error when the
+/// interface's law has no area.
+InterfaceCoverage matchInterfaceArea(World3& w, const MicrobondDef& m, std::string& error);
+
 /// Indices in `w.walls` of the blades (one for the quarter model, two for
 /// the full one), found by name.
 std::vector<std::size_t> microbondBlades(const World3& w);

@@ -234,11 +234,13 @@ TEST(Scenario3d, MicrobondKeysSurviveTheRoundTrip) {
   for (const std::vector<std::string>& sets :
        {std::vector<std::string>{},
         std::vector<std::string>{"microbond.fibre_breaks=true",
-                                 "microbond.symmetry_plane=\"contact\""}}) {
+                                 "microbond.symmetry_plane=\"contact\"",
+                                 "microbond.interface_area=\"matched\""}}) {
     const ParseResult r = parseScenario(file, sets);
     ASSERT_TRUE(r.errors.empty()) << allErrors(r);
     EXPECT_EQ(r.scenario->microbond.fibreBreaks, !sets.empty());
     EXPECT_EQ(r.scenario->microbond.symmetryPlane, sets.empty() ? "roller" : "contact");
+    EXPECT_EQ(r.scenario->microbond.interfaceArea, sets.empty() ? "bonds" : "matched");
     expectRoundTrip(*r.scenario);
   }
   const ParseResult bad = parseScenario(file, {"microbond.symmetry_plane=\"mirror\""});

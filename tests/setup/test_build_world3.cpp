@@ -374,6 +374,56 @@ TEST(BuildWorld3, MicrobondFibrePackedOnItsOwnAndTheSeamBonded) {
   EXPECT_EQ(bondsOfKind(w, "fibre"), bondsOfKind(narrow.world, "fibre"));
 }
 
+// interface_area = "matched": the fibre-matrix bonds' areas add up to the
+// quarter interface's, pi d_f L_e / 4, and each bond's stiffnesses and
+// strengths scale with its area by the one factor; Up_max (the fracture
+// energy per area) and the other bonds are untouched.
+TEST(BuildWorld3, MicrobondMatchedInterfaceCoversTheInterfaceOnce) {
+  const std::string file = std::string(DEBOND_RUNS_TEST_DIR) + "/microbond3d-coarse.toml";
+  auto build = [&](const std::vector<std::string>& sets) {
+    const ParseResult parsed = parseScenario(file, sets);
+    EXPECT_TRUE(parsed.scenario.has_value());
+    return buildWorld3(*parsed.scenario);
+  };
+  const BuildResult3 plain = build({});
+  const BuildResult3 matched = build({"microbond.interface_area=\"matched\""});
+  ASSERT_TRUE(plain.errors.empty() && matched.errors.empty()) << allErrors(matched);
+  const auto& a = std::get<BondStore<SofteningBond3, BondState3>>(plain.world.bonds);
+  const auto& b = std::get<BondStore<SofteningBond3, BondState3>>(matched.world.bonds);
+  ASSERT_EQ(a.size(), b.size());
+  const Real target = 0.25 * kPi * 2 * 14.17e-6 * 80e-6;
+  Real before = 0, after = 0;
+  std::size_t interface = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const bool isInterface = plain.world.bondKindNames.at(a.kind[k]) == "interface";
+    if (!isInterface) {
+      EXPECT_EQ(a.coeffs[k].kn, b.coeffs[k].kn);
+      EXPECT_EQ(a.coeffs[k].fnc, b.coeffs[k].fnc);
+      continue;
+    }
+    ++interface;
+    before += a.coeffs[k].area;
+    after += b.coeffs[k].area;
+  }
+  ASSERT_GT(interface, 20u);
+  EXPECT_NEAR(after, target, 1e-12 * target);
+  const Real s = target / before;
+  EXPECT_LT(before, target);  // the bonds alone cover only part of it
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (plain.world.bondKindNames.at(a.kind[k]) != "interface") continue;
+    EXPECT_NEAR(b.coeffs[k].kn, s * a.coeffs[k].kn, 1e-12 * b.coeffs[k].kn);
+    EXPECT_NEAR(b.coeffs[k].ks, s * a.coeffs[k].ks, 1e-12 * b.coeffs[k].ks);
+    EXPECT_NEAR(b.coeffs[k].fnc, s * a.coeffs[k].fnc, 1e-12 * b.coeffs[k].fnc);
+    EXPECT_NEAR(b.coeffs[k].fsc, s * a.coeffs[k].fsc, 1e-12 * b.coeffs[k].fsc);
+    EXPECT_EQ(b.coeffs[k].upMax, a.coeffs[k].upMax);
+  }
+  const ParseResult def = parseScenario(file, {"microbond.interface_area=\"matched\""});
+  ASSERT_TRUE(def.scenario.has_value());
+  EXPECT_NEAR(interfaceCoverage(matched.world, def.scenario->microbond).fraction, 1, 1e-12);
+  EXPECT_NEAR(interfaceCoverage(plain.world, def.scenario->microbond).fraction, before / target,
+              1e-12);
+}
+
 // The fibre's bonds are unbreakable unless the scenario says
 // microbond.fibre_breaks = true: the fibre-fibre rule's strengths become
 // infinite and its stiffness is untouched; the other rules keep theirs.
