@@ -687,11 +687,20 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
 
   // Plot of the main curve, by the script the user can edit and re-run.
   const std::string plot = (dir / "force.png").string();
+  // The 3D microbond's curve is the whole specimen's blade force.
+  const bool blade3 = !kIs2D<W> && def.microbond.enabled;
   const std::string cmd = fmt::format(
-      "/usr/bin/python3 '{}/scripts/plot_history.py' '{}' --x disp_m --y {} --xscale 1e6 "
-      "--yscale {} --xlabel 'displacement (um)' --ylabel '{}' --out '{}' > /dev/null 2>&1",
-      sourceDir, (dir / "history.csv").string(), kIs2D<W> ? "force_x_N" : "force_N",
-      kIs2D<W> ? "1e-3" : "1", kIs2D<W> ? "force (kN per m thickness)" : "force (N)", plot);
+      "/usr/bin/python3 '{}/scripts/plot_history.py' '{}' --x {} --y {} --xscale 1e6 "
+      "--yscale {} --xlabel '{}' --ylabel '{}' --out '{}' > /dev/null 2>&1",
+      sourceDir, (dir / "history.csv").string(), blade3 ? "blade_disp_m" : "disp_m",
+      kIs2D<W> ? "force_x_N"
+      : blade3 ? "blade_force_x_N"
+               : "force_N",
+      kIs2D<W> ? "1e-3" : "1", blade3 ? "blade displacement (um)" : "displacement (um)",
+      kIs2D<W> ? "force (kN per m thickness)"
+      : blade3 ? "blade force, whole specimen (N)"
+               : "force (N)",
+      plot);
   const bool plotted = std::system(cmd.c_str()) == 0;
 
   if constexpr (kIs2D<W>) {
