@@ -55,6 +55,31 @@ bool writeNew(const fs::path& path, const std::string& content) {
       fmt::format("cannot create '{}': {}", path.string(), std::strerror(err)));
 }
 
+/// particles.csv and bonds.csv into `out`, neither if either exists:
+/// exit 0 with the summary line, else 2.
+int writeCsvPair(const fs::path& out, const std::string& particlesText,
+                 const std::string& bondsText, const std::string& what) {
+  const fs::path particles = out / "particles.csv", bonds = out / "bonds.csv";
+  for (const fs::path& p : {particles, bonds})
+    if (taken(p)) {
+      fmt::print(stderr,
+                 "debond: {} exists; export never overwrites a file: remove it or name another "
+                 "folder with -o\n",
+                 p.string());
+      return 2;
+    }
+  fs::create_directories(out);
+  if (!writeNew(particles, particlesText) || !writeNew(bonds, bondsText)) {
+    fmt::print(stderr,
+               "debond: a file appeared in {} while exporting; export never overwrites a "
+               "file\n",
+               out.string());
+    return 2;
+  }
+  fmt::print("exported {} to {} and {}\n", what, particles.string(), bonds.string());
+  return 0;
+}
+
 bool unsafeNames(const std::string& source, const std::vector<std::string>& groups,
                  const std::vector<std::string>& kinds) {
   for (const auto* names : {&groups, &kinds})
@@ -82,28 +107,10 @@ int exportSpheres(const ExportOptions& opt, const fs::path& dir, const fs::path&
   if (unsafeNames(source.string(), w.groupNames, w.bondKindNames)) return 2;
   const SpecimenRows3 rows = specimenRows(w, densityScale);
   const fs::path out = opt.outDir.empty() ? dir : fs::path(opt.outDir);
-  const fs::path particles = out / "particles.csv", bonds = out / "bonds.csv";
-  for (const fs::path& p : {particles, bonds})
-    if (taken(p)) {
-      fmt::print(stderr,
-                 "debond: {} exists; export never overwrites a file: remove it or name another "
-                 "folder with -o\n",
-                 p.string());
-      return 2;
-    }
-  fs::create_directories(out);
-  if (!writeNew(particles, formatParticlesCsv3(rows.particles)) ||
-      !writeNew(bonds, formatBondsCsv(rows.bonds))) {
-    fmt::print(stderr,
-               "debond: a file appeared in {} while exporting; export never overwrites a "
-               "file\n",
-               out.string());
-    return 2;
-  }
-  fmt::print("exported {} spheres and {} bonds from {} (step {}, t = {:g} s) to {} and {}\n",
-             rows.particles.size(), rows.bonds.size(), source.string(), w.stepCount, w.time,
-             particles.string(), bonds.string());
-  return 0;
+  return writeCsvPair(
+      out, formatParticlesCsv3(rows.particles), formatBondsCsv(rows.bonds),
+      fmt::format("{} spheres and {} bonds from {} (step {}, t = {:g} s)", rows.particles.size(),
+                  rows.bonds.size(), source.string(), w.stepCount, w.time));
 }
 
 }  // namespace
@@ -180,28 +187,10 @@ int exportCommand(const ExportOptions& opt) {
                data.string());
     return 0;
   }
-  fs::create_directories(out);
-  const fs::path particles = out / "particles.csv", bonds = out / "bonds.csv";
-  for (const fs::path& p : {particles, bonds})
-    if (taken(p)) {
-      fmt::print(stderr,
-                 "debond: {} exists; export never overwrites a file: remove it or name another "
-                 "folder with -o\n",
-                 p.string());
-      return 2;
-    }
-  if (!writeNew(particles, formatParticlesCsv(rows.particles)) ||
-      !writeNew(bonds, formatBondsCsv(rows.bonds))) {
-    fmt::print(stderr,
-               "debond: a file appeared in {} while exporting; export never overwrites a "
-               "file\n",
-               out.string());
-    return 2;
-  }
-  fmt::print("exported {} particles and {} bonds from {} (step {}, t = {:g} s) to {} and {}\n",
-             rows.particles.size(), rows.bonds.size(), source.string(), w.stepCount, w.time,
-             particles.string(), bonds.string());
-  return 0;
+  return writeCsvPair(
+      out, formatParticlesCsv(rows.particles), formatBondsCsv(rows.bonds),
+      fmt::format("{} particles and {} bonds from {} (step {}, t = {:g} s)", rows.particles.size(),
+                  rows.bonds.size(), source.string(), w.stepCount, w.time));
 }
 
 }  // namespace debond

@@ -186,22 +186,23 @@ std::array<std::size_t, 2> holdSymmetryLayers(World3& w, const MicrobondDef& m) 
   // of it; the next layer is more than a radius farther.
   constexpr Real kTouch = 1.05;
   ParticleStore3& P = w.particles;
-  for (std::size_t p = 0; p < P.size(); ++p) {
-    if (P.pos[p].y < kTouch * P.radius[p]) {
-      P.fixity[p] |= kFixVy | kFixWx | kFixWz;
-      P.fixedVel[p].y = P.vel[p].y = 0;
-      P.fixedSpin[p].x = P.spin[p].x = 0;
-      P.fixedSpin[p].z = P.spin[p].z = 0;
-      ++held[0];
+  // Per plane: its normal component, and the spins about its two in-plane axes.
+  struct Plane {
+    int normal, spinA, spinB;
+    std::uint8_t bits;
+  };
+  const Plane planes[2] = {{1, 0, 2, kFixVy | kFixWx | kFixWz},
+                           {2, 0, 1, kFixVz | kFixWx | kFixWy}};
+  auto component = [](auto& v, int c) -> Real& { return c == 0 ? v.x : c == 1 ? v.y : v.z; };
+  for (std::size_t p = 0; p < P.size(); ++p)
+    for (int k = 0; k < 2; ++k) {
+      const Plane& q = planes[k];
+      if (!(component(P.pos[p], q.normal) < kTouch * P.radius[p])) continue;
+      P.fixity[p] |= q.bits;
+      component(P.fixedVel[p], q.normal) = component(P.vel[p], q.normal) = 0;
+      for (int c : {q.spinA, q.spinB}) component(P.fixedSpin[p], c) = component(P.spin[p], c) = 0;
+      ++held[std::size_t(k)];
     }
-    if (P.pos[p].z < kTouch * P.radius[p]) {
-      P.fixity[p] |= kFixVz | kFixWx | kFixWy;
-      P.fixedVel[p].z = P.vel[p].z = 0;
-      P.fixedSpin[p].x = P.spin[p].x = 0;
-      P.fixedSpin[p].y = P.spin[p].y = 0;
-      ++held[1];
-    }
-  }
   return held;
 }
 

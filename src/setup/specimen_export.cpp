@@ -45,47 +45,53 @@ std::vector<CsvBond> bondRows(const W& w) {
 
 }  // namespace
 
-SpecimenRows specimenRows(const World& w, Real densityScale) {
-  SpecimenRows out;
-  const ParticleStore& P = w.particles;
-  out.particles.reserve(P.size());
+namespace {
+
+/// One row per particle in tag order: position, radius, group, tag,
+/// velocity, spin, and the density `densityOf(p)`.
+template <class Row, class W, class Density>
+std::vector<Row> particleRows(const W& w, Density&& densityOf) {
+  std::vector<Row> out;
+  const auto& P = w.particles;
+  out.reserve(P.size());
   for (std::uint32_t t = 0; t < P.tagToIndex.size(); ++t) {
     const std::uint32_t p = P.indexOf(t);
-    CsvParticle row;
+    Row row;
     row.pos = P.pos[p];
     row.radius = P.radius[p];
     row.group = w.groupNames.at(std::size_t(P.group[p]));
     row.tag = t;
     row.vel = P.vel[p];
     row.spin = P.spin[p];
-    // The disc's density from its mass: rho = m / (pi r^2 t), unscaled.
-    row.density =
-        P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness) / densityScale;
-    out.particles.push_back(std::move(row));
+    row.density = densityOf(p);
+    out.push_back(std::move(row));
   }
-  out.bonds = bondRows(w);
   return out;
 }
 
+}  // namespace
+
+SpecimenRows specimenRows(const World& w, Real densityScale) {
+  const ParticleStore& P = w.particles;
+  // The disc's density from its mass: rho = m / (pi r^2 t), unscaled.
+  return {particleRows<CsvParticle>(
+              w,
+              [&](std::uint32_t p) {
+                return P.mass[p] / (kPi * P.radius[p] * P.radius[p] * w.settings.thickness) /
+                       densityScale;
+              }),
+          bondRows(w)};
+}
+
 SpecimenRows3 specimenRows(const World3& w, Real densityScale) {
-  SpecimenRows3 out;
   const ParticleStore3& P = w.particles;
-  out.particles.reserve(P.size());
-  for (std::uint32_t t = 0; t < P.tagToIndex.size(); ++t) {
-    const std::uint32_t p = P.indexOf(t);
-    CsvParticle3 row;
-    row.pos = P.pos[p];
-    row.radius = P.radius[p];
-    row.group = w.groupNames.at(std::size_t(P.group[p]));
-    row.tag = t;
-    row.vel = P.vel[p];
-    row.spin = P.spin[p];
-    const Real r = P.radius[p];
-    row.density = P.mass[p] / (4 * kPi / 3 * r * r * r) / densityScale;
-    out.particles.push_back(std::move(row));
-  }
-  out.bonds = bondRows(w);
-  return out;
+  // The sphere's density from its mass: rho = m / (4/3 pi r^3), unscaled.
+  return {particleRows<CsvParticle3>(w,
+                                     [&](std::uint32_t p) {
+                                       const Real r = P.radius[p];
+                                       return P.mass[p] / (4 * kPi / 3 * r * r * r) / densityScale;
+                                     }),
+          bondRows(w)};
 }
 
 }  // namespace debond

@@ -46,13 +46,8 @@ Real skinOf(const World& w) {
 
 ContactLawTable lawTableOf(const World& w) { return {w.contactLaw, std::size_t(w.groupCount())}; }
 
-using shared::estimateTimeStepInto;
-using shared::layoutOf;
-using shared::rebuildIncidence;
-using shared::reestimateTimeStep;
-using shared::replacingBondPairs;
-using shared::reserveForHandBack;
-using shared::stiffestRootMassOverStiffness;
+// The dimension-free bookkeeping (layout, incidence, time step, hand-back).
+using namespace shared;
 
 /// The pairs of broken contact-replacing bonds back to the contact list
 /// (world/world_shared.h), each a fresh disc contact of its groups' law.

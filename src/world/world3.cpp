@@ -45,12 +45,8 @@ const LinearContactParams& lawOf(const World3& w, std::int32_t a, std::int32_t b
   return w.contactLaw[std::size_t(a) * std::size_t(w.groupCount()) + std::size_t(b)];
 }
 
-using shared::estimateTimeStepInto;
-using shared::layoutOf;
-using shared::rebuildIncidence;
-using shared::reestimateTimeStep;
-using shared::replacingBondPairs;
-using shared::reserveForHandBack;
+// The dimension-free bookkeeping (layout, incidence, time step, hand-back).
+using namespace shared;
 
 void rebuildContacts3(World3& w, Real skin) {
   const ParticleStore3& P = w.particles;
