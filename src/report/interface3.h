@@ -36,6 +36,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bonds/bond_area3.h"
 #include "core/vec3.h"
 #include "laws/bond_common.h"
 #include "laws/law_table.h"
@@ -62,23 +63,6 @@ struct InterfaceBond {
   Real normalTraction = 0;  ///< sigma_r = forceOnFibre . e_r / area (unit: Pa), > 0 tension
   std::uint32_t fibreTag = 0, matrixTag = 0;  ///< the two spheres' stable tags
 };
-
-/// The area a 3D bond stands for (unit: m^2): the softening bond's own A =
-/// pi ((Ri + Rj) / 2)^2; the parallel bond's cross-section pi Rb^2 (from its
-/// bending and normal springs, Rb^2 = 4 kBend / kn); the contact bond, which
-/// has no area of its own, pi min(Ri, Rj)^2 (the area of its modulus form).
-template <class M>
-Real bondArea3(const typename M::Coeffs& c, Real ri, Real rj) {
-  if constexpr (std::is_same_v<M, SofteningBond3>) {
-    return c.area;
-  } else if constexpr (std::is_same_v<M, ParallelBond3>) {
-    return c.kn > 0 ? 4 * kPi * c.kBend / c.kn : 0;
-  } else {
-    static_assert(std::is_same_v<M, ContactBond3>, "bondArea3: a bond model without an area");
-    const Real r = std::min(ri, rj);
-    return kPi * r * r;
-  }
-}
 
 /// Every bond between group `fibreGroup` and group `matrixGroup` (either end
 /// first), in bond-store order (the stores in BondModels3 order). Bonds of

@@ -30,6 +30,7 @@
 #include "setup/microbond3.h"
 #include "world/thermal.h"
 #include "world/world_file.h"
+#include "world/world_tables.h"
 
 #ifndef DEBOND_SOURCE_DIR
 #define DEBOND_SOURCE_DIR "."
@@ -165,21 +166,23 @@ void writeMicrobondInterface(const World3& w, const ScenarioDef& def, const fs::
                        shearProfile(bonds, microbondProfileOptions(def)));
 }
 
-/// The radial pressure of the droplet on the fibre (unit: Pa, > 0
-/// compressive) over the x-range [-L_e f / 2, L_e f / 2], scaled from the
-/// model's angle to the whole circumference; 0 without the two groups.
-Real microbondInterfacePressure(const World3& w, const MicrobondDef& m, Real fraction) {
-  std::int32_t fibre = -1, matrix = -1;
-  for (std::int32_t g = 0; g < w.groupCount(); ++g) {
-    if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
-    if (w.groupNames[std::size_t(g)] == "matrix") matrix = g;
-  }
-  if (fibre < 0 || matrix < 0) return 0;
+/// The radial pressure of the droplet on the fibre over the x-range
+/// [-L_e f / 2, L_e f / 2] (thermal.h), its pressure scaled from the model's
+/// angle to the whole circumference; zero without the two groups.
+RadialPressure microbondRadialPressure(const World3& w, const MicrobondDef& m, Real fraction) {
+  const std::int32_t fibre = findGroup(w, "fibre"), matrix = findGroup(w, "matrix");
+  if (fibre < 0 || matrix < 0) return {};
   const Real half = 0.5 * fraction * m.embeddedLength;
-  const RadialPressure rp =
+  RadialPressure rp =
       radialInterfacePressure(w, fibre, matrix, {0, 0, 0}, {1, 0, 0}, -half, half, m.fibreRadius);
   // radialInterfacePressure divides by the whole circumference 2 pi a.
-  return rp.pressure / (m.symmetry == "quarter" ? 0.25 : 1);
+  rp.pressure /= m.symmetry == "quarter" ? 0.25 : 1;
+  return rp;
+}
+
+/// The same over the whole embedded length (unit: Pa, > 0 compressive).
+Real microbondInterfacePressure(const World3& w, const MicrobondDef& m) {
+  return microbondRadialPressure(w, m, 1).pressure;
 }
 
 /// The radial interface pressure of the thermal stage, kept in the run
@@ -187,22 +190,13 @@ Real microbondInterfacePressure(const World3& w, const MicrobondDef& m, Real fra
 constexpr const char* kThermalPressureFile = "thermal-pressure.json";
 
 /// After the thermal stage of a microbond: the radial pressure on the fibre
-/// over the middle `pressure_sample_fraction` of the embedded length,
-/// scaled from the model's angle to the whole circumference.
+/// over the middle `pressure_sample_fraction` of the embedded length.
 void saveThermalPressure(const World3& w, const ScenarioDef& def, const fs::path& dir) {
   const MicrobondDef& m = def.microbond;
-  std::int32_t fibre = -1, matrix = -1;
-  for (std::int32_t g = 0; g < w.groupCount(); ++g) {
-    if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
-    if (w.groupNames[std::size_t(g)] == "matrix") matrix = g;
-  }
-  if (fibre < 0 || matrix < 0) return;
+  if (findGroup(w, "fibre") < 0 || findGroup(w, "matrix") < 0) return;
+  const RadialPressure rp = microbondRadialPressure(w, m, m.pressureSampleFraction);
   const Real half = 0.5 * m.pressureSampleFraction * m.embeddedLength;
-  const RadialPressure rp =
-      radialInterfacePressure(w, fibre, matrix, {0, 0, 0}, {1, 0, 0}, -half, half, m.fibreRadius);
-  // radialInterfacePressure divides by the whole circumference 2 pi a.
-  const Real coverage = m.symmetry == "quarter" ? 0.25 : 1;
-  writeJsonFile(dir / kThermalPressureFile, {{"p_residual_Pa", rp.pressure / coverage},
+  writeJsonFile(dir / kThermalPressureFile, {{"p_residual_Pa", rp.pressure},
                                              {"bonds", rp.bonds},
                                              {"contacts", rp.contacts},
                                              {"sample_from_m", -half},
@@ -230,7 +224,7 @@ std::vector<double> runRow(World3& w, const ScenarioDef& def, const Loading& loa
     row.push_back(microbondBladeForce(w, def));
     row.push_back(microbondHeldReaction(w, def, load));
     row.push_back(microbondDebonded(w));
-    row.push_back(microbondInterfacePressure(w, def.microbond, 1) / 1e6);
+    row.push_back(microbondInterfacePressure(w, def.microbond) / 1e6);
   }
   return row;
 }
@@ -642,6 +636,7 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
       const HistoryFigures h = readHistoryFigures(dir / "history.csv", "blade_disp_m",
                                                   "blade_force_x_N", "debonded_fraction", 0.99);
       const Real embedded = kPi * 2 * m.fibreRadius * m.embeddedLength;
+      const InterfaceCoverage coverage = interfaceCoverage(w, m);
       microbond = {{"symmetry", m.symmetry},
                    {"force_factor", m.forceFactor()},
                    {"F_max_N", mbPeak},
@@ -654,10 +649,10 @@ int drive(const fs::path& dir, const ScenarioDef& def, const std::string& scenar
                     std::abs(mbPeak) / (kPi * m.fibreRadius * m.fibreRadius) / 1e6},
                    {"fibre_breaks", m.fibreBreaks},
                    {"interface_area", m.interfaceArea},
-                   {"interface_bonds", interfaceCoverage(w, m).bonds},
-                   {"interface_bond_area_fraction", interfaceCoverage(w, m).fraction},
+                   {"interface_bonds", coverage.bonds},
+                   {"interface_bond_area_fraction", coverage.fraction},
                    {"debonded_fraction_end", microbondDebonded(w)},
-                   {"interface_pressure_end_MPa", microbondInterfacePressure(w, m, 1) / 1e6},
+                   {"interface_pressure_end_MPa", microbondInterfacePressure(w, m) / 1e6},
                    {"friction_plateau_N", nullptr}};
       if (std::isfinite(h.gatedMean)) microbond["friction_plateau_N"] = h.gatedMean;
       if (firstDamage.seen && !firstDamage.kinds.empty())

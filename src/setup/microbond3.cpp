@@ -11,10 +11,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <variant>
 
+#include "bonds/bond_area3.h"
 #include "setup/build_world3.h"
 #include "walls/wall_geometry3.h"
+#include "world/world_tables.h"
 
 namespace debond {
 
@@ -208,16 +211,17 @@ std::array<std::size_t, 2> holdSymmetryLayers(World3& w, const MicrobondDef& m) 
 
 namespace {
 
-/// Visits the fibre-matrix bonds' coefficients of every store.
+/// Visits every fibre-matrix bond as f(model tag, its coefficients, i, j).
 template <class W, class F>
 void forEachInterfaceBond(W& w, F&& f) {
-  std::int32_t fibre = -1;
-  for (std::int32_t g = 0; g < w.groupCount(); ++g)
-    if (w.groupNames[std::size_t(g)] == "fibre") fibre = g;
-  const auto& P = w.particles;
+  const std::int32_t fibre = findGroup(w, "fibre");
+  const ParticleStore3& P = w.particles;
   forEachStore(w.bonds, [&](auto& store) {
-    for (std::size_t b = 0; b < store.size(); ++b)
-      if ((P.group[store.i[b]] == fibre) != (P.group[store.j[b]] == fibre)) f(store.coeffs[b]);
+    using M = typename std::remove_cvref_t<decltype(store)>::Model;
+    for (std::size_t b = 0; b < store.size(); ++b) {
+      const std::uint32_t i = store.i[b], j = store.j[b];
+      if ((P.group[i] == fibre) != (P.group[j] == fibre)) f(M{}, store.coeffs[b], i, j);
+    }
   });
 }
 
@@ -230,9 +234,10 @@ Real interfaceArea(const MicrobondDef& m) {
 InterfaceCoverage interfaceCoverage(const World3& w, const MicrobondDef& m) {
   InterfaceCoverage c;
   Real area = 0;
-  forEachInterfaceBond(w, [&](const auto& k) {
+  const ParticleStore3& P = w.particles;
+  forEachInterfaceBond(w, [&](auto model, const auto& k, auto i, auto j) {
     ++c.bonds;
-    if constexpr (requires { k.area; }) area += k.area;
+    area += bondArea3<decltype(model)>(k, P.radius[i], P.radius[j]);
   });
   c.fraction = area / interfaceArea(m);
   return c;
@@ -241,19 +246,19 @@ InterfaceCoverage interfaceCoverage(const World3& w, const MicrobondDef& m) {
 InterfaceCoverage matchInterfaceArea(World3& w, const MicrobondDef& m, std::string& error) {
   const InterfaceCoverage before = interfaceCoverage(w, m);
   if (before.bonds == 0) return before;
-  if (!(before.fraction > 0)) {
+  bool scalable = true;
+  forEachInterfaceBond(w, [&](auto model, const auto&, auto, auto) {
+    scalable &= std::is_same_v<decltype(model), SofteningBond3>;
+  });
+  if (!scalable || !(before.fraction > 0)) {
     error =
-        "microbond.interface_area = \"matched\" needs an interface bond law with an area "
-        "(softening_bond)";
+        "microbond.interface_area = \"matched\" needs the interface's bonds to be "
+        "softening bonds (the law with an area of its own)";
     return before;
   }
   const Real s = 1 / before.fraction;
-  forEachInterfaceBond(w, [&](auto& k) {
-    if constexpr (requires {
-                    k.area;
-                    k.fnc;
-                    k.fsc;
-                  }) {
+  forEachInterfaceBond(w, [&](auto model, auto& k, auto, auto) {
+    if constexpr (std::is_same_v<decltype(model), SofteningBond3>) {
       k.kn *= s;
       k.ks *= s;
       k.fnc *= s;

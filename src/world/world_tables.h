@@ -15,12 +15,19 @@
 
 namespace debond {
 
+/// The id of the group called `name`, -1 if there is none.
+template <class W>
+std::int32_t findGroup(const W& w, const std::string& name) {
+  for (std::size_t g = 0; g < w.groupNames.size(); ++g)
+    if (w.groupNames[g] == name) return static_cast<std::int32_t>(g);
+  return -1;
+}
+
 /// Find or add a group by name; a new group's contact laws copy the first
 /// entry of the table (the default law), the existing entries are kept.
 template <class W>
 std::int32_t findOrAddGroup(W& w, const std::string& name) {
-  for (std::size_t g = 0; g < w.groupNames.size(); ++g)
-    if (w.groupNames[g] == name) return static_cast<std::int32_t>(g);
+  if (const std::int32_t g = findGroup(w, name); g >= 0) return g;
   const auto old = static_cast<std::int32_t>(w.groupNames.size());
   w.groupNames.push_back(name);
   const std::size_t n = w.groupNames.size();
